@@ -1,0 +1,55 @@
+#pragma once
+// A material as the scene describes it (glTF metallic-roughness + KHR extensions), before any
+// texture lookup. `resolveBsdf` (material/bsdf.h) turns it into per-hit BSDF parameters.
+#include <string>
+
+#include "math/vec.h"
+
+namespace quartet {
+
+// Which BSDF a material maps to. Chosen once at load time so the hot path switches on a byte
+// instead of re-deriving the mapping per hit.
+enum class MaterialKind : uint8_t {
+  Diffuse,          // Lambertian; metallic 0 and KHR_materials_specular {specularFactor: 0}
+  Plastic,          // glTF dielectric specular layer (GGX, Fresnel from ior) over Lambertian
+  Conductor,        // GGX conductor, F0 = baseColor (metallic 1, alpha >= kDeltaAlpha)
+  Mirror,           // perfect specular conductor (metallic 1, alpha < kDeltaAlpha): delta lobe
+  MetalMix,         // 0 < metallic < 1: mix(Plastic, Conductor, metallic) as the glTF spec says
+  SmoothDielectric, // KHR_materials_transmission, alpha < kDeltaAlpha: delta reflect + refract
+  RoughDielectric,  // KHR_materials_transmission with roughness: GGX reflect + refract (Walter 07)
+};
+
+// GGX alpha (= perceptual roughness²) below which a lobe is treated as a delta distribution.
+inline constexpr float kDeltaAlpha = 1e-3f;
+
+struct Material {
+  std::string name;
+  MaterialKind kind = MaterialKind::Diffuse;
+  vec3 baseColor{0.8f};
+  float metallic = 0.f;
+  float roughness = 1.f;  // perceptual; alpha = roughness²
+  float ior = 1.5f;
+  float specularFactor = 1.f;          // KHR_materials_specular
+  vec3 specularColor{1.f};             // KHR_materials_specular
+  float transmission = 0.f;            // KHR_materials_transmission
+  float thickness = 0.f;               // KHR_materials_volume
+  vec3 attenuationColor{1.f};          // KHR_materials_volume
+  float attenuationDistance = kInfinity;
+  vec3 emission{0.f};  // emissiveFactor × KHR_materials_emissive_strength
+  int baseColorTexture = -1;  // index into Scene::textures, -1 none
+  int baseColorTexCoord = 0;
+  int emissiveTexture = -1;
+  int emissiveTexCoord = 0;
+  bool doubleSided = false;
+
+  float alpha() const { return roughness * roughness; }
+  bool emissive() const { return emission.x > 0.f || emission.y > 0.f || emission.z > 0.f; }
+  // Beer–Lambert absorption coefficient σ_a = −ln(attenuationColor)/attenuationDistance.
+  bool absorbs() const { return std::isfinite(attenuationDistance) && attenuationDistance > 0.f; }
+  vec3 sigmaA() const {
+    if (!absorbs()) return vec3(0.f);
+    return -glm::log(glm::max(attenuationColor, vec3(1e-6f))) / attenuationDistance;
+  }
+};
+
+}  // namespace quartet

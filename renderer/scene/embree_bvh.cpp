@@ -1,0 +1,132 @@
+#include "scene/embree_bvh.h"
+
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace quartet {
+namespace {
+
+void throwOnDeviceError(RTCDevice device, const char* what) {
+  // Embree errors are bugs or resource exhaustion, never user input; the C API cannot throw, so
+  // the error is polled after each step that can fail.
+  RTCError code = rtcGetDeviceError(device);
+  if (code != RTC_ERROR_NONE)
+    throw std::runtime_error(std::string("Embree: ") + what + " failed (error " +
+                             std::to_string(static_cast<int>(code)) + ")");
+}
+
+bool validRay(const Ray& r) {
+  return isFinite(r.o) && isFinite(r.d) && r.tmin >= 0.f && !(r.tmax < r.tmin) &&
+         !std::isnan(r.tmax) && (r.d.x != 0.f || r.d.y != 0.f || r.d.z != 0.f);
+}
+
+RTCRay toRtcRay(const Ray& r) {
+  RTCRay q;
+  q.org_x = r.o.x;
+  q.org_y = r.o.y;
+  q.org_z = r.o.z;
+  q.tnear = r.tmin;
+  q.dir_x = r.d.x;
+  q.dir_y = r.d.y;
+  q.dir_z = r.d.z;
+  q.time = 0.f;
+  q.tfar = r.tmax;
+  q.mask = 0xffffffffu;
+  q.id = 0;
+  q.flags = 0;
+  return q;
+}
+
+}  // namespace
+
+void enableFlushToZero() {
+  _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+  _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+}
+
+EmbreeBvh::EmbreeBvh(const Scene& scene) {
+  device_ = rtcNewDevice(nullptr);
+  if (!device_) throw std::runtime_error("Embree: cannot create a device");
+  scene_ = rtcNewScene(device_);
+  // Robust mode: watertight traversal, so rays through shared edges and corners do not slip
+  // between triangles (light leaks at room corners).
+  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+
+  RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  // Embree reads vertex buffers with 16-byte loads: one float of padding after the last vertex.
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                        RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                        scene.positions.size() + 1));
+  std::memcpy(v, scene.positions.data(), scene.positions.size() * sizeof(vec3));
+  auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
+      geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), scene.triangles.size()));
+  std::memcpy(idx, scene.triangles.data(), scene.triangles.size() * sizeof(uvec3));
+  rtcCommitGeometry(geom);
+  rtcAttachGeometryByID(scene_, geom, 0);
+  rtcReleaseGeometry(geom);
+  rtcCommitScene(scene_);
+  throwOnDeviceError(device_, "building the BVH");
+}
+
+EmbreeBvh::~EmbreeBvh() {
+  if (scene_) rtcReleaseScene(scene_);
+  if (device_) rtcReleaseDevice(device_);
+}
+
+bool EmbreeBvh::intersect(const Ray& ray, RayHit* hit) const {
+  if (!validRay(ray)) return false;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  rh.ray = toRtcRay(ray);
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene_, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  hit->t = rh.ray.tfar;
+  hit->triangle = rh.hit.primID;
+  hit->b1 = rh.hit.u;
+  hit->b2 = rh.hit.v;
+  return true;
+}
+
+bool EmbreeBvh::occluded(const Ray& ray) const {
+  if (!validRay(ray)) return true;  // an unrepresentable segment carries no light
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay r = toRtcRay(ray);
+  rtcOccluded1(scene_, &context, &r);
+  return r.tfar < 0.f;  // Embree sets tfar = −inf on an occluding hit
+}
+
+SurfaceHit makeSurfaceHit(const Scene& scene, const Ray& ray, const RayHit& hit) {
+  const uvec3 tri = scene.triangles[hit.triangle];
+  const float b0 = 1.f - hit.b1 - hit.b2;
+  const vec3 p0 = scene.positions[tri.x], p1 = scene.positions[tri.y], p2 = scene.positions[tri.z];
+  SurfaceHit h;
+  h.t = hit.t;
+  h.triangle = hit.triangle;
+  h.material = scene.triMaterial[hit.triangle];
+  h.light = scene.triLight[hit.triangle];
+  h.p = b0 * p0 + hit.b1 * p1 + hit.b2 * p2;
+  vec3 ng = glm::cross(p1 - p0, p2 - p0);
+  float len = glm::length(ng);
+  ng = len > 0.f ? ng / len : -ray.d;
+  h.ng = ng;
+  vec3 ns = b0 * scene.normals[tri.x] + hit.b1 * scene.normals[tri.y] + hit.b2 * scene.normals[tri.z];
+  float nsLen = glm::length(ns);
+  ns = nsLen > 0.f && std::isfinite(nsLen) ? ns / nsLen : ng;
+  if (glm::dot(ns, ng) < 0.f) ns = -ns;  // keep the shading normal on the front side
+  h.shading = Frame::fromNormal(ns);
+  h.uv0 = b0 * scene.uv0[tri.x] + hit.b1 * scene.uv0[tri.y] + hit.b2 * scene.uv0[tri.z];
+  h.uv1 = b0 * scene.uv1[tri.x] + hit.b1 * scene.uv1[tri.y] + hit.b2 * scene.uv1[tri.z];
+  h.frontFace = glm::dot(ray.d, ng) < 0.f;
+  return h;
+}
+
+}  // namespace quartet

@@ -1,0 +1,55 @@
+#pragma once
+// The scene's triangles in one Embree 3 BVH, built once; closest-hit and any-hit queries.
+// Only rtcIntersect1/rtcOccluded1 are used: Debian's Embree has internal assertions on and its
+// stream API aborts on large streams (deps.md pitfall 1). Rays are validated here, because an
+// invalid ray asserts inside the library.
+#include <embree3/rtcore.h>
+
+#include "math/ray_offset.h"
+#include "math/vec.h"
+#include "scene/scene.h"
+#include "scene/surface_hit.h"
+
+namespace quartet {
+
+struct RayHit {
+  float t = kInfinity;
+  uint32_t triangle = 0;
+  float b1 = 0.f, b2 = 0.f;  // barycentrics of vertices 1 and 2
+};
+
+class EmbreeBvh {
+ public:
+  explicit EmbreeBvh(const Scene& scene);
+  ~EmbreeBvh();
+  EmbreeBvh(const EmbreeBvh&) = delete;
+  EmbreeBvh& operator=(const EmbreeBvh&) = delete;
+
+  bool intersect(const Ray& ray, RayHit* hit) const;
+  bool occluded(const Ray& ray) const;
+
+ private:
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+};
+
+// Interpolates the hit's attributes. p is recomputed from barycentrics (not o + t·d), which keeps
+// it on the triangle's plane to float precision, so offsetRayOrigin's small offsets suffice.
+SurfaceHit makeSurfaceHit(const Scene& scene, const Ray& ray, const RayHit& hit);
+
+// Ray from a surface point towards dir, offset off the surface (math/ray_offset.h).
+inline Ray spawnRay(const SurfaceHit& h, vec3 dir) {
+  return Ray{offsetRayOrigin(h.p, h.ng, dir), dir, 0.f, kInfinity};
+}
+// Shadow ray between a surface point and a point `to` (on a light), ending just short of it.
+inline Ray spawnRayTo(const SurfaceHit& h, vec3 to) {
+  vec3 o = offsetRayOrigin(h.p, h.ng, to - h.p);
+  vec3 d = to - o;
+  float dist = glm::length(d);
+  return Ray{o, d / dist, 0.f, dist * (1.f - kShadowEpsilon)};
+}
+
+// Flush denormals to zero on the calling thread, as Embree recommends for speed.
+void enableFlushToZero();
+
+}  // namespace quartet

@@ -1,0 +1,19 @@
+#pragma once
+// glTF 2.0 (.gltf with external or data-URI buffers, .glb) → Scene. Throws SceneError with one
+// line naming the file and the problem for anything Quartet cannot render faithfully.
+#include <string>
+
+#include "scene/scene.h"
+
+namespace quartet {
+
+// Extensions the loader understands; anything in extensionsRequired outside this list is an
+// error, anything in extensionsUsed outside it is recorded in Effects::ignoredExtensions.
+inline constexpr const char* kSupportedExtensions[] = {
+    "KHR_materials_emissive_strength", "KHR_materials_ior",      "KHR_materials_specular",
+    "KHR_materials_transmission",      "KHR_materials_volume",   "KHR_lights_punctual",
+};
+
+Scene loadGltfScene(const std::string& path);
+
+}  // namespace quartet

@@ -1,0 +1,166 @@
+#include "scene/light_sampler.h"
+
+#include "sampling/warp.h"
+
+namespace quartet {
+namespace {
+
+struct TrianglePoint {
+  vec3 p, n;
+  vec2 uv0, uv1;
+};
+
+TrianglePoint pointOnTriangle(const Scene& scene, uint32_t t, vec2 u) {
+  const uvec3 tri = scene.triangles[t];
+  vec2 b = sampleUniformTriangle(u);
+  float b2 = 1.f - b.x - b.y;
+  const vec3 p0 = scene.positions[tri.x], p1 = scene.positions[tri.y], p2 = scene.positions[tri.z];
+  TrianglePoint tp;
+  // Barycentrics (b.x, b.y, b2) weight vertices 0, 1, 2.
+  tp.p = b.x * p0 + b.y * p1 + b2 * p2;
+  tp.n = glm::normalize(glm::cross(p1 - p0, p2 - p0));
+  tp.uv0 = b.x * scene.uv0[tri.x] + b.y * scene.uv0[tri.y] + b2 * scene.uv0[tri.z];
+  tp.uv1 = b.x * scene.uv1[tri.x] + b.y * scene.uv1[tri.y] + b2 * scene.uv1[tri.z];
+  return tp;
+}
+
+vec3 emittedRadiance(const Scene& scene, const Light& l, vec2 uv0, vec2 uv1) {
+  const Material& m = scene.materials[scene.triMaterial[l.triangle]];
+  vec3 le = l.intensity;
+  if (m.emissiveTexture >= 0)
+    le *= scene.textures[m.emissiveTexture].lookup(m.emissiveTexCoord == 1 ? uv1 : uv0);
+  return le;
+}
+
+float sceneRadius(const Scene& scene) { return 0.5f * glm::length(scene.bounds.diagonal()); }
+
+}  // namespace
+
+float spotFalloff(const Light& l, vec3 w) {
+  float c = glm::dot(w, l.direction);
+  if (c >= l.cosInner) return 1.f;
+  if (c <= l.cosOuter) return 0.f;
+  float t = (c - l.cosOuter) / glm::max(l.cosInner - l.cosOuter, 1e-6f);
+  return t * t;
+}
+
+bool sampleLightLi(const Scene& scene, vec3 ref, float uLight, vec2 u, LightLiSample* out) {
+  if (scene.lights.empty()) return false;
+  float pmf;
+  const size_t index = scene.lightPower.sample(uLight, &pmf);
+  if (pmf <= 0.f) return false;
+  const Light& l = scene.lights[index];
+  switch (l.kind) {
+    case LightKind::Area: {
+      TrianglePoint tp = pointOnTriangle(scene, l.triangle, u);
+      vec3 d = tp.p - ref;
+      float dist2 = glm::dot(d, d);
+      if (!(dist2 > 0.f)) return false;
+      vec3 wi = d / std::sqrt(dist2);
+      float cosLight = -glm::dot(tp.n, wi);
+      if (cosLight <= 0.f) return false;  // one-sided emitters: the back face is dark
+      out->wi = wi;
+      out->pLight = tp.p;
+      out->Li = emittedRadiance(scene, l, tp.uv0, tp.uv1);
+      out->pdf = pmf * dist2 / (cosLight * l.area);
+      out->delta = false;
+      return std::isfinite(out->pdf);
+    }
+    case LightKind::Point:
+    case LightKind::Spot: {
+      vec3 d = l.position - ref;
+      float dist2 = glm::dot(d, d);
+      if (!(dist2 > 0.f)) return false;
+      out->wi = d / std::sqrt(dist2);
+      out->pLight = l.position;
+      float falloff = l.kind == LightKind::Spot ? spotFalloff(l, -out->wi) : 1.f;
+      out->Li = l.intensity * (falloff / dist2);
+      out->pdf = pmf;
+      out->delta = true;
+      return falloff > 0.f;
+    }
+    case LightKind::Directional: {
+      out->wi = -l.direction;
+      out->pLight = ref + out->wi * (4.f * sceneRadius(scene) + glm::length(ref - scene.bounds.center()));
+      out->Li = l.intensity;
+      out->pdf = pmf;
+      out->delta = true;
+      return true;
+    }
+  }
+  return false;
+}
+
+float areaLightLiPdf(const Scene& scene, int light, vec3 ref, vec3 pl, vec3 nl) {
+  const Light& l = scene.lights[light];
+  vec3 d = pl - ref;
+  float dist2 = glm::dot(d, d);
+  float cosLight = std::fabs(glm::dot(nl, d)) / std::sqrt(dist2);
+  if (!(cosLight > 0.f) || l.area <= 0.f) return 0.f;
+  return scene.lightPower.pmf(light) * dist2 / (cosLight * l.area);
+}
+
+vec3 areaLightLe(const Scene& scene, const SurfaceHit& hit, vec3 w) {
+  if (hit.light < 0 || glm::dot(hit.ng, w) <= 0.f) return vec3(0.f);
+  return emittedRadiance(scene, scene.lights[hit.light], hit.uv0, hit.uv1);
+}
+
+bool sampleLightLe(const Scene& scene, float uLight, vec2 uPos, vec2 uDir, LightLeSample* out) {
+  if (scene.lights.empty()) return false;
+  float pmf;
+  const size_t index = scene.lightPower.sample(uLight, &pmf);
+  if (pmf <= 0.f) return false;
+  const Light& l = scene.lights[index];
+  out->pmf = pmf;
+  out->light = static_cast<int>(index);
+  switch (l.kind) {
+    case LightKind::Area: {
+      TrianglePoint tp = pointOnTriangle(scene, l.triangle, uPos);
+      vec3 local = sampleCosineHemisphere(uDir);
+      if (local.z <= 0.f) return false;
+      out->p = tp.p;
+      out->n = tp.n;
+      out->dir = Frame::fromNormal(tp.n).toWorld(local);
+      out->pdfPos = 1.f / l.area;
+      out->pdfDir = cosineHemispherePdf(local.z);
+      // Le·cos / (pmf · (1/A) · cos/π) = Le·π·A / pmf.
+      out->beta = emittedRadiance(scene, l, tp.uv0, tp.uv1) * (kPi * l.area / pmf);
+      return true;
+    }
+    case LightKind::Point: {
+      out->p = l.position;
+      out->n = vec3(0.f);
+      out->dir = sampleUniformSphere(uDir);
+      out->pdfPos = 1.f;
+      out->pdfDir = uniformSpherePdf();
+      out->beta = l.intensity * (4.f * kPi / pmf);
+      return true;
+    }
+    case LightKind::Spot: {
+      vec3 local = sampleUniformCone(uDir, l.cosOuter);
+      out->p = l.position;
+      out->n = vec3(0.f);
+      out->dir = Frame::fromNormal(l.direction).toWorld(local);
+      out->pdfPos = 1.f;
+      out->pdfDir = uniformConePdf(l.cosOuter);
+      out->beta = l.intensity * (spotFalloff(l, out->dir) / (pmf * out->pdfDir));
+      return out->pdfDir > 0.f && std::isfinite(out->pdfDir);
+    }
+    case LightKind::Directional: {
+      // A disc of the scene's bounding radius, perpendicular to the light, upstream of the scene.
+      float radius = sceneRadius(scene);
+      Frame f = Frame::fromNormal(l.direction);
+      vec2 d = sampleConcentricDisk(uPos) * radius;
+      out->p = scene.bounds.center() - l.direction * radius + f.s * d.x + f.t * d.y;
+      out->n = l.direction;
+      out->dir = l.direction;
+      out->pdfPos = 1.f / (kPi * radius * radius);
+      out->pdfDir = 1.f;
+      out->beta = l.intensity * (kPi * radius * radius / pmf);
+      return radius > 0.f;
+    }
+  }
+  return false;
+}
+
+}  // namespace quartet

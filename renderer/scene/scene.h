@@ -1,0 +1,43 @@
+#pragma once
+// A scene flattened to world space: one triangle soup (per-vertex attributes, per-triangle
+// material and emitter), materials, textures, emitters with their power distribution, cameras.
+// Flat arrays keep the per-hit path to a few indexed loads.
+#include <string>
+#include <vector>
+
+#include "material/material.h"
+#include "math/vec.h"
+#include "sampling/distribution1d.h"
+#include "scene/camera.h"
+#include "scene/effects.h"
+#include "scene/light.h"
+#include "scene/texture.h"
+
+namespace quartet {
+
+struct Scene {
+  std::string path;  // the file it came from, for messages
+
+  // Geometry. Triangles are wound so that the geometric normal cross(p1−p0, p2−p0) is the
+  // glTF front face (the loader flips winding under negative-determinant transforms).
+  std::vector<vec3> positions;
+  std::vector<vec3> normals;  // unit, world space; generated when the file has none
+  std::vector<vec2> uv0;      // TEXCOORD_0, (0,0) when absent
+  std::vector<vec2> uv1;      // TEXCOORD_1, copies uv0 when absent
+  std::vector<uvec3> triangles;
+  std::vector<uint32_t> triMaterial;
+  std::vector<int32_t> triLight;  // index into lights for emissive triangles, −1 otherwise
+
+  std::vector<Material> materials;
+  std::vector<Texture> textures;
+
+  std::vector<Light> lights;
+  Distribution1D lightPower;  // pmf over lights ∝ Light::power
+
+  std::vector<Camera> cameras;  // in glTF node order; may be empty
+  Bounds3 bounds;
+  Effects effects;
+  std::vector<std::string> warnings;  // non-fatal findings of the loader, one line each
+};
+
+}  // namespace quartet

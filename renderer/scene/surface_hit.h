@@ -1,0 +1,21 @@
+#pragma once
+// What the transport code knows about a ray–surface intersection.
+#include <cstdint>
+
+#include "math/vec.h"
+
+namespace quartet {
+
+struct SurfaceHit {
+  vec3 p{0.f};
+  vec3 ng{0.f, 0.f, 1.f};  // geometric normal of the front face (unit)
+  Frame shading{};         // shading frame; shading.n is on the same side as ng
+  vec2 uv0{0.f}, uv1{0.f};
+  float t = 0.f;
+  uint32_t triangle = 0;
+  uint32_t material = 0;
+  int32_t light = -1;      // emitter index if the triangle emits
+  bool frontFace = true;   // the ray arrived from the side ng points to
+};
+
+}  // namespace quartet

@@ -1,0 +1,23 @@
+# One GoogleTest executable per folder of tests/ (test_<folder>), discovered into CTest.
+include(GoogleTest)
+set(QUARTET_ASSETS_DIR ${PROJECT_SOURCE_DIR}/assets)
+set(QUARTET_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+file(GLOB QUARTET_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${QUARTET_TEST_DIRS})
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(name ${dir} NAME)
+    file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+    if(sources)
+      add_executable(test_${name} ${sources})
+      target_link_libraries(test_${name} PRIVATE quartet_renderer quartet_warnings GTest::gtest_main GTest::gmock)
+      target_compile_definitions(test_${name} PRIVATE
+        QUARTET_ASSETS_DIR="${QUARTET_ASSETS_DIR}" QUARTET_TEST_DATA_DIR="${QUARTET_TEST_DATA_DIR}"
+        QUARTET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+      gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+    endif()
+  endif()
+endforeach()
+# Command-line tests of the executables live in tests/cli/cli_tests.cmake when present.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.cmake)
+endif()
