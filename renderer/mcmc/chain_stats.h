@@ -1,0 +1,41 @@
+#pragma once
+// Per-chain and per-exchange counters of one replica set, merged across workers at the end of
+// an iteration (plain sums, like Tungsten's per-thread trackers).
+#include <array>
+#include <cstdint>
+
+#include "mcmc/targets.h"
+
+namespace quartet {
+
+struct ChainCounters {
+  uint64_t proposals = 0;
+  uint64_t accepts = 0;
+  uint64_t samples = 0;       // updates made from a valid state (count towards N_c)
+  uint64_t staleSteps = 0;    // updates from a state with T_c = 0 (method.md §7.2): no sample
+  double splatWeight = 0.0;   // expected-value weight splatted (Σ a + Σ (1 − a))
+  double normAccum = 0.0;     // Σ T_c(X_{c−1}) / T_{c−1}(X_{c−1}) (seed Alg. 4), for c ≥ 1
+  uint64_t normSamples = 0;   // number of terms in normAccum
+
+  void merge(const ChainCounters& o) {
+    proposals += o.proposals, accepts += o.accepts, samples += o.samples;
+    staleSteps += o.staleSteps, splatWeight += o.splatWeight;
+    normAccum += o.normAccum, normSamples += o.normSamples;
+  }
+};
+
+struct ExchangeCounters {
+  uint64_t attempts = 0;
+  uint64_t accepts = 0;
+  void merge(const ExchangeCounters& o) { attempts += o.attempts, accepts += o.accepts; }
+};
+
+struct ReplicaCounters {
+  std::array<ChainCounters, kChainCount> chain{};
+  std::array<ExchangeCounters, kChainCount> exchange{};  // exchange[c]: between c and the next enabled chain
+  void merge(const ReplicaCounters& o) {
+    for (int c = 0; c < kChainCount; ++c) chain[c].merge(o.chain[c]), exchange[c].merge(o.exchange[c]);
+  }
+};
+
+}  // namespace quartet

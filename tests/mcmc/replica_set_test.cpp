@@ -1,0 +1,223 @@
+// The replica-exchange machinery on a toy target family with known integrals (toy_targets.h).
+// MCMC output is correlated, so every statistical check is made over independent runs (their
+// sample mean and standard error), with 4σ tolerances: a false failure has probability ~6e-5.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mcmc/replica_set.h"
+#include "toy_targets.h"
+
+namespace quartet {
+namespace {
+
+using toy::Evaluator;
+
+struct RunResult {
+  std::array<double, kChainCount> b{};  // normalizations from seed Alg. 4
+  double estimate = 0;                  // Σ_c b_c/N_c Φ_c (seed Eq. 2)
+  ReplicaCounters counters;
+};
+
+ChainMisContext misFor(const ChainConfig& cfg, uint64_t rounds, MisHeuristic h) {
+  ChainMisContext mis;
+  mis.heuristic = h;
+  for (int c = 0; c < kChainCount; ++c) {
+    bool middle = c == 1 || c == 2;
+    bool bothMiddle = cfg.enabled[1] && cfg.enabled[2] && cfg.enabled[3];
+    mis.samples[c] = cfg.enabled[c] || c == 0 ? (middle && bothMiddle ? rounds / 2.0 : double(rounds)) : 0.0;
+    mis.previousNorm[c] = toy::kNorm[c];
+  }
+  return mis;
+}
+
+// b from the pooled accumulators: b_{e_i} = b_{e_{i−1}} accum / samples (seed Alg. 4).
+std::array<double, kChainCount> normalizations(const std::vector<int>& enabled, const ReplicaCounters& k) {
+  std::array<double, kChainCount> b{1.0, 0.0, 0.0, 0.0};
+  for (size_t i = 1; i < enabled.size(); ++i) {
+    const ChainCounters& n = k.chain[enabled[i]];
+    b[enabled[i]] = n.normSamples ? b[enabled[i - 1]] * n.normAccum / n.normSamples : 0.0;
+  }
+  return b;
+}
+
+RunResult runOnce(const ChainConfig& cfg, uint64_t seed, uint64_t rounds, MisHeuristic h = MisHeuristic::Power) {
+  Evaluator e;
+  ReplicaSet<Evaluator> set(cfg, seed);
+  std::array<double, kChainCount> sumT{};
+  set.seed(e, 1000, &sumT);
+  ChainMisContext mis = misFor(cfg, rounds, h);
+  RunResult r;
+  set.run(e, rounds, mis, &r.counters);
+  r.b = normalizations(set.enabledChains(), r.counters);
+  for (int c : set.enabledChains()) {
+    const double n = static_cast<double>(r.counters.chain[c].samples);
+    if (n > 0 && r.b[c] > 0) r.estimate += r.b[c] / n * e.phi[c];
+  }
+  return r;
+}
+
+struct Spread {
+  double mean = 0, stdErr = 0;
+};
+template <class F>
+Spread overRuns(int runs, F f) {
+  double s = 0, s2 = 0;
+  for (int i = 0; i < runs; ++i) {
+    double v = f(i);
+    s += v, s2 += v * v;
+  }
+  Spread out;
+  out.mean = s / runs;
+  out.stdErr = std::sqrt(std::max(0.0, (s2 / runs - out.mean * out.mean) / (runs - 1)));
+  return out;
+}
+
+TEST(ReplicaSet, NormalizationsConvergeToTheirIntegrals) {
+  ChainConfig cfg;
+  const int runs = 24;
+  std::array<Spread, kChainCount> b;
+  for (int c = 1; c < kChainCount; ++c)
+    b[c] = overRuns(runs, [&](int i) { return runOnce(cfg, 1000 + i, 20000).b[c]; });
+  for (int c = 1; c < kChainCount; ++c)
+    EXPECT_NEAR(b[c].mean, toy::kNorm[c], 4 * b[c].stdErr) << "chain " << c << " stdErr " << b[c].stdErr;
+}
+
+TEST(ReplicaSet, ChainStatesFollowTheirTargets) {
+  // Histogram of each chain's state over u0 (4 bins inside R) against T_c/b_c's marginal, by a
+  // chi-square over the pooled states of independent short runs (thinned: one state per run per
+  // 50 rounds, well past the toy chains' correlation length).
+  ChainConfig cfg;
+  constexpr int kBins = 5;
+  std::array<std::array<double, kBins>, kChainCount> counts{};
+  int total = 0;
+  for (int run = 0; run < 40; ++run) {
+    Evaluator e;
+    ReplicaSet<Evaluator> set(cfg, 77 + run);
+    set.seed(e, 200, nullptr);
+    ChainMisContext mis = misFor(cfg, 1, MisHeuristic::Power);
+    ReplicaCounters k;
+    for (int t = 0; t < 2000; ++t) {
+      set.run(e, 1, mis, &k);
+      if (t % 50 != 49) continue;
+      ++total;
+      for (int c = 1; c < kChainCount; ++c) {
+        double u0 = set.stateRecord(c).u0;
+        int bin = std::min(kBins - 1, static_cast<int>((u0 - 0.2) / 0.5 * kBins));
+        ASSERT_TRUE(toy::inR(u0));
+        counts[c][bin] += 1;
+      }
+    }
+  }
+  // Marginal of T_c over u0 ∝ 1 (c=1,2: S depends on u1 only) or ∝ 1 + 9u0² (c=3).
+  for (int c = 1; c < kChainCount; ++c) {
+    double chi2 = 0;
+    double mass[kBins], sum = 0;
+    for (int i = 0; i < kBins; ++i) {
+      double a = 0.2 + 0.1 * i, bb = a + 0.1;
+      mass[i] = c == 3 ? (bb - a) + 3 * (bb * bb * bb - a * a * a) : (bb - a);
+      sum += mass[i];
+    }
+    for (int i = 0; i < kBins; ++i) {
+      double expected = total * mass[i] / sum;
+      chi2 += (counts[c][i] - expected) * (counts[c][i] - expected) / expected;
+    }
+    // 4 degrees of freedom: P(χ² > 23.5) = 1e-4.
+    EXPECT_LT(chi2, 23.5) << "chain " << c;
+  }
+}
+
+TEST(ReplicaSet, EstimateIsUnbiasedForEveryMethodAndSplatting) {
+  struct Case {
+    const char* name;
+    std::array<bool, 4> enabled;
+    MisHeuristic mis;
+    bool lazy;
+  };
+  const Case cases[] = {
+      {"sppm", {true, false, false, false}, MisHeuristic::Power, false},
+      {"rapt", {true, true, false, false}, MisHeuristic::Power, false},
+      {"fourchain", {true, true, true, true}, MisHeuristic::Power, false},
+      {"fourchain-lazy", {true, true, true, true}, MisHeuristic::Power, true},
+      {"fourchain-balance", {true, true, true, true}, MisHeuristic::Balance, false},
+      {"fourchain-nomis", {true, true, true, true}, MisHeuristic::Off, false},
+      {"l0l3", {true, false, false, true}, MisHeuristic::Power, false},
+      {"l0l1l3", {true, true, false, true}, MisHeuristic::Power, false},
+  };
+  for (const Case& k : cases) {
+    ChainConfig cfg;
+    cfg.enabled = k.enabled;
+    cfg.lazySplat = k.lazy;
+    Spread s = overRuns(24, [&](int i) { return runOnce(cfg, 5000 + i, 4000, k.mis).estimate; });
+    EXPECT_NEAR(s.mean, toy::kIntegralF, 4 * s.stdErr + 1e-12) << k.name << " stdErr " << s.stdErr;
+    EXPECT_GT(s.stdErr, 0.0) << k.name;
+  }
+}
+
+TEST(ReplicaSet, EagerAndLazySplattingAgree) {
+  ChainConfig eager, lazy;
+  lazy.lazySplat = true;
+  Spread a = overRuns(30, [&](int i) { return runOnce(eager, 900 + i, 4000).estimate; });
+  Spread b = overRuns(30, [&](int i) { return runOnce(lazy, 900 + i, 4000).estimate; });
+  EXPECT_NEAR(a.mean, b.mean, 4 * std::hypot(a.stdErr, b.stdErr));
+}
+
+TEST(ReplicaSet, AdaptiveSizeDrivesAcceptanceToTheTarget) {
+  // On the toy L3 even the largest step (d = 0.5) is accepted 54% of the time, so targets above
+  // that are reachable and must be met, and a lower target must drive d to its upper bound.
+  // The 0.02 tolerance covers the Robbins–Monro transient (gain 1/n) over 2e5 steps.
+  for (float target : {0.6f, 0.75f}) {
+    ChainConfig cfg;
+    cfg.targetAcceptance = target;
+    RunResult r = runOnce(cfg, 3, 200000);
+    const ChainCounters& k = r.counters.chain[3];
+    EXPECT_NEAR(static_cast<double>(k.accepts) / k.proposals, target, 0.02) << target;
+  }
+  ChainConfig cfg;
+  cfg.targetAcceptance = 0.234f;
+  Evaluator e;
+  ReplicaSet<Evaluator> set(cfg, 4);
+  set.seed(e, 1000, nullptr);
+  ReplicaCounters k;
+  set.run(e, 20000, misFor(cfg, 20000, MisHeuristic::Power), &k);
+  EXPECT_FLOAT_EQ(set.adaptiveSize(3).size, cfg.maxSize);
+}
+
+TEST(ReplicaSet, ExchangeCountersAreConsistent) {
+  ChainConfig cfg;
+  RunResult r = runOnce(cfg, 11, 10000);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_LE(r.counters.exchange[c].accepts, r.counters.exchange[c].attempts);
+    EXPECT_GT(r.counters.exchange[c].accepts, 0u) << c;
+  }
+  EXPECT_EQ(r.counters.chain[0].samples, 10000u);
+  EXPECT_EQ(r.counters.chain[1].samples + r.counters.chain[2].samples, 10000u);
+  EXPECT_EQ(r.counters.chain[3].samples, 10000u);
+}
+
+TEST(ChainMis, WeightsSumToOne) {
+  Rng rng(5);
+  for (MisHeuristic h : {MisHeuristic::Power, MisHeuristic::Balance, MisHeuristic::Off}) {
+    for (int i = 0; i < 1000; ++i) {
+      ChainMisContext ctx;
+      ctx.heuristic = h;
+      TargetValues t;
+      for (int c = 0; c < kChainCount; ++c) {
+        ctx.samples[c] = 1 + 100 * rng.uniform();
+        ctx.previousNorm[c] = 0.01 + rng.uniform();
+        t.t[c] = c == 0 ? 1.0 : 0.001 + 10 * rng.uniform();
+      }
+      double sum = 0;
+      for (int c = 0; c < kChainCount; ++c) {
+        double w = chainMisWeight(ctx, t, c);
+        EXPECT_GE(w, 0.0);
+        EXPECT_LE(w, 1.0);
+        sum += w;
+      }
+      EXPECT_NEAR(sum, 1.0, 1e-12);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace quartet
