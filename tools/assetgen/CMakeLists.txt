@@ -1,0 +1,12 @@
+# quartet-assetgen: writes the shipped glTF scenes (assets/scenes) deterministically.
+# Independent of the renderer library so the assets can be regenerated while it is in flux.
+add_executable(quartet-assetgen
+  main.cpp
+  mesh_builder.cpp
+  gltf_writer.cpp
+  scene_cornell.cpp
+  scene_door_ajar.cpp
+  scene_caustic_glass.cpp
+  scene_furnace.cpp)
+target_link_libraries(quartet-assetgen PRIVATE
+  nlohmann_json::nlohmann_json glm::glm CLI11::CLI11 quartet_warnings)
