@@ -111,10 +111,21 @@ int main(int argc, char** argv) {
     ps.threads = 1;
     ps.maxDepth = bounces + 1;
     PathTracer pt(scene, bvh, camera, ps);
-    const double c0 = cpuSeconds(), w0 = wallSeconds();
-    for (int i = 0; i < passes; ++i) pt.renderPass();
-    const double ptCpu = cpuSeconds() - c0, ptWall = wallSeconds() - w0;
+    ps.genericKernel = true;
+    PathTracer generic(scene, bvh, camera, ps);
+    // Interleaved passes so that load from the other core hits both kernels alike.
+    double ptCpu = 0, ptWall = 0, genericCpu = 0;
+    for (int i = 0; i < passes; ++i) {
+      double c0 = cpuSeconds(), w0 = wallSeconds();
+      pt.renderPass();
+      ptCpu += cpuSeconds() - c0;
+      ptWall += wallSeconds() - w0;
+      c0 = cpuSeconds();
+      generic.renderPass();
+      genericCpu += cpuSeconds() - c0;
+    }
     const uint64_t ptRays = pt.stats().rays + pt.stats().shadowRays;
+    const uint64_t genericRays = generic.stats().rays + generic.stats().shadowRays;
     const Timing raw = rawEmbreeLoop(scene, camera, width, height, bounces, passes);
     std::printf("scene %s, %dx%d, %d passes, 1 thread\n", scenePath.c_str(), width, height, passes);
     std::printf("raw rtcIntersect1 loop : %10llu rays  %.3f s cpu  %.3f s wall  %.2f Mrays/s per core\n",
@@ -125,6 +136,10 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(pt.stats().rays),
                 static_cast<unsigned long long>(pt.stats().shadowRays));
     std::printf("path tracer / raw      : %.2f\n", (ptRays / ptCpu) / (raw.rays / raw.cpu));
+    std::printf("effects: %s\n", scene.effects.describe().c_str());
+    std::printf("kernel for this scene's effects : %.3f s cpu, %.2f Mrays/s\n", ptCpu, ptRays / ptCpu * 1e-6);
+    std::printf("kernel for all effects          : %.3f s cpu, %.2f Mrays/s  (specialized/generic time %.3f)\n",
+                genericCpu, genericRays / genericCpu * 1e-6, ptCpu / genericCpu);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "quartet-raybench: %s\n", e.what());
     return 2;

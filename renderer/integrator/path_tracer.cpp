@@ -76,10 +76,7 @@ struct Tracer {
             ++counters.shadowRays;
             if (!bvh.occluded(spawnRayTo(hit, ls.pLight))) {
               float w = 1.f;
-              if (!ls.delta) {
-                const Frame& fr = hit.shading;
-                w = powerHeuristic(ls.pdf, bsdfPdf(bsdf, fr.toLocal(wo), fr.toLocal(ls.wi)));
-              }
+              if (!ls.delta) w = powerHeuristic(ls.pdf, bsdfPdfWorld(bsdf, hit, wo, ls.wi));
               L += beta * f * ls.Li * (w / ls.pdf);
             }
           }

@@ -28,7 +28,7 @@ Scene twoTriangleLights() {
   s.uv0.assign(6, vec2(0));
   s.uv1.assign(6, vec2(0));
   // Winding chosen so cross(p1−p0, p2−p0) points down (−y), the emitting side.
-  s.triangles = {uvec3(0, 2, 1), uvec3(3, 5, 4)};
+  s.triangles = {uvec3(0, 1, 2), uvec3(3, 4, 5)};
   Material m;
   m.kind = MaterialKind::Diffuse;
   s.materials = {m};
