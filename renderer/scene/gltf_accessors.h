@@ -1,0 +1,37 @@
+#pragma once
+// Typed, bounds-checked reads of glTF accessors. Every accessor is validated against its
+// bufferView and buffer before anything is allocated, so a count of 1e12 in a 100-byte file is
+// an error instead of a terabyte allocation.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "math/vec.h"
+#include "scene/gltf_context.h"
+
+namespace quartet::gltf {
+
+// A validated accessor: element i starts at data + i·stride and holds `components` values of
+// `componentType`, all inside the buffer.
+struct AccessorView {
+  const uint8_t* data = nullptr;
+  size_t stride = 0;
+  size_t count = 0;
+  int componentType = 0;
+  int components = 0;
+  bool normalized = false;
+  const uint8_t* element(size_t i) const { return data + i * stride; }
+};
+
+// `what` names the use in messages, e.g. "mesh 0 'Cube' primitive 1 POSITION".
+AccessorView viewAccessor(const Context& ctx, int accessorIndex, const std::string& what);
+
+// POSITION / NORMAL: FLOAT VEC3 (glTF 2.0 §3.7.2.1). Non-finite values are an error.
+std::vector<vec3> readFloatVec3(const Context& ctx, int accessorIndex, const std::string& what);
+// TEXCOORD_n: FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT, VEC2.
+std::vector<vec2> readTexcoords(const Context& ctx, int accessorIndex, const std::string& what);
+// Indices: SCALAR UNSIGNED_BYTE / UNSIGNED_SHORT / UNSIGNED_INT, each < vertexCount.
+std::vector<uint32_t> readIndices(const Context& ctx, int accessorIndex, size_t vertexCount,
+                                  const std::string& what);
+
+}  // namespace quartet::gltf

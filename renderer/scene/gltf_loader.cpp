@@ -1,0 +1,217 @@
+#include "scene/gltf_loader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <new>
+#include <vector>
+
+#include "scene/gltf_cameras.h"
+#include "scene/gltf_context.h"
+#include "scene/gltf_effects.h"
+#include "scene/gltf_geometry.h"
+#include "scene/gltf_lights.h"
+#include "scene/gltf_materials.h"
+#include "scene/gltf_nodes.h"
+
+namespace quartet {
+namespace {
+
+namespace fs = std::filesystem;
+
+// tinygltf reports several problems as newline-separated text, sometimes quoting a whole data
+// URI: one line, whitespace collapsed, bounded length.
+std::string condense(const std::string& text) {
+  std::string out;
+  bool pendingSeparator = false;
+  for (char ch : text) {
+    if (ch == '\n' || ch == '\r') {
+      pendingSeparator = !out.empty();
+      continue;
+    }
+    if (std::isspace(static_cast<unsigned char>(ch)) && (out.empty() || out.back() == ' '))
+      continue;
+    if (pendingSeparator) {
+      while (!out.empty() && out.back() == ' ') out.pop_back();
+      out += "; ";
+      pendingSeparator = false;
+    }
+    out += std::isspace(static_cast<unsigned char>(ch)) ? ' ' : ch;
+  }
+  while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();
+  constexpr size_t kMaxLength = 240;
+  if (out.size() > kMaxLength) out = out.substr(0, kMaxLength) + "...";
+  return out.empty() ? "unknown error" : out;
+}
+
+std::vector<unsigned char> readWholeFile(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) throw SceneError(path, "file not found");
+  if (fs::is_directory(status)) throw SceneError(path, "is a directory, not a glTF file");
+  if (!fs::is_regular_file(status)) throw SceneError(path, "is not a regular file");
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw SceneError(path, "cannot read file size: " + ec.message());
+  if (size == 0) throw SceneError(path, "file is empty");
+  // tinygltf takes 32-bit lengths, and GLB cannot exceed 4 GB.
+  if (size > std::numeric_limits<uint32_t>::max())
+    throw SceneError(path, "file is larger than 4 GB");
+  std::vector<unsigned char> bytes(size);
+  std::ifstream in(path, std::ios::binary);
+  if (!in || !in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size)))
+    throw SceneError(path, "cannot read file");
+  return bytes;
+}
+
+bool hasGlbExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".glb";
+}
+
+void addToolWarnings(const std::string& text, std::vector<std::string>& warnings) {
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = condense(text.substr(start, end - start));
+    if (line != "unknown error") warnings.push_back("tinygltf: " + line);
+    start = end + 1;
+  }
+}
+
+// The magic decides (a .gltf may hold GLB bytes); a .glb without the magic is a broken GLB.
+tinygltf::Model parseModel(const std::string& path, const std::vector<unsigned char>& bytes,
+                           std::vector<std::string>& warnings) {
+  const bool magic = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  const bool binary = magic || hasGlbExtension(path);
+  // GLB header (glTF 2.0 §4.4.2): magic, version 2, total length — checked here because
+  // tinygltf 2.7 ignores the version and reports a length mismatch without numbers.
+  if (magic && bytes.size() < 20)
+    throw SceneError(path, "invalid GLB: " + std::to_string(bytes.size()) +
+                               " bytes is shorter than the GLB header and first chunk header");
+  if (magic) {
+    uint32_t version, length;
+    std::memcpy(&version, bytes.data() + 4, 4);
+    std::memcpy(&length, bytes.data() + 8, 4);
+    if (version != 2)
+      throw SceneError(path,
+                       "invalid GLB: unsupported container version " + std::to_string(version));
+    if (length != bytes.size())
+      throw SceneError(path, "invalid GLB: header length " + std::to_string(length) +
+                                 " differs from the file size " + std::to_string(bytes.size()));
+  }
+  std::string base = fs::path(path).parent_path().string();
+  if (base.empty()) base = ".";
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string err, warn;
+  const auto length = static_cast<unsigned int>(bytes.size());
+  const bool ok =
+      binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), length, base)
+             : loader.LoadASCIIFromString(
+                   &model, &err, &warn, reinterpret_cast<const char*>(bytes.data()), length, base);
+  if (!ok) throw SceneError(path, (binary ? "invalid GLB: " : "invalid glTF: ") + condense(err));
+  addToolWarnings(warn, warnings);
+  addToolWarnings(err, warnings);  // non-fatal notes tinygltf leaves in err on success
+  return model;
+}
+
+bool supported(const std::string& extension) {
+  for (const char* s : kSupportedExtensions)
+    if (extension == s) return true;
+  return false;
+}
+
+void checkExtensions(gltf::Context& ctx) {
+  for (const std::string& e : ctx.model.extensionsRequired)
+    if (!supported(e)) ctx.fail("requires extension " + e + ", which Quartet does not support");
+  for (const std::string& e : ctx.model.extensionsUsed)
+    if (!supported(e)) ctx.recordIgnoredExtension(e);
+}
+
+int nodeLight(const gltf::Context& ctx, int nodeIndex) {
+  const tinygltf::Node& n = ctx.model.nodes[nodeIndex];
+  auto it = n.extensions.find("KHR_lights_punctual");
+  if (it == n.extensions.end()) return -1;
+  const tinygltf::Value& ext = it->second;
+  const std::string what = gltf::describeObject("node", nodeIndex, n.name);
+  if (!ext.IsObject() || !ext.Has("light") || !ext.Get("light").IsNumber())
+    ctx.fail(what + ": KHR_lights_punctual has no light index");
+  const double light = ext.Get("light").GetNumberAsDouble();
+  if (!(light >= 0.0) || light >= static_cast<double>(ctx.model.lights.size()))
+    ctx.fail(what + " refers to light " + std::to_string(light) + ", which does not exist");
+  return static_cast<int>(light);
+}
+
+struct CameraNode {
+  int node;
+  glm::dmat4 world;
+};
+
+void buildScene(gltf::Context& ctx) {
+  Scene& scene = ctx.scene;
+  const auto& model = ctx.model;
+  checkExtensions(ctx);
+  if (!model.animations.empty()) ctx.warn("animations are ignored (static scene at rest pose)");
+  gltf::convertMaterials(ctx);
+  gltf::validateNodeGraph(ctx);
+
+  gltf::GeometryStats stats;
+  std::vector<CameraNode> cameraNodes;
+  std::vector<gltf::PunctualLightNode> lightNodes;
+  gltf::walkNodes(ctx, gltf::sceneRoots(ctx), [&](int index, const glm::dmat4& world) {
+    const tinygltf::Node& n = model.nodes[index];
+    if (n.mesh >= 0) {
+      if (static_cast<size_t>(n.mesh) >= model.meshes.size())
+        ctx.fail(gltf::describeObject("node", index, n.name) + " refers to mesh " +
+                 std::to_string(n.mesh) + ", which does not exist");
+      if (n.skin >= 0) ctx.warnOnce("skins are ignored (meshes drawn in their bind pose)");
+      gltf::appendMeshInstance(ctx, n.mesh, world, stats);
+    }
+    if (n.camera >= 0) cameraNodes.push_back({index, world});
+    const int light = nodeLight(ctx, index);
+    if (light >= 0) lightNodes.push_back({index, light, world});
+  });
+  gltf::reportDegenerates(ctx, stats);
+
+  std::stable_sort(cameraNodes.begin(), cameraNodes.end(),
+                   [](const CameraNode& a, const CameraNode& b) { return a.node < b.node; });
+  for (const CameraNode& c : cameraNodes) gltf::addNodeCamera(ctx, c.node, c.world);
+
+  if (scene.triangles.empty()) ctx.fail("scene has no triangles");
+  for (const vec3& p : scene.positions) scene.bounds.extend(p);
+
+  gltf::addAreaLights(ctx);
+  gltf::addPunctualLights(ctx, lightNodes);
+  if (scene.lights.empty())
+    ctx.fail("scene has no lights (no emissive triangle and no KHR_lights_punctual light)");
+  gltf::buildLightDistribution(scene);
+  if (!(scene.lightPower.total() > 0.0))
+    ctx.fail("scene has no lights with positive power (every emitter is black)");
+  gltf::collectEffects(scene);
+}
+
+}  // namespace
+
+Scene loadGltfScene(const std::string& path) {
+  Scene scene;
+  scene.path = path;
+  try {
+    const std::vector<unsigned char> bytes = readWholeFile(path);
+    const tinygltf::Model model = parseModel(path, bytes, scene.warnings);
+    gltf::Context ctx(path, model, scene);
+    buildScene(ctx);
+  } catch (const std::bad_alloc&) {
+    throw SceneError(path, "out of memory while loading (scene too large)");
+  } catch (const std::length_error&) {
+    throw SceneError(path, "scene too large to load");
+  }
+  return scene;
+}
+
+}  // namespace quartet
