@@ -1,6 +1,6 @@
 #pragma once
 // A material as the scene describes it (glTF metallic-roughness + KHR extensions), before any
-// texture lookup. `resolveBsdf` (material/bsdf.h) turns it into per-hit BSDF parameters.
+// texture lookup. `resolveBsdf` (material/bsdf_world.h) turns it into per-hit BSDF parameters.
 #include <string>
 
 #include "math/vec.h"

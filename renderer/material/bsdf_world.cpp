@@ -1,0 +1,99 @@
+#include "material/bsdf_world.h"
+
+namespace quartet {
+namespace {
+
+// Cosines of wo and wi with both normals.
+struct HitCosines {
+  float oNg, oNs, iNg, iNs;
+};
+
+HitCosines hitCosines(const SurfaceHit& hit, vec3 woW, vec3 wiW) {
+  return {glm::dot(woW, hit.ng), glm::dot(woW, hit.shading.n), glm::dot(wiW, hit.ng),
+          glm::dot(wiW, hit.shading.n)};
+}
+
+// The leak rule of bsdf_world.h: wo on the same side of both normals, and wi reflected (or
+// transmitted) by the geometric normal exactly when it is by the shading normal.
+bool sidesAgree(const HitCosines& c) {
+  if (!(c.oNg * c.oNs > 0.f) || c.iNg == 0.f) return false;
+  return (c.oNs * c.iNs > 0.f) == (c.oNg * c.iNg > 0.f);
+}
+
+// f |wi·ns| in Radiance mode, f |wi·ns| × |wo·ns||wi·ng| / (|wo·ng||wi·ns|) in Importance mode
+// (Veach 1997 Eq. 5.19), written without dividing by |wi·ns|.
+vec3 projected(vec3 f, const HitCosines& c, TransportMode mode) {
+  if (mode == TransportMode::Radiance) return f * std::fabs(c.iNs);
+  return f * (std::fabs(c.oNs) * std::fabs(c.iNg) / std::fabs(c.oNg));
+}
+
+}  // namespace
+
+BsdfParams resolveBsdf(const Material& m, const std::vector<Texture>& textures, vec2 uv0,
+                       vec2 uv1) {
+  BsdfParams p;
+  p.kind = m.kind;
+  vec3 base = m.baseColor;
+  if (m.baseColorTexture >= 0 && static_cast<size_t>(m.baseColorTexture) < textures.size())
+    base *= textures[m.baseColorTexture].lookup(m.baseColorTexCoord == 0 ? uv0 : uv1);
+  p.baseColor = glm::clamp(base, 0.f, 1.f);
+  p.metallic = glm::clamp(m.metallic, 0.f, 1.f);
+  float roughness = glm::clamp(m.roughness, 0.f, 1.f);
+  p.alpha = roughness * roughness;
+  switch (m.kind) {
+    case MaterialKind::Plastic:
+    case MaterialKind::Conductor:
+    case MaterialKind::MetalMix:
+    case MaterialKind::RoughDielectric:
+      p.alpha = glm::max(p.alpha, kDeltaAlpha);
+      break;
+    case MaterialKind::Diffuse:
+    case MaterialKind::Mirror:
+    case MaterialKind::SmoothDielectric:
+      break;
+  }
+  p.eta = m.ior;
+  p.specularFactor = glm::clamp(m.specularFactor, 0.f, 1.f);
+  p.specularColor = glm::max(m.specularColor, vec3(0.f));
+  return p;
+}
+
+vec3 bsdfEvalWorld(const BsdfParams& p, const SurfaceHit& hit, vec3 woW, vec3 wiW,
+                   TransportMode mode) {
+  HitCosines c = hitCosines(hit, woW, wiW);
+  if (!sidesAgree(c)) return vec3(0.f);
+  const Frame& fr = hit.shading;
+  return projected(bsdfEval(p, fr.toLocal(woW), fr.toLocal(wiW), mode), c, mode);
+}
+
+float bsdfPdfWorld(const BsdfParams& p, const SurfaceHit& hit, vec3 woW, vec3 wiW) {
+  if (!sidesAgree(hitCosines(hit, woW, wiW))) return 0.f;
+  return bsdfPdf(p, hit.shading.toLocal(woW), hit.shading.toLocal(wiW));
+}
+
+bool bsdfSampleWorld(const BsdfParams& p, const SurfaceHit& hit, vec3 woW, float uLobe, vec2 u,
+                     TransportMode mode, BsdfWorldSample* out) {
+  const Frame& fr = hit.shading;
+  float oNg = glm::dot(woW, hit.ng), oNs = glm::dot(woW, fr.n);
+  if (!(oNg * oNs > 0.f)) return false;
+  BsdfSample s;
+  if (!bsdfSample(p, fr.toLocal(woW), uLobe, u, mode, &s)) return false;
+  vec3 wiW = glm::normalize(fr.toWorld(s.wi));
+  HitCosines c = hitCosines(hit, woW, wiW);
+  if (!sidesAgree(c)) return false;
+  vec3 weight;
+  if (s.isDelta()) {
+    // The delta lobe's f/pdf already stands for f |wi·ns| / pdf: only Eq. 5.19 is left to apply.
+    weight = s.f / s.pdf;
+    if (mode == TransportMode::Importance) {
+      if (c.iNs == 0.f) return false;
+      weight *= std::fabs(c.oNs) * std::fabs(c.iNg) / (std::fabs(c.oNg) * std::fabs(c.iNs));
+    }
+  } else {
+    weight = projected(s.f, c, mode) / s.pdf;
+  }
+  *out = {wiW, weight, s.pdf, s.lobe, s.etaRel};
+  return true;
+}
+
+}  // namespace quartet
