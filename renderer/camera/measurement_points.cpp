@@ -1,0 +1,196 @@
+#include "camera/measurement_points.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+
+#include "camera/ray_differential.h"
+#include "material/bsdf_world.h"
+#include "sampling/rng.h"
+#include "scene/light_sampler.h"
+
+namespace quartet {
+namespace {
+
+constexpr int kTileSize = 16;
+constexpr uint64_t kCameraPassStream = 0x4d50;  // "MP": apart from the path tracer's streams
+
+Rng pixelStream(uint64_t seed, uint64_t iteration, size_t pixel) {
+  return Rng(hashIndices(seed, kCameraPassStream, pixel, iteration));
+}
+
+vec2 jitteredFilmPosition(Rng& rng, int x, int y, int w, int h) {
+  const float u = rng.uniform(), v = rng.uniform();
+  return vec2((x + u) / w, (y + v) / h);
+}
+
+struct CameraTracer {
+  const Scene& scene;
+  const EmbreeBvh& bvh;
+  const CameraPassSettings& s;
+
+  // Why next-event estimation alone is unbiased for direct light here: a camera path that
+  // reaches x_j is completed towards the light in exactly one way per path length. Paths whose
+  // last segment goes straight from an emitter to x_j (k = 1) are estimated only by this light
+  // sample, whose density is positive wherever emitted light can reach x_j; every longer path
+  // (k ≥ 2) only by the photons. No path is estimated by two techniques, so there is nothing to
+  // weight against: the BSDF-sampled continuation that MIS would balance against does not exist
+  // at x_j, and in this mode the gather must exclude photons with k = 1 (minPhotonDepth).
+  vec3 nextEventEstimate(const SurfaceHit& hit, const BsdfParams& bsdf, vec3 wo, Rng& rng,
+                         CameraPassCounters& counters) const {
+    const float uLight = rng.uniform();
+    const vec2 uPos{rng.uniform(), rng.uniform()};  // braces: evaluated in order
+    LightLiSample ls;
+    if (!sampleLightLi(scene, hit.p, uLight, uPos, &ls) || isBlack(ls.Li)) return vec3(0.f);
+    const vec3 f = bsdfEvalWorld(bsdf, hit, wo, ls.wi, TransportMode::Radiance);
+    if (isBlack(f)) return vec3(0.f);
+    ++counters.shadowRays;
+    if (bvh.occluded(spawnRayTo(hit, ls.pLight))) return vec3(0.f);
+    return f * ls.Li / ls.pdf;
+  }
+
+  // Traces one camera sub-path; fills *mp and returns the direct/emitted radiance it carries.
+  // Scattering events: emission seen after d delta bounces is d events, NEE at x_j is d_j + 1,
+  // a photon of depth k at x_j is k + d_j (method.md §1), so a point with d_j + 1 > maxDepth
+  // can receive nothing and is invalid.
+  template <bool kAbsorption>
+  vec3 trace(Ray ray, RayDifferential rd, Rng& rng, MeasurementPoint* mp,
+             CameraPassCounters& counters) const {
+    *mp = MeasurementPoint{};
+    vec3 L(0.f), beta(1.f);
+    const Material* medium = nullptr;  // the absorbing dielectric the path is inside
+    for (int depth = 0;; ++depth) {
+      RayHit rh;
+      ++counters.rays;
+      if (!bvh.intersect(ray, &rh)) {
+        ++counters.escaped;
+        break;
+      }
+      const SurfaceHit hit = makeSurfaceHit(scene, ray, rh);
+      if constexpr (kAbsorption) {
+        if (medium) beta *= glm::exp(-medium->sigmaA() * rh.t);  // Beer–Lambert
+      }
+      transferDifferential(&rd, ray.d, rh.t, hit.ng);
+      const vec3 wo = -ray.d;
+      if (hit.light >= 0) L += beta * areaLightLe(scene, hit, wo);
+      const Material& material = scene.materials[hit.material];
+      const BsdfParams bsdf = resolveBsdf(material, scene.textures, hit.uv0, hit.uv1);
+
+      if (!bsdfIsDeltaOnly(bsdf)) {
+        if (depth + 1 > s.maxDepth) {
+          ++counters.deltaExhausted;
+          break;
+        }
+        if (!isFinite(beta)) {
+          ++counters.droppedNonFinite;
+          break;
+        }
+        if (isBlack(beta)) {
+          ++counters.zeroThroughput;
+          break;
+        }
+        mp->hit = hit;
+        mp->wo = wo;
+        mp->bsdf = bsdf;
+        mp->weight = beta;
+        mp->footprint = footprintRadius(rd);
+        mp->deltaDepth = static_cast<uint16_t>(depth);
+        mp->transmits = (bsdfLobes(bsdf) & kLobeTransmission) != 0;
+        mp->valid = true;
+        ++counters.valid;
+        if (s.directLight == DirectLight::NextEvent)
+          L += beta * nextEventEstimate(hit, bsdf, wo, rng, counters);
+        break;
+      }
+
+      // A delta vertex: continue along the sampled delta lobe.
+      if (depth + 1 > s.maxDepth) {
+        ++counters.deltaExhausted;
+        break;
+      }
+      const float uLobe = rng.uniform();
+      const vec2 uDir{rng.uniform(), rng.uniform()};  // braces: evaluated in order
+      BsdfWorldSample bs;
+      if (!bsdfSampleWorld(bsdf, hit, wo, uLobe, uDir, TransportMode::Radiance, &bs) ||
+          isBlack(bs.weight)) {
+        ++counters.zeroThroughput;
+        break;
+      }
+      beta *= bs.weight;
+      vec3 dndx, dndy;
+      shadingNormalDifferential(scene, hit, rd, &dndx, &dndy);
+      if (bs.lobe & kLobeTransmission)
+        refractDifferential(&rd, ray.d, bs.wi, hit.shading.n, dndx, dndy, 1.f / bs.etaRel);
+      else
+        reflectDifferential(&rd, ray.d, hit.shading.n, dndx, dndy);
+      if constexpr (kAbsorption) {
+        if (bs.lobe & kLobeTransmission)
+          medium = hit.frontFace && material.absorbs() ? &material : nullptr;
+      }
+      ray = spawnRay(hit, bs.wi);
+    }
+    return L;
+  }
+};
+
+}  // namespace
+
+vec2 cameraPassFilmPosition(uint64_t seed, uint64_t iteration, int x, int y, int width,
+                            int height) {
+  Rng rng = pixelStream(seed, iteration, static_cast<size_t>(y) * width + x);
+  return jitteredFilmPosition(rng, x, y, width, height);
+}
+
+void traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
+                     const CameraPassSettings& settings, uint64_t iteration, tbb::task_arena& arena,
+                     MeasurementPoints* out) {
+  const int w = settings.width, h = settings.height;
+  if (out->width != w || out->height != h || out->points.size() != static_cast<size_t>(w) * h)
+    out->resize(w, h);
+  const int tilesX = (w + kTileSize - 1) / kTileSize, tilesY = (h + kTileSize - 1) / kTileSize;
+  const float aspect = static_cast<float>(w) / static_cast<float>(h);
+  const bool absorption = scene.effects.has(Effect::Absorption);
+  const CameraTracer tracer{scene, bvh, settings};
+
+  std::atomic<uint64_t> valid{0}, escaped{0}, deltaExhausted{0}, zeroThroughput{0}, dropped{0},
+      rays{0}, shadowRays{0};
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, tilesX * tilesY), [&](const tbb::blocked_range<int>& r) {
+          enableFlushToZero();
+          CameraPassCounters c;
+          for (int tile = r.begin(); tile != r.end(); ++tile) {
+            const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
+            for (int y = y0; y < glm::min(y0 + kTileSize, h); ++y)
+              for (int x = x0; x < glm::min(x0 + kTileSize, w); ++x) {
+                const size_t pixel = static_cast<size_t>(y) * w + x;
+                Rng rng = pixelStream(settings.seed, iteration, pixel);
+                const vec2 film = jitteredFilmPosition(rng, x, y, w, h);
+                const Ray ray = camera.generateRay(film, aspect);
+                const RayDifferential rd =
+                    cameraRayDifferential(camera, cameraRayDirection(camera, film, aspect), w, h);
+                MeasurementPoint& mp = out->points[pixel];
+                vec3 L = absorption ? tracer.trace<true>(ray, rd, rng, &mp, c)
+                                    : tracer.trace<false>(ray, rd, rng, &mp, c);
+                if (!isFinite(L) || L.x < 0.f || L.y < 0.f || L.z < 0.f) {
+                  ++c.droppedNonFinite;  // never let a NaN reach the film; counted and reported
+                  L = vec3(0.f);
+                }
+                out->direct[pixel] = L;
+              }
+          }
+          valid += c.valid;
+          escaped += c.escaped;
+          deltaExhausted += c.deltaExhausted;
+          zeroThroughput += c.zeroThroughput;
+          dropped += c.droppedNonFinite;
+          rays += c.rays;
+          shadowRays += c.shadowRays;
+        });
+  });
+  out->counters =
+      CameraPassCounters{valid, escaped, deltaExhausted, zeroThroughput, dropped, rays, shadowRays};
+}
+
+}  // namespace quartet

@@ -1,0 +1,54 @@
+#pragma once
+// The exact hit-set test of method.md §1 and a photon's contribution to one measurement point.
+// The normal convention (facing normals) is explained in gather/hit_key.h.
+#include <cassert>
+#include <span>
+
+#include "camera/measurement_points.h"
+#include "gather/hash_grid.h"
+#include "gather/hit_key.h"
+#include "material/bsdf_world.h"
+
+namespace quartet {
+
+// (k, j) ∈ G(X) for a photon at photonPos with facing normal photonNg (facingNormal(ng, wi)
+// with wi towards y_{k−1}; for a LightVertex, hit->frontFace ? hit->ng : −hit->ng), at depth k:
+// |y_k − x_j| < r_j, facing normals agree (gather/hit_key.h), k + d_j ≤ maxDepth. The caller
+// applies k ≥ k_min (minPhotonDepth) and skips delta vertices.
+inline bool inHitSet(const MeasurementPoint& m, float r, vec3 photonPos, vec3 photonNg, int k,
+                     int maxDepth) {
+  return keyInHitSet(hitKeyOf(m, r), photonPos, photonNg, k, maxDepth);
+}
+
+// Calls f(uint32_t j) for every measurement point j with (k, j) ∈ G(X), in increasing j. The
+// grid must have been built from these points and radii: it tests its own copy of what the
+// test reads (HitKey), identical to inHitSet on them.
+template <class F>
+void forEachHit(const HashGrid& grid, const MeasurementPoints& points,
+                std::span<const float> radius, vec3 photonPos, vec3 photonNg, int k, int maxDepth,
+                F&& f) {
+  assert(grid.keys().size() == points.points.size() && radius.size() == points.points.size());
+  (void)points;
+  (void)radius;
+  const HitKey* keys = grid.keys().data();
+  grid.forEachCandidate(photonPos, [&](uint32_t j) {
+    if (keyInHitSet(keys[j], photonPos, photonNg, k, maxDepth)) f(j);
+  });
+}
+
+// F_j's term for one photon (method.md §3.5): W_j f_j(wo_j, wi) β · |wi·ns| / |wi·ng|, with wi
+// the photon's unit direction towards y_{k−1} and β its flux.
+//
+// Why not W_j f β alone (pbrt's SPPM): a photon's flux is deposited per unit *geometric* area,
+// so the density estimate Σ β/(π r²) approximates L_i |wi·ng| dω, while the measurement, like
+// the path tracer, integrates f L_i |wi·ns| dω. The ratio is exactly 1 on flat-shaded surfaces
+// and keeps SPPM and the path tracer in agreement on smooth-shaded ones. bsdfEvalWorld returns
+// f |wi·ns| in Radiance mode (with the leak rule), so one division by |wi·ng| gives the term.
+inline vec3 photonContribution(const MeasurementPoint& m, vec3 wiPhoton, vec3 beta) {
+  const float cosGeometric = std::fabs(glm::dot(wiPhoton, m.hit.ng));
+  if (!(cosGeometric > 0.f)) return vec3(0.f);
+  const vec3 fCos = bsdfEvalWorld(m.bsdf, m.hit, m.wo, wiPhoton, TransportMode::Radiance);
+  return m.weight * fCos * beta / cosGeometric;
+}
+
+}  // namespace quartet

@@ -1,0 +1,193 @@
+// The hash grid against brute force: forEachCandidate returns a superset of the points whose
+// sphere holds the query (each candidate once), and forEachHit exactly the brute-force hit set,
+// for random points with zero, tiny, typical and huge radii, invalid points, and queries placed
+// on sphere boundaries.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "gather/hash_grid.h"
+#include "gather/photon_gather.h"
+#include "sampling/rng.h"
+#include "sampling/warp.h"
+
+namespace quartet {
+namespace {
+
+struct RandomPoints {
+  MeasurementPoints points;
+  std::vector<float> radius;
+};
+
+// n points in [offset, offset + extent]³ with a radius mixture: 10% zero, 5% tiny, 5% huge, the
+// rest typical; 10% invalid.
+RandomPoints randomPoints(size_t n, uint64_t seed, vec3 offset, float extent) {
+  Rng rng(seed);
+  RandomPoints r;
+  r.points.resize(static_cast<int>(n), 1);
+  r.radius.resize(n);
+  for (size_t j = 0; j < n; ++j) {
+    MeasurementPoint& m = r.points.points[j];
+    m.hit.p = offset + extent * vec3(rng.uniform(), rng.uniform(), rng.uniform());
+    m.hit.ng = sampleUniformSphere(vec2{rng.uniform(), rng.uniform()});
+    m.hit.frontFace = rng.uniform() < 0.5f;
+    m.deltaDepth = static_cast<uint16_t>(rng.uniform() < 0.7f ? 0 : 1 + rng.nextU32() % 3);
+    m.transmits = rng.uniform() < 0.2f;
+    m.valid = rng.uniform() >= 0.1f;
+    const float u = rng.uniform();
+    const float typical = 0.02f * extent * (0.5f + rng.uniform());
+    r.radius[j] = u < 0.1f    ? 0.f
+                  : u < 0.15f ? 1e-5f * extent
+                  : u < 0.2f  ? 0.3f * extent * rng.uniform()
+                              : typical;
+  }
+  return r;
+}
+
+bool inSphere(const MeasurementPoint& m, float r, vec3 q) {
+  const vec3 d = q - m.hit.p;
+  return m.valid && glm::dot(d, d) < r * r;
+}
+
+// Queries: uniform in the box, and points on or just inside and outside random spheres.
+std::vector<vec3> queries(const RandomPoints& r, size_t count, uint64_t seed, vec3 offset,
+                          float extent) {
+  Rng rng(seed);
+  std::vector<vec3> q;
+  for (size_t i = 0; i < count; ++i) {
+    if (i % 2 == 0) {
+      q.push_back(offset + extent * vec3(rng.uniform(), rng.uniform(), rng.uniform()));
+      continue;
+    }
+    const size_t j = rng.nextU32() % r.points.size();
+    const vec3 dir = sampleUniformSphere(vec2{rng.uniform(), rng.uniform()});
+    const float scale = std::array<float, 4>{0.5f, 0.999999f, 1.f, 1.000001f}[rng.nextU32() % 4];
+    q.push_back(r.points.points[j].hit.p + dir * (r.radius[j] * scale));
+  }
+  return q;
+}
+
+void checkAgainstBruteForce(const RandomPoints& r, const std::vector<vec3>& qs, int threads) {
+  tbb::task_arena arena(threads);
+  HashGrid grid;
+  grid.build(r.points, r.radius, arena);
+  const auto& pts = r.points.points;
+  size_t hits = 0, candidates = 0;
+  Rng rng(5);
+  for (const vec3& q : qs) {
+    std::vector<uint32_t> cand;
+    grid.forEachCandidate(q, [&](uint32_t j) { cand.push_back(j); });
+    candidates += cand.size();
+    std::vector<uint32_t> sorted = cand;
+    std::sort(sorted.begin(), sorted.end());
+    ASSERT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end())
+        << "duplicate candidate";
+    for (size_t j = 0; j < pts.size(); ++j) {
+      if (!inSphere(pts[j], r.radius[j], q)) continue;
+      ASSERT_TRUE(std::binary_search(sorted.begin(), sorted.end(), static_cast<uint32_t>(j)))
+          << "point " << j << " missing, r = " << r.radius[j];
+    }
+
+    const vec3 n = sampleUniformSphere(vec2{rng.uniform(), rng.uniform()});
+    const int k = 1 + static_cast<int>(rng.nextU32() % 3);
+    const int maxDepth = 2 + static_cast<int>(rng.nextU32() % 3);
+    std::vector<uint32_t> found, expected;
+    forEachHit(grid, r.points, r.radius, q, n, k, maxDepth,
+               [&](uint32_t j) { found.push_back(j); });
+    for (size_t j = 0; j < pts.size(); ++j)
+      if (inHitSet(pts[j], r.radius[j], q, n, k, maxDepth))
+        expected.push_back(static_cast<uint32_t>(j));
+    ASSERT_EQ(found, expected);
+    hits += expected.size();
+  }
+  EXPECT_GT(hits, qs.size() / 10);  // the queries do test something
+  // Candidates stay a small multiple of the true sphere count: the cells are not degenerate.
+  size_t inside = 0;
+  for (const vec3& q : qs)
+    for (size_t j = 0; j < pts.size(); ++j) inside += inSphere(pts[j], r.radius[j], q);
+  EXPECT_LT(candidates, 20 * inside + qs.size());
+}
+
+TEST(HashGrid, CandidatesContainBruteForceAndHitsEqualIt) {
+  const vec3 offset(-1.f, 2.f, 0.5f);
+  const RandomPoints r = randomPoints(3000, 1, offset, 2.f);
+  checkAgainstBruteForce(r, queries(r, 4000, 2, offset, 2.f), 2);
+}
+
+TEST(HashGrid, FarFromTheOriginWithTinyRadii) {
+  // 1e4 units away, points 1e-3 apart: float spacing there is ~1e-3 / 1000.
+  const vec3 offset(1e4f, -2e4f, 3e4f);
+  RandomPoints r = randomPoints(2000, 3, offset, 0.05f);
+  checkAgainstBruteForce(r, queries(r, 3000, 4, offset, 0.05f), 2);
+}
+
+TEST(HashGrid, EqualRadiiAndSingleThread) {
+  RandomPoints r = randomPoints(2000, 6, vec3(0.f), 1.f);
+  for (float& x : r.radius) x = 0.03f;
+  checkAgainstBruteForce(r, queries(r, 3000, 7, vec3(0.f), 1.f), 1);
+  tbb::task_arena arena(1);
+  HashGrid grid;
+  grid.build(r.points, r.radius, arena);
+  // Cell = 2r: a sphere overlaps at most 8 cells.
+  EXPECT_NEAR(grid.stats().cellSize, 0.06f, 1e-6f);
+  EXPECT_LE(grid.stats().insertions, 8 * grid.stats().points);
+  EXPECT_GE(2 * grid.stats().tableSize, 3 * grid.stats().insertions);  // ≥ 1.5×
+  EXPECT_LE(grid.stats().tableSize, 3 * grid.stats().insertions);
+  // A NaN photon position (a degenerate path upstream) finds nothing rather than a random cell.
+  int nanCandidates = 0;
+  grid.forEachCandidate(vec3(std::nanf(""), 0.5f, 0.5f), [&](uint32_t) { ++nanCandidates; });
+  EXPECT_EQ(nanCandidates, 0);
+}
+
+TEST(HashGrid, OneHugeRadiusDoesNotBlowUpTheGrid) {
+  RandomPoints r = randomPoints(4000, 8, vec3(0.f), 1.f);
+  for (float& x : r.radius) x = 0.01f;
+  r.radius[17] = 5.f;  // covers everything
+  r.points.points[17].valid = true;
+  checkAgainstBruteForce(r, queries(r, 2000, 9, vec3(0.f), 1.f), 2);
+  tbb::task_arena arena(2);
+  HashGrid grid;
+  grid.build(r.points, r.radius, arena);
+  EXPECT_EQ(grid.stats().largePoints, 1u);
+  EXPECT_LE(grid.stats().insertions, 8 * grid.stats().points);
+  EXPECT_LT(grid.stats().cellSize, 0.03f);  // sized by the typical sphere, not the huge one
+}
+
+TEST(HashGrid, SameCandidateOrderWhateverTheThreadCount) {
+  const RandomPoints r = randomPoints(5000, 10, vec3(0.f), 1.f);
+  tbb::task_arena one(1), two(2);
+  HashGrid a, b;
+  a.build(r.points, r.radius, one);
+  b.build(r.points, r.radius, two);
+  EXPECT_EQ(a.stats().cellSize, b.stats().cellSize);
+  for (const vec3& q : queries(r, 2000, 11, vec3(0.f), 1.f)) {
+    std::vector<uint32_t> ca, cb;
+    a.forEachCandidate(q, [&](uint32_t j) { ca.push_back(j); });
+    b.forEachCandidate(q, [&](uint32_t j) { cb.push_back(j); });
+    ASSERT_EQ(ca, cb);
+  }
+}
+
+TEST(HashGrid, NoValidPointsMeansNoCandidates) {
+  RandomPoints r = randomPoints(100, 12, vec3(0.f), 1.f);
+  for (MeasurementPoint& m : r.points.points) m.valid = false;
+  tbb::task_arena arena(2);
+  HashGrid grid;
+  grid.build(r.points, r.radius, arena);
+  EXPECT_EQ(grid.stats().points, 0u);
+  int calls = 0;
+  grid.forEachCandidate(vec3(0.5f), [&](uint32_t) { ++calls; });
+  EXPECT_EQ(calls, 0);
+
+  // Rebuilding the same object with valid points works (buffers are reused).
+  for (MeasurementPoint& m : r.points.points) m.valid = true;
+  grid.build(r.points, r.radius, arena);
+  EXPECT_GT(grid.stats().points, 0u);
+  checkAgainstBruteForce(r, queries(r, 500, 13, vec3(0.f), 1.f), 2);
+}
+
+}  // namespace
+}  // namespace quartet

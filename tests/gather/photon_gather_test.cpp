@@ -1,0 +1,96 @@
+// The hit-set test's individual conditions (method.md §1) and a photon's contribution.
+#include <gtest/gtest.h>
+
+#include "gather/photon_gather.h"
+#include "material/bsdf.h"
+
+namespace quartet {
+namespace {
+
+// A Lambertian measurement point at the origin on the plane z = 0, seen from +z.
+MeasurementPoint lambertPoint(bool cameraOnFront = true) {
+  MeasurementPoint m;
+  m.hit.p = vec3(0.f);
+  m.hit.ng = vec3(0.f, 0.f, 1.f);
+  m.hit.shading = Frame::fromNormal(m.hit.ng);
+  m.hit.frontFace = cameraOnFront;
+  m.wo = glm::normalize(vec3(0.3f, 0.1f, cameraOnFront ? 1.f : -1.f));
+  m.bsdf.kind = MaterialKind::Diffuse;
+  m.bsdf.baseColor = vec3(0.5f, 0.25f, 1.f);
+  m.bsdf.specularFactor = 0.f;
+  m.weight = vec3(1.f, 0.5f, 2.f);
+  m.valid = true;
+  return m;
+}
+
+TEST(HitSet, RadiusIsStrict) {
+  const MeasurementPoint m = lambertPoint();
+  const vec3 up(0.f, 0.f, 1.f);
+  EXPECT_TRUE(inHitSet(m, 0.1f, vec3(0.099f, 0.f, 0.f), up, 1, 5));
+  EXPECT_FALSE(inHitSet(m, 0.1f, vec3(0.1f, 0.f, 0.f), up, 1, 5));
+  EXPECT_FALSE(inHitSet(m, 0.f, vec3(0.f), up, 1, 5));  // a zero radius holds nothing
+}
+
+TEST(HitSet, SameSideOfOneSurfacePassesOppositeSidesOfAThinWallFail) {
+  const vec3 up(0.f, 0.f, 1.f);
+  // Camera in front: a photon arriving from the front (incoming direction +z side) passes.
+  const MeasurementPoint front = lambertPoint(true);
+  EXPECT_TRUE(inHitSet(front, 0.1f, vec3(0.01f, 0.f, 0.f), facingNormal(up, up), 1, 5));
+  // The photon lit the back of a thin wall 1 mm behind: its facing normal is −z.
+  EXPECT_FALSE(inHitSet(front, 0.1f, vec3(0.f, 0.f, -1e-3f), facingNormal(-up, -up), 1, 5));
+  // Same wall with the geometric normal wound the other way: only the facing sides matter.
+  EXPECT_FALSE(inHitSet(front, 0.1f, vec3(0.f, 0.f, -1e-3f), facingNormal(up, -up), 1, 5));
+  // A double-sided surface seen from the back, lit from the back: passes.
+  const MeasurementPoint back = lambertPoint(false);
+  EXPECT_EQ(facingNormal(back), -up);
+  EXPECT_TRUE(inHitSet(back, 0.1f, vec3(0.01f, 0.f, 0.f), facingNormal(up, -up), 1, 5));
+  EXPECT_FALSE(inHitSet(back, 0.1f, vec3(0.01f, 0.f, 0.f), facingNormal(up, up), 1, 5));
+  // Normals closer than 0.1 in cosine (a corner) fail.
+  const vec3 tilted = glm::normalize(vec3(1.f, 0.f, 0.05f));
+  EXPECT_FALSE(inHitSet(front, 0.1f, vec3(0.01f, 0.f, 0.f), tilted, 1, 5));
+  // A transmitting point accepts light from its back side.
+  MeasurementPoint glass = front;
+  glass.transmits = true;
+  EXPECT_TRUE(inHitSet(glass, 0.1f, vec3(0.f, 0.f, -1e-3f), -up, 1, 5));
+}
+
+TEST(HitSet, DepthBudgetCountsCameraDeltaBounces) {
+  MeasurementPoint m = lambertPoint();
+  m.deltaDepth = 2;
+  const vec3 up(0.f, 0.f, 1.f);
+  EXPECT_TRUE(inHitSet(m, 0.1f, vec3(0.f), up, 3, 5));
+  EXPECT_FALSE(inHitSet(m, 0.1f, vec3(0.f), up, 4, 5));
+  m.valid = false;
+  EXPECT_FALSE(inHitSet(m, 0.1f, vec3(0.f), up, 1, 5));
+}
+
+TEST(PhotonContribution, LambertIsWeightTimesAlbedoOverPiTimesFlux) {
+  const MeasurementPoint m = lambertPoint();
+  const vec3 wi = glm::normalize(vec3(-0.5f, 0.2f, 0.4f));
+  const vec3 beta(2.f, 3.f, 4.f);
+  const vec3 c = photonContribution(m, wi, beta);
+  const vec3 expected = m.weight * m.bsdf.baseColor * kInvPi * beta;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(c[i], expected[i], 1e-5f * expected[i]);
+  // A photon from below an opaque surface contributes nothing (the leak rule).
+  EXPECT_EQ(photonContribution(m, vec3(wi.x, wi.y, -wi.z), beta), vec3(0.f));
+}
+
+// With a shading normal tilted from ng the term is W f |wi·ns|/|wi·ng| β: flux per geometric
+// area turned into the shading-normal irradiance the path tracer integrates.
+TEST(PhotonContribution, ShadingNormalFactor) {
+  MeasurementPoint m = lambertPoint();
+  m.hit.shading = Frame::fromNormal(glm::normalize(vec3(0.2f, 0.f, 1.f)));
+  m.wo = glm::normalize(vec3(0.f, 0.3f, 1.f));
+  const vec3 wi = glm::normalize(vec3(-0.6f, 0.1f, 0.5f));
+  const vec3 beta(1.f);
+  const vec3 f = bsdfEval(m.bsdf, m.hit.shading.toLocal(m.wo), m.hit.shading.toLocal(wi),
+                          TransportMode::Radiance);
+  const float ratio = std::fabs(glm::dot(wi, m.hit.shading.n)) / std::fabs(glm::dot(wi, m.hit.ng));
+  const vec3 expected = m.weight * f * ratio;
+  const vec3 c = photonContribution(m, wi, beta);
+  ASSERT_GT(std::fabs(ratio - 1.f), 0.05f);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(c[i], expected[i], 1e-5f * expected[i]);
+}
+
+}  // namespace
+}  // namespace quartet
