@@ -1,2 +1,6 @@
 add_executable(quartet-raybench raybench_main.cpp)
 target_link_libraries(quartet-raybench PRIVATE quartet_renderer quartet_warnings embree CLI11::CLI11)
+add_executable(quartet-compare compare_main.cpp)
+target_link_libraries(quartet-compare PRIVATE quartet_renderer quartet_warnings CLI11::CLI11)
+add_executable(quartet-photonbench photonbench_main.cpp)
+target_link_libraries(quartet-photonbench PRIVATE quartet_renderer quartet_warnings CLI11::CLI11)

@@ -61,7 +61,8 @@ Timing rawEmbreeLoop(const Scene& scene, const Camera& camera, int width, int he
     for (int y = 0; y < height; ++y)
       for (int x = 0; x < width; ++x) {
         Rng rng(hashIndices(7, pass, y * width + x));
-        Ray r = camera.generateRay(vec2((x + rng.uniform()) / width, (y + rng.uniform()) / height), aspect);
+        const float jx = rng.uniform(), jy = rng.uniform();
+        Ray r = camera.generateRay(vec2((x + jx) / width, (y + jy) / height), aspect);
         for (int b = 0; b <= bounces; ++b) {
           RTCIntersectContext ctx;
           rtcInitIntersectContext(&ctx);
@@ -78,7 +79,7 @@ Timing rawEmbreeLoop(const Scene& scene, const Camera& camera, int width, int he
           if (glm::dot(n, r.d) > 0.f) n = -n;
           vec3 p = r.o + r.d * rh.ray.tfar;
           r.o = p + n * 1e-4f;
-          r.d = Frame::fromNormal(n).toWorld(sampleCosineHemisphere(vec2(rng.uniform(), rng.uniform())));
+          r.d = Frame::fromNormal(n).toWorld(sampleCosineHemisphere(vec2{rng.uniform(), rng.uniform()}));
         }
       }
   t.wall = wallSeconds() - w0;

@@ -6,9 +6,11 @@
 #include <csignal>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <memory>
 #include <string>
 
 #include "integrator/path_tracer.h"
+#include "integrator/photon_integrator.h"
 #include "io/output_set.h"
 #include "progress.h"
 #include "scene/camera_select.h"
@@ -30,7 +32,11 @@ struct Options {
   std::string scene;
   std::string method = "pt";
   int spp = 0;
+  int iterations = 0;
   double time = 0.0;
+  PhotonSettings photon;  // photon methods' settings (sppm, rapt, fourchain, ablations)
+  std::string direct = "nee";
+  std::string mis;
   int width = 512, height = 512;
   uint64_t seed = 1;
   int threads = 0;
@@ -49,15 +55,43 @@ int fail(const std::string& message) {
 }
 
 // Settings no render can honour, checked before any work is done.
-std::string checkSettings(const Options& o) {
-  if (o.method != "pt") return "unknown method '" + o.method + "' (available: pt)";
-  if ((o.spp > 0) == (o.time > 0.0)) return "give exactly one budget: --spp N or --time S";
+std::string methodList() {
+  std::string list = "pt";
+  for (const PhotonMethod& m : kPhotonMethods) list += ", " + std::string(m.name);
+  return list;
+}
+
+std::string checkSettings(Options& o) {
+  const bool pt = o.method == "pt";
+  if (!pt && !findPhotonMethod(o.method)) return "unknown method '" + o.method + "' (available: " + methodList() + ")";
+  const int budgets = (o.spp > 0) + (o.iterations > 0) + (o.time > 0.0);
+  if (budgets != 1) return pt ? "give exactly one budget: --spp N or --time S" : "give exactly one budget: --iterations N or --time S";
+  if (pt && o.iterations > 0) return "--iterations is for photon methods; the path tracer takes --spp";
+  if (!pt && o.spp > 0) return "--spp is for the path tracer; photon methods take --iterations";
+  if (o.spp < 0 || o.iterations < 0 || o.time < 0.0 || !std::isfinite(o.time)) return "budgets must be positive";
+  if (o.direct != "nee" && o.direct != "photons") return "unknown --direct '" + o.direct + "' (nee, photons)";
+  if (!o.mis.empty() && o.mis != "power" && o.mis != "balance") return "unknown --mis '" + o.mis + "' (power, balance)";
   if (o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384)
     return "image size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " is outside 1..16384";
   if (o.maxDepth < 0 || o.maxDepth > 1024) return "--max-depth must be in 0..1024";
   if (o.threads < 0 || o.threads > 1024) return "--threads must be in 0..1024 (0 = all cores)";
   if (!std::isfinite(o.exposure) || std::fabs(o.exposure) > 64.f) return "--exposure must be a finite number of stops in -64..64";
   if (!parseToneCurve(o.tonemap)) return "unknown --tonemap '" + o.tonemap + "' (clamp, aces)";
+  if (!pt) {
+    o.photon.method = o.method;
+    o.photon.width = o.width;
+    o.photon.height = o.height;
+    o.photon.seed = o.seed;
+    o.photon.threads = o.threads;
+    o.photon.maxDepth = o.maxDepth;
+    o.photon.direct = o.direct == "nee" ? DirectLight::NextEvent : DirectLight::Photons;
+    if (o.mis == "power") o.photon.mis = MisHeuristic::Power;
+    if (o.mis == "balance") o.photon.mis = MisHeuristic::Balance;
+    // Memory: each worker keeps per-pixel accumulators for four chains (~140 B per pixel).
+    const double bytes = 140.0 * o.width * o.height * std::max(1, o.threads == 0 ? 2 : o.threads);
+    if (bytes > 16e9) return "image too large for the photon accumulators (" + std::to_string(bytes / 1e9) + " GB)";
+    if (std::string problem = validatePhotonSettings(o.photon); !problem.empty()) return problem;
+  }
   return {};
 }
 
@@ -68,10 +102,29 @@ int main(int argc, char** argv) {
   CLI::App app{"quartet-render: renders a glTF scene headless and writes PREFIX.exr (linear float RGB),\n"
                "PREFIX.png (tone-mapped sRGB) and PREFIX.json (scene, effects, settings, timings, statistics)."};
   app.add_option("scene", o.scene, "glTF 2.0 scene (.gltf or .glb)")->required();
-  app.add_option("--method", o.method, "rendering method: pt (reference path tracer)")->capture_default_str();
-  auto* spp = app.add_option("--spp", o.spp, "budget: samples per pixel (pt)");
-  auto* time = app.add_option("--time", o.time, "budget: seconds of rendering");
-  spp->excludes(time);
+  app.add_option("--method", o.method,
+                 "pt (reference path tracer), sppm (uniform SPPM), rapt (L0+L1), fourchain (the seed: L0-L3 replica "
+                 "exchange), ablations l0l3, l0l1l3, fourchain-nomis")
+      ->capture_default_str();
+  app.add_option("--spp", o.spp, "budget: samples per pixel (pt)");
+  app.add_option("--iterations", o.iterations, "budget: iterations (photon methods)");
+  app.add_option("--time", o.time, "budget: seconds of rendering");
+  PhotonSettings& p = o.photon;
+  app.add_option("--photons", p.photonsPerIteration, "M: light paths (rounds of seed Alg. 1) per iteration")->capture_default_str();
+  app.add_option("--alpha", p.alpha, "SPPM radius reduction alpha in (0,1)")->capture_default_str();
+  app.add_option("--radius-scale", p.radiusScale, "initial radius = scale x pixel footprint")->capture_default_str();
+  app.add_option("--direct", o.direct, "direct light at measurement points: nee (next-event estimation) or photons")->capture_default_str();
+  app.add_option("--target-acceptance", p.targetAcceptance, "adaptive mutation target acceptance")->capture_default_str();
+  app.add_option("--mutation-min", p.minMutation, "smallest mutation size")->capture_default_str();
+  app.add_option("--mutation-max", p.maxMutation, "largest mutation size")->capture_default_str();
+  app.add_option("--mutation-initial", p.initialMutation, "initial mutation size")->capture_default_str();
+  app.add_option("--mis", o.mis, "chain MIS heuristic: power (default) or balance");
+  app.add_flag("--lazy-splat", p.lazySplat, "splat a state's expected-value weight when it leaves (default: eager, seed Alg. 2)");
+  app.add_option("--burn-in", p.burnIn, "per chain per iteration: updates that neither splat nor count")->capture_default_str();
+  app.add_option("--eps-s", p.epsilonS, "floor epsilon_S of the inverse kernel size")->capture_default_str();
+  app.add_option("--eps-d", p.epsilonD, "floor epsilon_D of the inverse density")->capture_default_str();
+  app.add_option("--seed-candidates", p.seedCandidates, "uniform candidates for seeding the chains")->capture_default_str();
+  app.add_option("--exchange-interval", p.exchangeInterval, "replica exchanges every N rounds (seed Alg. 1: 1)")->capture_default_str();
   app.add_option("--width", o.width, "image width in pixels")->capture_default_str();
   app.add_option("--height", o.height, "image height in pixels")->capture_default_str();
   app.add_option("--seed", o.seed, "random seed; same seed and settings give the same image")->capture_default_str();
@@ -109,33 +162,48 @@ int main(int argc, char** argv) {
     EmbreeBvh bvh(scene);
     const double bvhSeconds = secondsSince(t1);
 
-    PathTracerSettings ps;
-    ps.width = o.width;
-    ps.height = o.height;
-    ps.maxDepth = o.maxDepth;
-    ps.seed = o.seed;
-    ps.threads = o.threads;
-    PathTracer tracer(scene, bvh, camera, ps);
+    // One progressive loop for every method: a step is a path-tracer pass (1 spp) or a photon
+    // iteration; the budget is steps or seconds.
+    std::unique_ptr<PathTracer> tracer;
+    std::unique_ptr<PhotonIntegrator> photons;
+    if (o.method == "pt") {
+      PathTracerSettings ps;
+      ps.width = o.width;
+      ps.height = o.height;
+      ps.maxDepth = o.maxDepth;
+      ps.seed = o.seed;
+      ps.threads = o.threads;
+      tracer = std::make_unique<PathTracer>(scene, bvh, camera, ps);
+    } else {
+      photons = std::make_unique<PhotonIntegrator>(scene, bvh, camera, o.photon);
+    }
+    auto steps = [&]() -> uint64_t { return tracer ? tracer->film().samplesPerPixel() : photons->stats().iterations; };
+    const uint64_t stepBudget = tracer ? static_cast<uint64_t>(o.spp) : static_cast<uint64_t>(o.iterations);
 
     std::signal(SIGINT, onInterrupt);
     const bool byTime = o.time > 0.0;
-    ProgressReporter progress(byTime ? o.time : o.spp, byTime, "spp");
+    ProgressReporter progress(byTime ? o.time : static_cast<double>(stepBudget), byTime, tracer ? "spp" : "iterations");
     const auto t2 = Clock::now();
     while (!gInterrupted) {
-      const double elapsed = secondsSince(t2);
-      if (byTime ? elapsed >= o.time : tracer.film().samplesPerPixel() >= static_cast<uint64_t>(o.spp)) break;
-      tracer.renderPass();
+      if (byTime ? secondsSince(t2) >= o.time : steps() >= stepBudget) break;
+      if (tracer) {
+        tracer->renderPass();
+      } else {
+        photons->runIteration();
+      }
       const double now = secondsSince(t2);
-      if (!o.quiet)
-        progress.update(static_cast<double>(tracer.film().samplesPerPixel()), now,
-                        static_cast<double>(tracer.stats().samples) / now * 1e-6, "Msamples/s");
+      if (!o.quiet) {
+        if (tracer)
+          progress.update(double(steps()), now, double(tracer->stats().samples) / now * 1e-6, "Msamples/s");
+        else
+          progress.update(double(steps()), now, double(photons->stats().lightPaths) / now * 1e-6, "Mpaths/s");
+      }
     }
     const double renderSeconds = secondsSince(t2);
     if (!o.quiet) progress.finish();
     if (gInterrupted) std::fprintf(stderr, "interrupted: writing the image reached so far\n");
 
-    Image image{o.width, o.height, tracer.film().meanRgb()};
-    const PathTracerStats& st = tracer.stats();
+    Image image{o.width, o.height, tracer ? tracer->film().meanRgb() : photons->radiance()};
     nlohmann::json j;
     j["quartet"] = "0.1";
     j["scene"] = o.scene;
@@ -144,19 +212,40 @@ int main(int argc, char** argv) {
     j["ignoredExtensions"] = scene.effects.ignoredExtensions;
     j["warnings"] = warnings;
     j["settings"] = {{"method", o.method}, {"width", o.width}, {"height", o.height}, {"spp", o.spp},
-                     {"time", o.time}, {"seed", o.seed}, {"threads", o.threads}, {"maxDepth", o.maxDepth},
-                     {"exposure", o.exposure}, {"tonemap", o.tonemap}};
+                     {"iterations", o.iterations}, {"time", o.time}, {"seed", o.seed}, {"threads", o.threads},
+                     {"maxDepth", o.maxDepth}, {"exposure", o.exposure}, {"tonemap", o.tonemap}};
+    if (photons) {
+      const PhotonSettings& p = o.photon;
+      j["settings"].update({{"photonsPerIteration", p.photonsPerIteration}, {"alpha", p.alpha},
+                            {"radiusScale", p.radiusScale}, {"direct", o.direct},
+                            {"targetAcceptance", p.targetAcceptance}, {"mutationMin", p.minMutation},
+                            {"mutationMax", p.maxMutation}, {"mutationInitial", p.initialMutation},
+                            {"mis", o.mis.empty() ? "method default" : o.mis}, {"lazySplat", p.lazySplat},
+                            {"burnIn", p.burnIn}, {"epsilonS", p.epsilonS}, {"epsilonD", p.epsilonD},
+                            {"seedCandidates", p.seedCandidates}, {"exchangeInterval", p.exchangeInterval}});
+    }
     j["timings"] = {{"loadSeconds", loadSeconds}, {"bvhSeconds", bvhSeconds}, {"renderSeconds", renderSeconds}};
-    j["stats"] = {{"samplesPerPixel", tracer.film().samplesPerPixel()}, {"samples", st.samples},
-                  {"rays", st.rays}, {"shadowRays", st.shadowRays},
-                  {"raysPerSecond", static_cast<double>(st.rays + st.shadowRays) / std::max(st.seconds, 1e-9)},
-                  {"droppedNonFinite", st.droppedNonFinite}, {"interrupted", gInterrupted.load()}};
+    uint64_t dropped = 0;
+    if (tracer) {
+      const PathTracerStats& st = tracer->stats();
+      dropped = st.droppedNonFinite;
+      j["stats"] = {{"samplesPerPixel", tracer->film().samplesPerPixel()}, {"samples", st.samples},
+                    {"rays", st.rays}, {"shadowRays", st.shadowRays},
+                    {"raysPerSecond", static_cast<double>(st.rays + st.shadowRays) / std::max(st.seconds, 1e-9)},
+                    {"droppedNonFinite", st.droppedNonFinite}};
+    } else {
+      const PhotonStats& st = photons->stats();
+      dropped = st.droppedNonFinite;
+      j["stats"] = toJson(st);
+      if (!st.visiblePathFound)
+        std::fprintf(stderr, "warning: no visible light path found: photon methods saw no light reach the camera\n");
+    }
+    j["stats"]["interrupted"] = gInterrupted.load();
     const OutputSet paths = writeOutputs(o.out, image, j, o.exposure, overwrite, *parseToneCurve(o.tonemap));
-    if (st.droppedNonFinite > 0)
-      std::fprintf(stderr, "warning: %llu non-finite samples were dropped\n",
-                   static_cast<unsigned long long>(st.droppedNonFinite));
-    std::printf("wrote %s, %s, %s (%llu spp in %.2fs)\n", paths.exr.c_str(), paths.png.c_str(), paths.json.c_str(),
-                static_cast<unsigned long long>(tracer.film().samplesPerPixel()), renderSeconds);
+    if (dropped > 0)
+      std::fprintf(stderr, "warning: %llu non-finite contributions were dropped\n", static_cast<unsigned long long>(dropped));
+    std::printf("wrote %s, %s, %s (%llu %s in %.2fs)\n", paths.exr.c_str(), paths.png.c_str(), paths.json.c_str(),
+                static_cast<unsigned long long>(steps()), tracer ? "spp" : "iterations", renderSeconds);
     return gInterrupted ? 130 : 0;
   } catch (const SceneError& e) {
     return fail(e.what());

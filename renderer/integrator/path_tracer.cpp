@@ -67,7 +67,7 @@ struct Tracer {
 
       // Next-event estimation, weighted against BSDF sampling by the power heuristic.
       const float uLight = rng.uniform();
-      const vec2 uLightPos(rng.uniform(), rng.uniform());
+      const vec2 uLightPos{rng.uniform(), rng.uniform()};  // braces: evaluated in order
       if (!deltaOnly) {
         LightLiSample ls;
         if (sampleLightLi(scene, hit.p, uLight, uLightPos, &ls) && !isBlack(ls.Li)) {
@@ -85,7 +85,7 @@ struct Tracer {
 
       // Continue the path by sampling the BSDF.
       const float uLobe = rng.uniform();
-      const vec2 uDir(rng.uniform(), rng.uniform());
+      const vec2 uDir{rng.uniform(), rng.uniform()};  // braces: evaluated in order
       BsdfWorldSample bs;
       if (!bsdfSampleWorld(bsdf, hit, wo, uLobe, uDir, TransportMode::Radiance, &bs)) break;
       beta *= bs.weight;
@@ -149,7 +149,8 @@ void PathTracer::renderPass() {
           for (int x = x0; x < glm::min(x0 + kTileSize, w); ++x) {
             const size_t pixel = static_cast<size_t>(y) * w + x;
             Rng rng(hashIndices(settings_.seed, kPathTracerStream, pixel, pass));
-            const vec2 film((x + rng.uniform()) / w, (y + rng.uniform()) / h);
+            const float jx = rng.uniform(), jy = rng.uniform();  // sequenced: argument order is unspecified
+            const vec2 film((x + jx) / w, (y + jy) / h);
             const Ray ray = camera_.generateRay(film, aspect);
             vec3 L = absorption ? tracer.radiance<true>(ray, rng, counters)
                                 : tracer.radiance<false>(ray, rng, counters);

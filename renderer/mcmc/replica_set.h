@@ -25,6 +25,7 @@
 #include "mcmc/chain_stats.h"
 #include "mcmc/primary_sample.h"
 #include "mcmc/targets.h"
+#include "math/vec.h"
 
 namespace quartet {
 
@@ -34,6 +35,13 @@ struct ChainConfig {
   float minSize = 1e-4f, maxSize = 0.5f, initialSize = 0.1f;
   bool lazySplat = false;  // accumulate a state's expected-value weight, splat when it leaves
   int burnIn = 0;          // per chain per iteration: updates that neither splat nor count
+  // Every proposal a fresh uniform u (mutation size ∞: v ± ξ mod 1 is uniform): turns each
+  // chain into an independence sampler, the check that the machinery reduces to plain Monte
+  // Carlo (style.md, after Mitsuba and pbrt-v4).
+  bool independentProposals = false;
+  // Exchange schedule: attempt the replica exchanges every `exchangeInterval` rounds (1: every
+  // round, as seed Alg. 1 does). Normalization sums are kept every round either way.
+  int exchangeInterval = 1;
 };
 
 template <class Evaluator>
@@ -60,6 +68,7 @@ class ReplicaSet {
   Rng& rng() { return rng_; }
 
   // Proposal-tier edits (architecture.md): take effect from the next update, no reset.
+  void setExchangeInterval(int interval) { config_.exchangeInterval = std::max(1, interval); }
   void setProposalSettings(float targetAcceptance, float minSize, float maxSize) {
     for (auto& s : size_) {
       s.target = targetAcceptance;
@@ -110,17 +119,18 @@ class ReplicaSet {
     updatesThisIteration_.fill(0);
     const int m = static_cast<int>(enabled_.size()) - 1;
     for (uint64_t j = 0; j < rounds; ++j) {
+      const bool exchanges = ++round_ % static_cast<uint64_t>(std::max(1, config_.exchangeInterval)) == 0;
       stepUniform(e);                                  // seed Alg. 1 line 3
       if (m == 0) continue;
       accumulateNormalization(0, enabled_[1]);         // line 5
-      exchange(e, 0, enabled_[1]);                     // line 7
+      if (exchanges) exchange(e, 0, enabled_[1]);      // line 7
       if (m >= 2) {                                    // lines 9–20
         const int c = enabled_[1 + middle_];
         middle_ = (middle_ + 1) % (m - 1);
         const int next = nextEnabled(c);
         step(e, c);
         accumulateNormalization(c, next);
-        exchange(e, c, next);
+        if (exchanges) exchange(e, c, next);
       }
       step(e, enabled_[m]);                            // line 22
     }
@@ -180,7 +190,7 @@ class ReplicaSet {
       return false;
     }
     const bool stale = !(x.T.t[c] > 0.0);
-    x.u.beginProposal(size_[c].size);
+    x.u.beginProposal(config_.independentProposals ? kInfinity : size_[c].size);
     const TargetValues ty = e.evaluate(x.u, rng_, &proposal_.record);
     proposal_.T = ty;
     if (stale) {
@@ -215,7 +225,7 @@ class ReplicaSet {
     } else {
       x.u.reject();
     }
-    size_[c].record(accepted);
+    if (!config_.independentProposals) size_[c].record(accepted);
     return counts;
   }
 
@@ -275,6 +285,7 @@ class ReplicaSet {
   std::array<AdaptiveSize, kChainCount> size_{};
   std::array<int, kChainCount> updatesThisIteration_{};
   int middle_ = 0;
+  uint64_t round_ = 0;
   const ChainMisContext* mis_ = nullptr;
   ReplicaCounters* counters_ = nullptr;
 };

@@ -1,1 +1,2 @@
 include(${CMAKE_CURRENT_LIST_DIR}/assets.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/render.cmake)

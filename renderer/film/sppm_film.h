@@ -1,0 +1,96 @@
+#pragma once
+// Per-pixel progressive photon mapping state (Hachisuka & Jensen 2009) fed by any photon
+// method: method.md §2.7. Radii shrink by α per iteration where photons arrived; τ is the flux
+// sum rescaled with the disc; N_e counts emitted (uniform-equivalent) light paths, N_ref = M per
+// iteration. Direct light from the camera pass is averaged separately.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "math/vec.h"
+
+namespace quartet {
+
+struct SppmPixel {
+  double n = 0.0;        // accumulated photon count N (α-reduced)
+  float radius = 0.f;    // r
+  dvec3 tau{0.0};        // τ
+  dvec3 directSum{0.0};  // Σ over iterations of the camera pass's direct/emitted term
+};
+
+class SppmFilm {
+ public:
+  SppmFilm(int width, int height) : width_(width), height_(height), pixels_(static_cast<size_t>(width) * height) {}
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  uint64_t iterations() const { return iterations_; }
+  double emittedPaths() const { return emitted_; }
+  std::span<const SppmPixel> pixels() const { return pixels_; }
+  bool radiiInitialized() const { return radiiInitialized_; }
+
+  // First iteration only: r_0 = s0 × pixel footprint (method.md §2.1). Pixels without a valid
+  // footprint (escaped camera rays) take the mean of the valid ones so a later valid point has
+  // a sensible disc.
+  void initializeRadii(std::span<const float> footprint, float s0) {
+    double sum = 0.0;
+    size_t count = 0;
+    for (float f : footprint)
+      if (f > 0.f && std::isfinite(f)) sum += f, ++count;
+    const float fallback = count ? static_cast<float>(sum / count) : 1e-3f;
+    for (size_t i = 0; i < pixels_.size(); ++i) {
+      const float f = footprint[i] > 0.f && std::isfinite(footprint[i]) ? footprint[i] : fallback;
+      pixels_[i].radius = s0 * f;
+    }
+    radiiInitialized_ = true;
+  }
+
+  std::vector<float> radii() const {
+    std::vector<float> r(pixels_.size());
+    for (size_t i = 0; i < r.size(); ++i) r[i] = pixels_[i].radius;
+    return r;
+  }
+
+  // One iteration's update. phiHat[j]: flux per emitted light path deposited at pixel j's point
+  // (Σ_c b_c/N_c Φ_{c,j}); photons[j]: M_j, distinct light paths that deposited there;
+  // nRef = M; direct[j]: this iteration's direct and emitted radiance.
+  void update(std::span<const dvec3> phiHat, std::span<const uint32_t> photons, double nRef, double alpha,
+              std::span<const vec3> direct) {
+    for (size_t j = 0; j < pixels_.size(); ++j) {
+      SppmPixel& p = pixels_[j];
+      p.directSum += dvec3(direct[j]);
+      const double m = photons[j];
+      if (m <= 0.0) continue;
+      const double nNew = p.n + alpha * m;
+      const double shrink = nNew / (p.n + m);  // r'²/r²
+      p.tau = (p.tau + nRef * phiHat[j]) * shrink;
+      p.radius = static_cast<float>(p.radius * std::sqrt(shrink));
+      p.n = nNew;
+    }
+    emitted_ += nRef;
+    ++iterations_;
+  }
+
+  // L = τ/(π r² N_e) + mean direct term, as interleaved float RGB.
+  std::vector<float> radiance() const {
+    std::vector<float> out(pixels_.size() * 3, 0.f);
+    if (iterations_ == 0) return out;
+    for (size_t j = 0; j < pixels_.size(); ++j) {
+      const SppmPixel& p = pixels_[j];
+      const double area = 3.141592653589793 * double(p.radius) * p.radius;
+      const dvec3 photon = area > 0.0 && emitted_ > 0.0 ? p.tau / (area * emitted_) : dvec3(0.0);
+      const dvec3 l = photon + p.directSum / double(iterations_);
+      for (int c = 0; c < 3; ++c) out[3 * j + c] = static_cast<float>(l[c]);
+    }
+    return out;
+  }
+
+ private:
+  int width_, height_;
+  std::vector<SppmPixel> pixels_;
+  uint64_t iterations_ = 0;
+  double emitted_ = 0.0;
+  bool radiiInitialized_ = false;
+};
+
+}  // namespace quartet

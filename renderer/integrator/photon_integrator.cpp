@@ -1,0 +1,350 @@
+#include "integrator/photon_integrator.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "gather/hash_grid.h"
+#include "integrator/photon_evaluator.h"
+#include "mcmc/density_clusters.h"
+#include "mcmc/replica_set.h"
+
+namespace quartet {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+constexpr uint64_t kReplicaStream = 0x5245504c;  // "REPL"
+constexpr uint64_t kClusterStream = 0x434c5553;  // "CLUS"
+
+struct Worker {
+  PhotonEvaluator evaluator;
+  ReplicaSet<PhotonEvaluator> replicas;
+  ReplicaCounters counters;
+  std::array<double, kChainCount> seedSums{};
+  uint64_t seedCandidates = 0;
+  Worker(size_t pixels, const ChainConfig& config, uint64_t stream) : evaluator(pixels), replicas(config, stream) {}
+};
+
+}  // namespace
+
+std::string validatePhotonSettings(const PhotonSettings& s) {
+  if (!findPhotonMethod(s.method)) return "unknown method '" + s.method + "'";
+  if (s.width < 1 || s.height < 1) return "image size must be positive";
+  if (s.photonsPerIteration < 1) return "photons per iteration (M) must be at least 1";
+  if (!(s.alpha > 0.0 && s.alpha < 1.0)) return "alpha must be in (0, 1)";
+  if (!(s.radiusScale > 0.f) || !std::isfinite(s.radiusScale)) return "radius scale must be a positive number";
+  if (s.maxDepth < 1) return "max depth must be at least 1 for photon methods";
+  if (!(s.targetAcceptance > 0.f && s.targetAcceptance < 1.f)) return "target acceptance must be in (0, 1)";
+  if (!(s.minMutation > 0.f && s.minMutation <= s.maxMutation && s.maxMutation <= 1.f))
+    return "mutation bounds must satisfy 0 < min <= max <= 1";
+  if (!(s.initialMutation >= s.minMutation && s.initialMutation <= s.maxMutation))
+    return "initial mutation size must lie within the mutation bounds";
+  if (s.burnIn < 0) return "burn-in must be >= 0";
+  if (!(s.epsilonS > 0.f) || !(s.epsilonD > 0.f)) return "epsilon floors must be positive";
+  if (s.seedCandidates < 1) return "seed candidates must be at least 1";
+  if (s.exchangeInterval < 1) return "exchange interval must be at least 1";
+  if (s.threads < 0) return "threads must be >= 0";
+  return {};
+}
+
+struct PhotonIntegrator::Impl {
+  tbb::task_arena arena;
+  HashGrid grid;
+  std::vector<std::unique_ptr<Worker>> workers;
+  DensityClusters clusters;
+  Rng clusterRng;
+  std::vector<float> radius, importanceS, importanceSD, area, density;
+  std::vector<dvec3> phiHat;
+  std::vector<uint32_t> photons;
+  std::vector<double> psi;
+  std::array<double, kChainCount> previousNorm{};  // b^(p); 0 where unknown
+  double previousMeanS = 0.0, previousMeanSD = 0.0;
+  uint64_t iteration = 0;
+
+  Impl(int threads, int width, int height, uint64_t seed)
+      : arena(threads > 0 ? threads : tbb::task_arena::automatic),
+        clusters(width, height),
+        clusterRng(hashIndices(seed, kClusterStream, 0)) {}
+};
+
+PhotonIntegrator::PhotonIntegrator(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
+                                   const PhotonSettings& settings)
+    : scene_(scene),
+      bvh_(bvh),
+      camera_(camera),
+      settings_(settings),
+      method_(findPhotonMethod(settings.method)),
+      film_(settings.width, settings.height),
+      impl_(std::make_unique<Impl>(settings.threads, settings.width, settings.height, settings.seed)) {
+  if (!method_) throw std::invalid_argument("unknown photon method '" + settings.method + "'");
+  const size_t pixels = static_cast<size_t>(settings.width) * settings.height;
+  ChainConfig config;
+  config.enabled = method_->chains;
+  config.targetAcceptance = settings.targetAcceptance;
+  config.minSize = settings.minMutation;
+  config.maxSize = settings.maxMutation;
+  config.initialSize = settings.initialMutation;
+  config.lazySplat = settings.lazySplat;
+  config.burnIn = settings.burnIn;
+  config.independentProposals = settings.independentProposals;
+  config.exchangeInterval = settings.exchangeInterval;
+  const int workers = impl_->arena.max_concurrency();
+  for (int w = 0; w < workers; ++w)
+    impl_->workers.push_back(std::make_unique<Worker>(pixels, config, hashIndices(settings.seed, kReplicaStream, w)));
+  stats_.method = settings.method;
+  for (int c = 0; c < kChainCount; ++c) stats_.chains[c].enabled = method_->chains[c];
+}
+
+PhotonIntegrator::~PhotonIntegrator() = default;
+
+std::string PhotonIntegrator::applyProposalSettings(const PhotonSettings& s) {
+  PhotonSettings next = settings_;
+  next.targetAcceptance = s.targetAcceptance;
+  next.minMutation = s.minMutation;
+  next.maxMutation = s.maxMutation;
+  next.exchangeInterval = s.exchangeInterval;
+  next.photonsPerIteration = s.photonsPerIteration;
+  next.initialMutation = std::clamp(next.initialMutation, next.minMutation, next.maxMutation);
+  if (std::string problem = validatePhotonSettings(next); !problem.empty()) return problem;
+  settings_ = next;
+  for (auto& w : impl_->workers) {
+    w->replicas.setProposalSettings(next.targetAcceptance, next.minMutation, next.maxMutation);
+    w->replicas.setExchangeInterval(next.exchangeInterval);
+  }
+  return {};
+}
+
+void PhotonIntegrator::runIteration() {
+  Impl& m = *impl_;
+  const auto start = Clock::now();
+  const size_t pixels = static_cast<size_t>(settings_.width) * settings_.height;
+  const int workerCount = static_cast<int>(m.workers.size());
+  PhaseSeconds phase;
+
+  // 1. Camera pass (method.md §2.1).
+  CameraPassSettings cs;
+  cs.width = settings_.width;
+  cs.height = settings_.height;
+  cs.seed = settings_.seed;
+  cs.maxDepth = settings_.maxDepth;
+  cs.directLight = settings_.direct;
+  traceCameraPass(scene_, bvh_, camera_, cs, m.iteration, m.arena, &points_);
+  if (!film_.radiiInitialized()) film_.initializeRadii(points_.footprints(), settings_.radiusScale);
+  phase.cameraPass = since(start);
+
+  // 2. Range search over the points with their current radii.
+  auto t = Clock::now();
+  m.radius.resize(pixels);
+  for (size_t j = 0; j < pixels; ++j) m.radius[j] = film_.pixels()[j].radius;
+  m.grid.build(points_, m.radius, m.arena);
+  phase.gridBuild = since(t);
+  t = Clock::now();
+
+  // 3. Per-point importances (method.md §2.3, §3.1): I_2 = σ_S, I_3 = σ_S σ_D, each / its mean.
+  m.area.assign(pixels, 0.f);
+  m.importanceS.assign(pixels, 0.f);
+  m.importanceSD.assign(pixels, 0.f);
+  m.density.assign(pixels, 0.f);
+  float areaMax = 0.f;
+  uint64_t valid = 0;
+  double radiusSum = 0.0;
+  for (size_t j = 0; j < pixels; ++j)
+    if (points_.points[j].valid) {
+      m.area[j] = kPi * m.radius[j] * m.radius[j];
+      areaMax = glm::max(areaMax, m.area[j]);
+      radiusSum += m.radius[j];
+      ++valid;
+    }
+  float dMax = 0.f;
+  const bool haveDensity = method_->chains[3] && m.clusters.densities(m.density, &dMax) && dMax > 0.f;
+  double sumS = 0.0, sumSD = 0.0;
+  for (size_t j = 0; j < pixels; ++j) {
+    if (!(m.area[j] > 0.f)) continue;
+    const float sigmaS = 1.f / (m.area[j] / areaMax + settings_.epsilonS);
+    const float sigmaD = haveDensity ? 1.f / (m.density[j] / dMax + settings_.epsilonD) : 1.f;  // iteration 1: I_3 = σ_S
+    m.importanceS[j] = sigmaS;
+    m.importanceSD[j] = sigmaS * sigmaD;
+    sumS += sigmaS;
+    sumSD += double(sigmaS) * sigmaD;
+  }
+  const double meanS = valid ? sumS / valid : 1.0, meanSD = valid ? sumSD / valid : 1.0;
+  for (size_t j = 0; j < pixels; ++j) {
+    m.importanceS[j] = static_cast<float>(m.importanceS[j] / meanS);
+    m.importanceSD[j] = static_cast<float>(m.importanceSD[j] / meanSD);
+  }
+  // Last iteration's b^(p) referred to last iteration's means; bring them to this one's scale.
+  if (m.previousMeanS > 0.0) m.previousNorm[2] *= m.previousMeanS / meanS;
+  if (m.previousMeanSD > 0.0) m.previousNorm[3] *= m.previousMeanSD / meanSD;
+  m.previousMeanS = meanS;
+  m.previousMeanSD = meanSD;
+
+  PhotonPassContext ctx;
+  ctx.scene = &scene_;
+  ctx.bvh = &bvh_;
+  ctx.points = &points_;
+  ctx.grid = &m.grid;
+  ctx.radius = m.radius;
+  ctx.importanceS = m.importanceS;
+  ctx.importanceSD = m.importanceSD;
+  ctx.maxDepth = settings_.maxDepth;
+  ctx.minDepth = minPhotonDepth(settings_.direct);
+
+  // 4. Re-evaluate stored states against the new points (§7.2); seed chains that have never
+  // had a visible state (§7.1), estimating b from the same candidates.
+  bool needSeed = false;
+  for (int c = 1; c < kChainCount; ++c) needSeed |= method_->chains[c] && !(m.previousNorm[c] > 0.0);
+  const int candidatesPerWorker = (settings_.seedCandidates + workerCount - 1) / workerCount;
+  m.arena.execute([&] {
+    tbb::parallel_for(0, workerCount, 1, [&](int w) {
+      enableFlushToZero();
+      Worker& k = *m.workers[w];
+      k.evaluator.beginIteration(&ctx);
+      k.evaluator.setCountingPhotons(false);
+      k.counters = {};
+      k.seedSums = {};
+      k.seedCandidates = 0;
+      if (m.iteration > 0) k.replicas.reevaluate(k.evaluator);
+      if (needSeed) {
+        k.replicas.seed(k.evaluator, candidatesPerWorker, &k.seedSums);
+        k.seedCandidates = candidatesPerWorker;
+      }
+    });
+  });
+  if (needSeed) {
+    std::array<double, kChainCount> sums{};
+    uint64_t candidates = 0;
+    for (const auto& k : m.workers) {
+      for (int c = 0; c < kChainCount; ++c) sums[c] += k->seedSums[c];
+      candidates += k->seedCandidates;
+    }
+    for (int c = 1; c < kChainCount; ++c)
+      if (!(m.previousNorm[c] > 0.0) && sums[c] > 0.0) m.previousNorm[c] = sums[c] / double(candidates);
+  }
+  m.previousNorm[0] = 1.0;
+
+  // 5. Light pass: M rounds of seed Alg. 1, split over the workers' independent replica sets.
+  std::vector<int> enabled;
+  for (int c = 0; c < kChainCount; ++c)
+    if (c == 0 || method_->chains[c]) enabled.push_back(c);
+  const int last = static_cast<int>(enabled.size()) - 1;
+  const double M = static_cast<double>(settings_.photonsPerIteration);
+  ChainMisContext mis;
+  mis.heuristic = settings_.mis.value_or(method_->mis);
+  for (int i = 0; i <= last; ++i) {
+    const int c = enabled[i];
+    const bool middle = i > 0 && i < last && last >= 2;
+    if (method_->splats[c]) mis.samples[c] = middle ? M / (last - 1) : M;
+    mis.previousNorm[c] = m.previousNorm[c];
+  }
+  m.arena.execute([&] {
+    tbb::parallel_for(0, workerCount, 1, [&](int w) {
+      enableFlushToZero();
+      Worker& k = *m.workers[w];
+      k.evaluator.setCountingPhotons(true);
+      const uint64_t rounds = settings_.photonsPerIteration / workerCount +
+                              (static_cast<uint64_t>(w) < settings_.photonsPerIteration % workerCount ? 1 : 0);
+      k.replicas.run(k.evaluator, rounds, mis, &k.counters);
+    });
+  });
+  phase.lightPass = since(t);
+  t = Clock::now();
+
+  // 6. Normalizations from the pooled accumulators (seed Alg. 4): b_{e_i} = b_{e_{i−1}} ·
+  // accum/samples; a chain without valid samples is left out (method.md §3.3).
+  ReplicaCounters pooled;
+  PhotonPassCounters passCounters;
+  for (const auto& k : m.workers) {
+    pooled.merge(k->counters);
+    passCounters.merge(k->evaluator.counters());
+  }
+  std::array<double, kChainCount> b{1.0, 0.0, 0.0, 0.0};
+  for (int i = 1; i <= last; ++i) {
+    const ChainCounters& n = pooled.chain[enabled[i]];
+    const double prev = b[enabled[i - 1]];
+    b[enabled[i]] = n.normSamples > 0 && prev > 0.0 ? prev * n.normAccum / double(n.normSamples) : 0.0;
+  }
+  // seed Eq. 2: each chain's buffer scaled by b_c/N_c.
+  std::array<double, kChainCount> scale{};
+  for (int c : enabled) {
+    const double n = static_cast<double>(pooled.chain[c].samples);
+    scale[c] = n > 0.0 && b[c] > 0.0 && std::isfinite(b[c]) ? b[c] / n : 0.0;
+  }
+  m.phiHat.assign(pixels, dvec3(0.0));
+  m.photons.assign(pixels, 0);
+  m.psi.assign(pixels, 0.0);
+  m.arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, pixels, 4096), [&](const tbb::blocked_range<size_t>& r) {
+      for (const auto& k : m.workers) {
+        const PhotonEvaluator& e = k->evaluator;
+        for (size_t j = r.begin(); j != r.end(); ++j) {
+          dvec3 phi(0.0);
+          for (int c : enabled) phi += scale[c] * e.phi()[c][j];
+          m.phiHat[j] += phi;
+          m.photons[j] += e.photons()[j];
+          double psi = 0.0;
+          for (int c = 0; c < PhotonEvaluator::kDensityChains; ++c) psi += scale[c] * e.psi()[c][j];
+          m.psi[j] += psi;
+        }
+      }
+    });
+  });
+
+  // 7. SPPM update (method.md §2.7) with N_ref = M; 8. the D_uni estimate for the next iteration.
+  film_.update(m.phiHat, m.photons, M, settings_.alpha, points_.direct);
+  if (method_->chains[3]) m.clusters.accumulate(m.psi, m.area, m.clusterRng);
+  for (int c = 1; c < kChainCount; ++c)
+    if (b[c] > 0.0 && std::isfinite(b[c])) m.previousNorm[c] = b[c];
+  phase.filmUpdate = since(t);
+
+  // Statistics.
+  ++m.iteration;
+  stats_.iterations = m.iteration;
+  stats_.elapsedSeconds += since(start);
+  stats_.lightPaths += passCounters.paths;
+  stats_.deposits += passCounters.deposits;
+  stats_.uniformPaths += passCounters.uniformPaths;
+  stats_.uniformVisible += passCounters.uniformVisible;
+  stats_.visibleFraction = stats_.uniformPaths ? double(stats_.uniformVisible) / stats_.uniformPaths : 0.0;
+  stats_.visiblePathFound = stats_.visiblePathFound || passCounters.visiblePaths > 0;
+  stats_.validPoints = valid;
+  stats_.meanRadius = valid ? radiusSum / valid : 0.0;
+  stats_.droppedNonFinite += passCounters.droppedNonFinite + points_.counters.droppedNonFinite;
+  for (int c = 0; c < kChainCount; ++c) {
+    ChainReport& r = stats_.chains[c];
+    if (!r.enabled) continue;
+    const ChainCounters& k = pooled.chain[c];
+    r.samplesIteration = k.samples;
+    r.samplesTotal += k.samples;
+    r.proposalsIteration = k.proposals;
+    r.acceptsIteration = k.accepts;
+    r.proposalsTotal += k.proposals;
+    r.acceptsTotal += k.accepts;
+    r.staleSteps += k.staleSteps;
+    r.splatWeight += k.splatWeight;
+    r.normalization = b[c];
+    r.normalizationHistory.push_back(b[c]);
+    double size = 0.0;
+    for (const auto& w : m.workers) size += w->replicas.adaptiveSize(c).size;
+    r.mutationSize = size / workerCount;
+  }
+  for (int i = 0; i < last; ++i) {
+    ExchangeReport& r = stats_.exchanges[i];
+    const ExchangeCounters& k = pooled.exchange[enabled[i]];
+    r.attemptsIteration = k.attempts;
+    r.acceptsIteration = k.accepts;
+    r.attemptsTotal += k.attempts;
+    r.acceptsTotal += k.accepts;
+  }
+  stats_.phaseIteration = phase;
+  stats_.phaseTotal.cameraPass += phase.cameraPass;
+  stats_.phaseTotal.gridBuild += phase.gridBuild;
+  stats_.phaseTotal.lightPass += phase.lightPass;
+  stats_.phaseTotal.filmUpdate += phase.filmUpdate;
+}
+
+}  // namespace quartet

@@ -1,0 +1,75 @@
+#pragma once
+// Progressive photon mapping driven by replica-exchange Metropolis chains: one iteration is
+// method.md §2 steps 1–8 — camera pass, hash grid, per-point importances, re-evaluation of the
+// chains' states, M rounds of seed Algorithm 1 per replica set, normalizations (seed Alg. 4),
+// the b_c/N_c scaling (seed Eq. 2), the SPPM update and the D_uni estimate. Uniform SPPM and RAPT
+// are the same loop with chains switched off (photon_methods.h).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "camera/measurement_points.h"
+#include "film/sppm_film.h"
+#include "integrator/photon_methods.h"
+#include "integrator/photon_stats.h"
+#include "mcmc/chain_mis.h"
+#include "scene/camera.h"
+#include "scene/embree_bvh.h"
+#include "scene/scene.h"
+
+namespace quartet {
+
+struct PhotonSettings {
+  std::string method = "fourchain";
+  int width = 256, height = 256;
+  uint64_t seed = 1;
+  int threads = 0;                     // 0: all cores; each thread runs its own replica set
+  uint64_t photonsPerIteration = 100000;  // M: rounds of seed Alg. 1 per iteration, all workers
+  double alpha = 0.7;                  // SPPM radius reduction
+  float radiusScale = 1.f;             // s0: r_0 = s0 × pixel footprint
+  int maxDepth = 16;
+  DirectLight direct = DirectLight::NextEvent;
+  float targetAcceptance = 0.234f;
+  float minMutation = 1e-4f, maxMutation = 0.5f, initialMutation = 0.1f;
+  std::optional<MisHeuristic> mis;     // default: the method's
+  bool lazySplat = false;
+  int burnIn = 0;
+  bool independentProposals = false;   // chains as independence samplers (a test switch)
+  int exchangeInterval = 1;            // replica exchanges every this many rounds (seed: 1)
+  float epsilonS = 1e-4f, epsilonD = 1e-4f;
+  int seedCandidates = 100000;         // method.md §7.1
+};
+
+// Returns an empty string when the settings can run, else one line saying what is wrong.
+std::string validatePhotonSettings(const PhotonSettings& s);
+
+class PhotonIntegrator {
+ public:
+  PhotonIntegrator(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera, const PhotonSettings& settings);
+  ~PhotonIntegrator();
+
+  void runIteration();
+  // Proposal-tier edits (architecture.md): target acceptance, mutation bounds, exchange
+  // schedule and M take effect from the next iteration, without a reset. Other fields of `s`
+  // are ignored (they need a new integrator). Returns a one-line problem, or "" when applied.
+  std::string applyProposalSettings(const PhotonSettings& s);
+  std::vector<float> radiance() const { return film_.radiance(); }
+  const SppmFilm& film() const { return film_; }
+  const PhotonStats& stats() const { return stats_; }
+  const PhotonSettings& settings() const { return settings_; }
+  const MeasurementPoints& measurementPoints() const { return points_; }
+
+ private:
+  struct Impl;
+  const Scene& scene_;
+  const EmbreeBvh& bvh_;
+  Camera camera_;
+  PhotonSettings settings_;
+  const PhotonMethod* method_;
+  MeasurementPoints points_;
+  SppmFilm film_;
+  PhotonStats stats_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace quartet

@@ -1,0 +1,55 @@
+#pragma once
+// What a photon method reports after each iteration (issue: "Statistics"): per chain, per
+// exchange pair, and for the iteration as a whole. A plain struct, copied into the session's
+// StatsSnapshot and written to PREFIX.json under "stats".
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mcmc/targets.h"
+
+namespace quartet {
+
+struct ChainReport {
+  bool enabled = false;
+  uint64_t samplesIteration = 0, samplesTotal = 0;  // N_c
+  uint64_t proposalsIteration = 0, acceptsIteration = 0;
+  uint64_t proposalsTotal = 0, acceptsTotal = 0;
+  uint64_t staleSteps = 0;
+  double mutationSize = 0.0;      // mean over workers
+  double normalization = 0.0;     // b_c this iteration (0: unknown)
+  std::vector<double> normalizationHistory;
+  double splatWeight = 0.0;       // expected-value weight splatted, all iterations
+};
+
+struct ExchangeReport {
+  uint64_t attemptsIteration = 0, acceptsIteration = 0;
+  uint64_t attemptsTotal = 0, acceptsTotal = 0;
+};
+
+struct PhaseSeconds {
+  double cameraPass = 0, gridBuild = 0, lightPass = 0, filmUpdate = 0;
+};
+
+struct PhotonStats {
+  std::string method;
+  uint64_t iterations = 0;
+  double elapsedSeconds = 0.0;
+  uint64_t lightPaths = 0, deposits = 0;
+  uint64_t uniformPaths = 0, uniformVisible = 0;
+  double visibleFraction = 0.0;  // of uniform paths, all iterations
+  bool visiblePathFound = false;
+  uint64_t validPoints = 0;      // this iteration
+  double meanRadius = 0.0;
+  uint64_t droppedNonFinite = 0;
+  std::array<ChainReport, kChainCount> chains{};
+  std::array<ExchangeReport, kChainCount - 1> exchanges{};  // L0–L1, L1–L2, L2–L3 (or next enabled)
+  PhaseSeconds phaseIteration, phaseTotal;
+};
+
+nlohmann::json toJson(const PhotonStats& s);
+
+}  // namespace quartet

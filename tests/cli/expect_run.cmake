@@ -1,0 +1,23 @@
+# Runs COMMAND (a ;-list) and checks its exit code (EXPECT_CODE), that stderr matches
+# EXPECT_STDERR (a regex, optional) in one line, and that FILES (optional ;-list) exist.
+# Usage: cmake -DCOMMAND=... -DEXPECT_CODE=2 -DEXPECT_STDERR=regex [-DFILES=a;b] -P expect_run.cmake
+execute_process(COMMAND ${COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+if(NOT code STREQUAL "${EXPECT_CODE}")
+  message(FATAL_ERROR "exit code ${code}, expected ${EXPECT_CODE}\nstdout: ${out}\nstderr: ${err}")
+endif()
+if(DEFINED EXPECT_STDERR)
+  if(NOT err MATCHES "${EXPECT_STDERR}")
+    message(FATAL_ERROR "stderr does not match '${EXPECT_STDERR}':\n${err}")
+  endif()
+  if(DEFINED ONE_LINE)
+    string(STRIP "${err}" stripped)
+    if(stripped MATCHES "\n")
+      message(FATAL_ERROR "error message is not one line:\n${err}")
+    endif()
+  endif()
+endif()
+foreach(f ${FILES})
+  if(NOT EXISTS "${f}")
+    message(FATAL_ERROR "expected output ${f} was not written")
+  endif()
+endforeach()

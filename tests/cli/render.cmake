@@ -1,0 +1,39 @@
+# quartet-render from the command line: outputs, usage errors and bad input (exit 2, one line).
+set(render $<TARGET_FILE:quartet-render>)
+set(expect ${CMAKE_CURRENT_LIST_DIR}/expect_run.cmake)
+set(out ${CMAKE_BINARY_DIR}/test-output/cli)
+set(scenes ${PROJECT_SOURCE_DIR}/assets/scenes)
+set(bad ${PROJECT_SOURCE_DIR}/tests/data/bad)
+
+function(quartet_cli_test name code regex)
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${ARGN}" -DEXPECT_CODE=${code}
+           "-DEXPECT_STDERR=${regex}" -DONE_LINE=1 -P ${expect})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
+# A render writes all three outputs; a second one to the same prefix is refused before rendering.
+add_test(NAME cli.render_pt COMMAND ${CMAKE_COMMAND}
+         "-DCOMMAND=${render};${scenes}/cornell-box.gltf;--spp;2;--width;16;--height;16;--out;${out}/pt;--overwrite;--quiet"
+         -DEXPECT_CODE=0 "-DFILES=${out}/pt.exr;${out}/pt.png;${out}/pt.json" -P ${expect})
+add_test(NAME cli.render_fourchain COMMAND ${CMAKE_COMMAND}
+         "-DCOMMAND=${render};${scenes}/cornell-box.gltf;--method;fourchain;--iterations;2;--photons;2000;--seed-candidates;1000;--width;16;--height;16;--out;${out}/fc;--overwrite;--quiet"
+         -DEXPECT_CODE=0 "-DFILES=${out}/fc.exr;${out}/fc.png;${out}/fc.json" -P ${expect})
+quartet_cli_test(refuses_overwrite 2 "already exists"
+                 ${render} ${scenes}/cornell-box.gltf --spp 1 --width 8 --height 8 --out ${out}/pt)
+set_tests_properties(cli.refuses_overwrite PROPERTIES DEPENDS cli.render_pt)
+set_tests_properties(cli.render_pt cli.render_fourchain cli.refuses_overwrite PROPERTIES LABELS cli)
+
+quartet_cli_test(help 0 "" ${render} --help)
+quartet_cli_test(missing_budget 2 "budget" ${render} ${scenes}/cornell-box.gltf --out ${out}/x)
+quartet_cli_test(two_budgets 2 "budget" ${render} ${scenes}/cornell-box.gltf --spp 1 --time 1 --out ${out}/x)
+quartet_cli_test(unknown_method 2 "unknown method 'mlt'" ${render} ${scenes}/cornell-box.gltf --method mlt --spp 1 --out ${out}/x)
+quartet_cli_test(zero_photons 2 "photons per iteration" ${render} ${scenes}/cornell-box.gltf --method sppm --iterations 1 --photons 0 --out ${out}/x)
+quartet_cli_test(alpha_out_of_range 2 "alpha" ${render} ${scenes}/cornell-box.gltf --method sppm --iterations 1 --alpha 1.5 --out ${out}/x)
+quartet_cli_test(negative_size 2 "image size" ${render} ${scenes}/cornell-box.gltf --spp 1 --width -4 --out ${out}/x)
+quartet_cli_test(huge_image 2 "image size" ${render} ${scenes}/cornell-box.gltf --spp 1 --width 100000 --out ${out}/x)
+quartet_cli_test(unknown_option 2 "see --help" ${render} ${scenes}/cornell-box.gltf --spp 1 --bogus --out ${out}/x)
+quartet_cli_test(missing_scene 2 "nope.gltf" ${render} ${out}/nope.gltf --spp 1 --out ${out}/x)
+quartet_cli_test(unknown_camera 2 "no camera named 'side'" ${render} ${scenes}/cornell-box.gltf --spp 1 --camera side --out ${out}/x)
+quartet_cli_test(no_lights 2 "no_lights.gltf.*no lights" ${render} ${bad}/no_lights.gltf --spp 1 --out ${out}/x)
+quartet_cli_test(truncated_json 2 "not_json.gltf" ${render} ${bad}/not_json.gltf --spp 1 --out ${out}/x)
+quartet_cli_test(nan_position 2 "nan_position.gltf" ${render} ${bad}/nan_position.gltf --spp 1 --out ${out}/x)
