@@ -95,7 +95,7 @@ TEST_P(ScaleTest, NoSelfIntersectionAndNoLeaks) {
     // Start anywhere inside, find a wall, then bounce from it many times; the odd start near a
     // corner is the worst case for leaks.
     vec3 o = (vec3(rng.uniform(), rng.uniform(), rng.uniform()) * 2.f - 1.f) * (h * 0.999f);
-    Ray ray{o, sampleUniformSphere(vec2(rng.uniform(), rng.uniform()))};
+    Ray ray{o, sampleUniformSphere(vec2{rng.uniform(), rng.uniform()})};
     for (int bounce = 0; bounce < 8; ++bounce) {
       RayHit rh;
       if (!bvh.intersect(ray, &rh)) {
@@ -104,7 +104,7 @@ TEST_P(ScaleTest, NoSelfIntersectionAndNoLeaks) {
       }
       SurfaceHit sh = makeSurfaceHit(s, ray, rh);
       // Reflect into the box: cosine lobe around the inward normal, including grazing angles.
-      vec3 dir = sh.shading.toWorld(sampleCosineHemisphere(vec2(rng.uniform(), rng.uniform())));
+      vec3 dir = sh.shading.toWorld(sampleCosineHemisphere(vec2{rng.uniform(), rng.uniform()}));
       Ray next = spawnRay(sh, dir);
       RayHit again;
       if (bvh.intersect(next, &again) && again.triangle / 2 == rh.triangle / 2) ++reHit;  // same face

@@ -67,7 +67,7 @@ TEST(AreaLightLi, InversePdfIntegratesToTheSolidAngleOfEachLight) {
   Rng rng(1);
   for (int i = 0; i < 200000; ++i) {
     LightLiSample ls;
-    bool ok = sampleLightLi(s, ref, rng.uniform(), vec2(rng.uniform(), rng.uniform()), &ls);
+    bool ok = sampleLightLi(s, ref, rng.uniform(), vec2{rng.uniform(), rng.uniform()}, &ls);
     est.add(ok ? 1.0 / ls.pdf : 0.0);
   }
   double omega = 0;
@@ -82,7 +82,7 @@ TEST(AreaLightLi, PdfFunctionMatchesTheSampler) {
   Rng rng(2);
   for (int i = 0; i < 1000; ++i) {
     LightLiSample ls;
-    ASSERT_TRUE(sampleLightLi(s, ref, rng.uniform(), vec2(rng.uniform(), rng.uniform()), &ls));
+    ASSERT_TRUE(sampleLightLi(s, ref, rng.uniform(), vec2{rng.uniform(), rng.uniform()}, &ls));
     // Which light was hit: the sampler's point lies on one of the two planes.
     int light = std::fabs(ls.pLight.y - 2.f) < 1e-4f ? 0 : 1;
     float pdf = areaLightLiPdf(s, light, ref, ls.pLight, vec3(0, -1, 0));
@@ -96,7 +96,7 @@ TEST(AreaLightLi, BackFaceIsDark) {
   Rng rng(3);
   LightLiSample ls;
   for (int i = 0; i < 100; ++i)
-    EXPECT_FALSE(sampleLightLi(s, vec3(0, 10, 0), 0.1f, vec2(rng.uniform(), rng.uniform()), &ls));
+    EXPECT_FALSE(sampleLightLi(s, vec3(0, 10, 0), 0.1f, vec2{rng.uniform(), rng.uniform()}, &ls));
 }
 
 TEST(AreaLightLe, ThroughputAveragesToTotalPowerAndDirectionsAreCosineDistributed) {
@@ -106,8 +106,8 @@ TEST(AreaLightLe, ThroughputAveragesToTotalPowerAndDirectionsAreCosineDistribute
   Rng rng(4);
   for (int i = 0; i < 200000; ++i) {
     LightLeSample le;
-    ASSERT_TRUE(sampleLightLe(s, rng.uniform(), vec2(rng.uniform(), rng.uniform()),
-                              vec2(rng.uniform(), rng.uniform()), &le));
+    ASSERT_TRUE(sampleLightLe(s, rng.uniform(), vec2{rng.uniform(), rng.uniform()},
+                              vec2{rng.uniform(), rng.uniform()}, &le));
     for (int c = 0; c < 3; ++c) beta[c].add(le.beta[c]);
     cosine.add(glm::dot(le.dir, le.n));
     choseSecond.add(le.light == 1);
@@ -155,7 +155,7 @@ TEST(PunctualLights, PointLightFollowsInverseSquareAndEmitsFourPiI) {
   Rng rng(5);
   MeanEstimate dirY;
   for (int i = 0; i < 20000; ++i) {
-    ASSERT_TRUE(sampleLightLe(s, rng.uniform(), vec2(rng.uniform(), rng.uniform()), vec2(rng.uniform(), rng.uniform()), &le));
+    ASSERT_TRUE(sampleLightLe(s, rng.uniform(), vec2{rng.uniform(), rng.uniform()}, vec2{rng.uniform(), rng.uniform()}, &le));
     EXPECT_NEAR(le.beta.b, 8.f * 4.f * kPi, 1e-3f);
     dirY.add(le.dir.y);
   }
@@ -183,7 +183,7 @@ TEST(PunctualLights, SpotLightFalloffAndEmittedPower) {
   Rng rng(6);
   for (int i = 0; i < 200000; ++i) {
     LightLeSample le;
-    ASSERT_TRUE(sampleLightLe(s, rng.uniform(), vec2(rng.uniform(), rng.uniform()), vec2(rng.uniform(), rng.uniform()), &le));
+    ASSERT_TRUE(sampleLightLe(s, rng.uniform(), vec2{rng.uniform(), rng.uniform()}, vec2{rng.uniform(), rng.uniform()}, &le));
     ASSERT_GE(glm::dot(le.dir, l.direction), l.cosOuter - 1e-5f);
     beta.add(le.beta.r);
   }
@@ -203,7 +203,7 @@ TEST(PunctualLights, DirectionalLightCoversTheSceneWithItsIrradiance) {
   Rng rng(7);
   for (int i = 0; i < 1000; ++i) {
     LightLeSample le;
-    ASSERT_TRUE(sampleLightLe(s, rng.uniform(), vec2(rng.uniform(), rng.uniform()), vec2(rng.uniform(), rng.uniform()), &le));
+    ASSERT_TRUE(sampleLightLe(s, rng.uniform(), vec2{rng.uniform(), rng.uniform()}, vec2{rng.uniform(), rng.uniform()}, &le));
     EXPECT_NEAR(le.beta.b, 8.f * kPi * radius * radius, 1e-3f * le.beta.b);
     EXPECT_GE(le.p.y, radius * 0.999f);
     EXPECT_LE(glm::length(vec2(le.p.x, le.p.z)), radius * 1.0001f);

@@ -27,7 +27,7 @@ float relativeError(vec3 a, vec3 b) {
 }
 
 vec3 randomUnit(Rng& rng) {
-  return sampleUniformSphere(vec2(rng.uniform(), rng.uniform()));
+  return sampleUniformSphere(vec2{rng.uniform(), rng.uniform()});
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -88,8 +88,8 @@ TEST(BsdfWorld, LeakRuleUsesGeometricNormal) {
   for (MaterialKind kind : {MaterialKind::Diffuse, MaterialKind::RoughDielectric}) {
     BsdfParams p = whiteParams(kind, 0.9f);
     for (int s = 0; s < 200000; ++s) {
-      vec3 a = sampleUniformSphere(vec2(rng.uniform(), rng.uniform()));
-      vec3 b = sampleUniformSphere(vec2(rng.uniform(), rng.uniform()));
+      vec3 a = sampleUniformSphere(vec2{rng.uniform(), rng.uniform()});
+      vec3 b = sampleUniformSphere(vec2{rng.uniform(), rng.uniform()});
       if (glm::dot(a, steep.ng) * glm::dot(a, steep.shading.n) <= 0.f) continue;  // wo on one side
       vec3 local =
           bsdfEval(p, steep.shading.toLocal(a), steep.shading.toLocal(b), TransportMode::Radiance);
