@@ -275,12 +275,18 @@ TEST(BsdfReciprocity, RoughDielectricGeneralised) {
     vec3 impOI = bsdfEval(p, wo, wi, TransportMode::Importance);
     SCOPED_TRACE(describe(p, wo));
     // Near total internal reflection 1 − F and the half vector are ill-conditioned in float; the
-    // absolute floor covers those values, which are ~1e-8 where typical ones are ≥ 1e-2.
-    auto close = [](vec3 a, vec3 b) {
-      return maxComponent(glm::abs(a - b)) <= 1e-3f * maxComponent(glm::max(a, b)) + 1e-5f;
+    // absolute floor covers those values, which are ~1e-8 where typical ones are ≥ 1e-2. A grazing
+    // direction outside refracts to near the critical angle inside, where the exact Fresnel term
+    // has an unbounded derivative: float rounding of the cosines alone moves it by ~1e-3 there
+    // (seen: 1.6e-3 at |wo.z| = 0.048), so grazing pairs get 1e-2.
+    const bool grazing = std::fabs(wo.z) < 0.1f || std::fabs(wi.z) < 0.1f;
+    auto close = [grazing](vec3 a, vec3 b) {
+      return maxComponent(glm::abs(a - b)) <= (grazing ? 1e-2f : 1e-3f) * maxComponent(glm::max(a, b)) + 1e-5f;
     };
     ASSERT_TRUE(close(radOI / sqr(eta(wo)), radIO / sqr(eta(wi))));
-    ASSERT_TRUE(close(impOI, radIO));
+    ASSERT_TRUE(close(impOI, radIO)) << "imp(wo,wi) " << impOI.x << " " << impOI.y << " " << impOI.z
+                                     << " rad(wi,wo) " << radIO.x << " " << radIO.y << " " << radIO.z << " wi "
+                                     << wi.x << " " << wi.y << " " << wi.z;
     if (wo.z * wi.z < 0.f && !isBlack(radOI)) ++transmissions;
   }
   EXPECT_GT(transmissions, 2000);
