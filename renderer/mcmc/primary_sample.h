@@ -18,10 +18,14 @@ namespace quartet {
 
 // Kelemen mutation as RAPT uses it (Hachisuka & Jensen 2011): v' = v ± ξ^(1/d + 1), sign ½/½,
 // wrapped into [0,1). Larger d gives larger steps; d is a chain's adaptive mutation size.
-inline float mutateCoordinate(float v, float d, Rng& rng) {
-  const float xi = rng.uniform();
-  const float delta = std::pow(xi, 1.f / d + 1.f);
-  float out = rng.uniform() < 0.5f ? v + delta : v - delta;
+// `exponent` = 1/d + 1, computed once per proposal. One 32-bit draw gives both the sign (top
+// bit) and ξ (the next 24 bits): the mutation is the hot inner step of every chain update.
+inline float mutationExponent(float d) { return 1.f / d + 1.f; }
+inline float mutateCoordinate(float v, float exponent, Rng& rng) {
+  const uint32_t bits = rng.nextU32();
+  const float xi = static_cast<float>((bits & 0x7fffffffu) >> 7) * 0x1p-24f;
+  const float delta = std::pow(xi, exponent);
+  float out = (bits >> 31) ? v + delta : v - delta;
   out -= std::floor(out);
   // floor wraps into [0,1], but rounding can give exactly 1 (v − tiny): fold it below 1.
   return out < 1.f ? out : 0x1.fffffep-1f;
@@ -42,6 +46,7 @@ class PrimarySample {
     touched_.clear();
     ++step_;
     size_ = d;
+    exponent_ = mutationExponent(d);
     proposing_ = true;
   }
   void accept() {
@@ -93,7 +98,7 @@ class PrimarySample {
   float applyMutations(float v, uint64_t n, Rng& rng) const {
     constexpr uint64_t kExactSteps = 256;
     if (n <= kExactSteps) {
-      for (uint64_t k = 0; k < n; ++k) v = mutateCoordinate(v, size_, rng);
+      for (uint64_t k = 0; k < n; ++k) v = mutateCoordinate(v, exponent_, rng);
       return v;
     }
     // 1 − E[cos 2πΔ] with ξ = e^(−y/p): (1/p) ∫₀^∞ (1 − cos 2πe^(−y)) e^(−y/p) dy. The integrand
@@ -128,6 +133,7 @@ class PrimarySample {
   std::vector<uint32_t> touched_;
   uint64_t step_ = 0;
   float size_ = 0.1f;
+  float exponent_ = mutationExponent(0.1f);
   bool proposing_ = false;
 };
 

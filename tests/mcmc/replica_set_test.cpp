@@ -83,18 +83,21 @@ TEST(ReplicaSet, NormalizationsConvergeToTheirIntegrals) {
     EXPECT_NEAR(b[c].mean, toy::kNorm[c], 4 * b[c].stdErr) << "chain " << c << " stdErr " << b[c].stdErr;
 }
 
-TEST(ReplicaSet, ChainStatesFollowTheirTargets) {
-  // Histogram of each chain's state over u0 (4 bins inside R) against T_c/b_c's marginal, by a
-  // chi-square over the pooled states of independent short runs (thinned: one state per run per
-  // 50 rounds, well past the toy chains' correlation length).
+// Histogram of each chain's state over u0 (5 bins across R) against T_c/b_c's marginal, by a
+// chi-square over the pooled states of independent runs (thinned: one state per run per 50
+// rounds, past the toy chains' correlation length). With `frozen` the mutations are as small as
+// allowed (d = 1e-4), so states move almost only by replica exchange: the product distribution
+// ∏ T_c/b_c must survive the exchanges alone.
+void expectStatesFollowTargets(bool frozen) {
   ChainConfig cfg;
+  if (frozen) cfg.minSize = cfg.maxSize = cfg.initialSize = 1e-4f;
   constexpr int kBins = 5;
   std::array<std::array<double, kBins>, kChainCount> counts{};
   int total = 0;
   for (int run = 0; run < 40; ++run) {
     Evaluator e;
-    ReplicaSet<Evaluator> set(cfg, 77 + run);
-    set.seed(e, 200, nullptr);
+    ReplicaSet<Evaluator> set(cfg, 77 + run + (frozen ? 1000 : 0));
+    set.seed(e, 2000, nullptr);  // seeds ∝ T_c: the chains start (nearly) in distribution
     ChainMisContext mis = misFor(cfg, 1, MisHeuristic::Power);
     ReplicaCounters k;
     for (int t = 0; t < 2000; ++t) {
@@ -123,9 +126,12 @@ TEST(ReplicaSet, ChainStatesFollowTheirTargets) {
       chi2 += (counts[c][i] - expected) * (counts[c][i] - expected) / expected;
     }
     // 4 degrees of freedom: P(χ² > 23.5) = 1e-4.
-    EXPECT_LT(chi2, 23.5) << "chain " << c;
+    EXPECT_LT(chi2, 23.5) << "chain " << c << (frozen ? " (exchanges only)" : "");
   }
 }
+
+TEST(ReplicaSet, ChainStatesFollowTheirTargets) { expectStatesFollowTargets(false); }
+TEST(ReplicaSet, ExchangesAlonePreserveTheProductDistribution) { expectStatesFollowTargets(true); }
 
 TEST(ReplicaSet, EstimateIsUnbiasedForEveryMethodAndSplatting) {
   struct Case {

@@ -1,0 +1,109 @@
+// quartet: the interactive progressive viewer. `quartet [SCENE.gltf] [render options]`.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "session/render_session.h"
+#include "viewer_window.h"
+
+namespace {
+
+using namespace quartet;
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "quartet: %s\n", message.c_str());
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  SessionSettings s;
+  s.scenePath = QUARTET_DEFAULT_SCENE;
+  s.photon.width = 512;
+  s.photon.height = 512;
+  DisplaySettings display;
+  ViewerOptions viewer;
+  std::string tonemap = "clamp", direct = "nee", mis;
+  PhotonSettings& p = s.photon;
+  CLI::App app{
+      "quartet: the interactive progressive renderer. Opens SCENE (default: the Cornell box) in a "
+      "window,\n"
+      "refines it until paused or the budget is reached. Keys: Space pause, R reset, F false "
+      "colour,\n"
+      "+/- exposure, Ctrl+S snapshot, Esc quit. Mouse: drag orbit, shift+drag pan, right drag "
+      "dolly,\n"
+      "wheel zoom, middle drag moves the image. Headless rendering: quartet-render."};
+  app.add_option("scene", s.scenePath, "glTF 2.0 scene (.gltf or .glb)")->capture_default_str();
+  app.add_option("--method", s.method, "pt, sppm, rapt, fourchain, l0l3, l0l1l3, fourchain-nomis")
+      ->capture_default_str();
+  app.add_option("--width", p.width, "image width")->capture_default_str();
+  app.add_option("--height", p.height, "image height")->capture_default_str();
+  app.add_option("--photons", p.photonsPerIteration, "M: light paths per iteration")
+      ->capture_default_str();
+  app.add_option("--alpha", p.alpha, "SPPM radius reduction")->capture_default_str();
+  app.add_option("--radius-scale", p.radiusScale, "initial radius = scale x pixel footprint")
+      ->capture_default_str();
+  app.add_option("--direct", direct, "nee or photons")->capture_default_str();
+  app.add_option("--target-acceptance", p.targetAcceptance, "adaptive mutation target")
+      ->capture_default_str();
+  app.add_option("--mutation-min", p.minMutation, "smallest mutation size")->capture_default_str();
+  app.add_option("--mutation-max", p.maxMutation, "largest mutation size")->capture_default_str();
+  app.add_option("--mutation-initial", p.initialMutation, "initial mutation size")
+      ->capture_default_str();
+  app.add_option("--mis", mis, "chain MIS heuristic: power or balance (default: the method's)");
+  app.add_option("--seed", p.seed, "random seed")->capture_default_str();
+  app.add_option("--threads", p.threads, "worker threads, 0 = all cores")->capture_default_str();
+  app.add_option("--max-depth", p.maxDepth, "maximum scattering events")->capture_default_str();
+  app.add_option("--camera", s.cameraSpec, "glTF camera by index or name");
+  app.add_option("--iterations", s.budgetIterations, "budget: pause after N iterations (0 = none)");
+  app.add_option("--time", s.budgetSeconds,
+                 "budget: pause after S seconds of rendering (0 = none)");
+  app.add_option("--exposure", display.exposureStops, "display exposure in stops")
+      ->capture_default_str();
+  app.add_option("--tonemap", tonemap, "clamp or aces")->capture_default_str();
+  app.add_option("--snapshot-dir", s.snapshotFolder, "folder for Ctrl+S snapshots and autosaves")
+      ->capture_default_str();
+  app.add_option("--autosave-seconds", s.autosaveSeconds,
+                 "autosave every S seconds of rendering (0 = off)");
+  app.add_option("--autosave-iterations", s.autosaveIterations,
+                 "autosave every N iterations (0 = off)");
+  app.add_option("--reference", viewer.reference,
+                 "reference EXR for the Convergence panel and difference views");
+  app.add_option("--window-width", viewer.windowWidth, "window width")->capture_default_str();
+  app.add_option("--window-height", viewer.windowHeight, "window height")->capture_default_str();
+  app.add_flag("--paused", viewer.startPaused, "start paused (Space plays)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(std::string(e.what()) + " (see --help)");
+  }
+  if (direct != "nee" && direct != "photons")
+    return fail("unknown --direct '" + direct + "' (nee, photons)");
+  p.direct = direct == "nee" ? DirectLight::NextEvent : DirectLight::Photons;
+  if (mis == "power")
+    p.mis = MisHeuristic::Power;
+  else if (mis == "balance")
+    p.mis = MisHeuristic::Balance;
+  else if (!mis.empty())
+    return fail("unknown --mis '" + mis + "' (power, balance)");
+  if (auto curve = parseToneCurve(tonemap))
+    display.curve = *curve;
+  else
+    return fail("unknown --tonemap '" + tonemap + "' (clamp, aces)");
+  if (std::string problem = validateSessionSettings(s); !problem.empty()) return fail(problem);
+  if (viewer.windowWidth < 64 || viewer.windowHeight < 64)
+    return fail("the window must be at least 64x64");
+
+  const char* x11 = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((!x11 || !*x11) && (!wayland || !*wayland))
+    return fail(
+        "no display (DISPLAY is not set): to render headless use quartet-render SCENE --out PREFIX "
+        "--iterations N");
+  return runViewer(s, display, viewer);
+}
