@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 
+#include "bench_clock.h"
 #include "integrator/photon_integrator.h"
 #include "scene/camera_select.h"
 #include "scene/gltf_loader.h"
@@ -17,12 +18,6 @@
 namespace {
 
 using namespace quartet;
-
-double cpuSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <vector>
 
+#include "bench_clock.h"
 #include "integrator/path_tracer.h"
 #include "sampling/rng.h"
 #include "sampling/warp.h"
@@ -21,14 +22,6 @@ namespace {
 
 using namespace quartet;
 
-double cpuSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-double wallSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 struct Timing {
   double wall = 0, cpu = 0;
