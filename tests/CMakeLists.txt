@@ -6,6 +6,12 @@ file(GLOB QUARTET_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${QUARTET_TEST_DIRS})
   if(IS_DIRECTORY ${dir})
     get_filename_component(name ${dir} NAME)
+    # A folder with its own CMakeLists.txt needs its own link set (gl/: OSMesa, never with
+    # glvnd or glfw, deps.md pitfall 4; gui/: Xvfb end-to-end tests of the viewer).
+    if(EXISTS ${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+      continue()
+    endif()
     file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
     if(sources)
       add_executable(test_${name} ${sources})
