@@ -1,0 +1,517 @@
+#include "session/render_session.h"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+
+#include "io/exr_io.h"
+#include "metrics/error_metrics.h"
+#include "scene/camera_select.h"
+#include "scene/gltf_loader.h"
+#include "scene/scene_error.h"
+
+namespace quartet {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+double rate(uint64_t accepts, uint64_t attempts) {
+  return attempts ? static_cast<double>(accepts) / static_cast<double>(attempts) : 0.0;
+}
+
+template <typename T>
+void thinByTwo(std::vector<T>& v) {
+  size_t kept = 0;
+  for (size_t i = 0; i < v.size(); i += 2) v[kept++] = v[i];
+  v.resize(kept);
+}
+
+}  // namespace
+
+struct RenderSession::Requests {
+  std::vector<SessionEdit> edits;
+  bool step = false;
+  int snapshots = 0;
+  std::optional<std::string> reference;
+  bool any() const { return !edits.empty() || step || snapshots > 0 || reference.has_value(); }
+};
+
+SessionEdit makeEdit(EditTier tier, std::string what,
+                     std::function<void(SessionSettings&, DisplaySettings&)> apply) {
+  SessionEdit e;
+  e.tier = tier;
+  e.what = std::move(what);
+  e.apply = std::move(apply);
+  return e;
+}
+
+SessionEdit makeCameraEdit(CameraMove move) {
+  SessionEdit e;
+  e.tier = EditTier::Scene;
+  e.camera = move;
+  return e;
+}
+
+std::string validateSessionSettings(const SessionSettings& s) {
+  if (s.scenePath.empty()) return "no scene given";
+  if (!s.pathTracer() && !findPhotonMethod(s.method)) return "unknown method '" + s.method + "'";
+  const PhotonSettings& p = s.photon;
+  if (p.width < 1 || p.height < 1 || p.width > 16384 || p.height > 16384)
+    return "image size " + std::to_string(p.width) + "x" + std::to_string(p.height) +
+           " is outside 1..16384";
+  if (p.maxDepth < 1 || p.maxDepth > 1024) return "max depth must be in 1..1024";
+  if (p.threads < 0 || p.threads > 1024) return "threads must be in 0..1024 (0 = all cores)";
+  if (!(s.budgetSeconds >= 0.0) || !std::isfinite(s.budgetSeconds))
+    return "the time budget must be >= 0";
+  if (!(s.autosaveSeconds >= 0.0) || !std::isfinite(s.autosaveSeconds))
+    return "the autosave period must be >= 0";
+  if (!s.pathTracer()) {
+    PhotonSettings check = p;
+    check.method = s.method;
+    return validatePhotonSettings(check);
+  }
+  return {};
+}
+
+RenderSession::RenderSession(SessionSettings settings, DisplaySettings display, SessionLog* log)
+    : log_(log),
+      settings_(std::move(settings)),
+      display_(display),
+      requests_(std::make_unique<Requests>()) {
+  if (!settings_.pathTracer()) settings_.photon.method = settings_.method;
+  // The first runOnce() loads the scene as a scene-tier edit, on the render thread, so the
+  // window opens at once.
+  SessionEdit load;
+  load.tier = EditTier::Scene;
+  load.reloadScene = true;
+  requests_->edits.push_back(std::move(load));
+}
+
+RenderSession::~RenderSession() = default;
+
+void RenderSession::post(SessionEdit edit) {
+  {
+    std::lock_guard lock(mutex_);
+    requests_->edits.push_back(std::move(edit));
+  }
+  wake_.notify_one();
+}
+
+void RenderSession::setPaused(bool paused) {
+  paused_.store(paused);
+  wake_.notify_one();
+}
+
+void RenderSession::requestStep() {
+  {
+    std::lock_guard lock(mutex_);
+    requests_->step = true;
+  }
+  paused_.store(true);
+  wake_.notify_one();
+}
+
+void RenderSession::requestSnapshot() {
+  {
+    std::lock_guard lock(mutex_);
+    ++requests_->snapshots;
+  }
+  wake_.notify_one();
+}
+
+void RenderSession::requestReference(std::string path) {
+  {
+    std::lock_guard lock(mutex_);
+    requests_->reference = std::move(path);
+  }
+  wake_.notify_one();
+}
+
+void RenderSession::requestStop() {
+  stop_.store(true);
+  wake_.notify_one();
+}
+
+void RenderSession::run() {
+  while (!stop_.load()) {
+    if (runOnce()) continue;
+    std::unique_lock lock(mutex_);
+    // Sleep until there is something to do; the timeout only bounds the cost of a lost wake-up.
+    wake_.wait_for(lock, std::chrono::milliseconds(100), [&] {
+      return stop_.load() || requests_->any() || (!paused_.load() && scene_ && !budgetReached_);
+    });
+  }
+}
+
+bool RenderSession::runOnce() {
+  bool step = false;
+  {
+    std::lock_guard lock(mutex_);
+    step = requests_->step;
+    requests_->step = false;
+  }
+  drainRequests();
+  if (!scene_ || (!photon_ && !tracer_)) return false;
+  checkBudget();
+  if (!step && (paused_.load() || budgetReached_)) return false;
+  iterate();
+  checkBudget();
+  publish();
+  return true;
+}
+
+void RenderSession::drainRequests() {
+  Requests taken;
+  {
+    std::lock_guard lock(mutex_);
+    std::swap(taken, *requests_);
+  }
+  if (taken.reference) loadReference(*taken.reference);
+  if (!taken.edits.empty()) applyEdits(taken.edits);
+  for (int i = 0; i < taken.snapshots; ++i) writeSnapshot(SnapshotKind::Manual);
+}
+
+void RenderSession::applyEdits(std::vector<SessionEdit>& edits) {
+  SessionSettings next = settings_;
+  DisplaySettings nextDisplay = display_;
+  CameraRig nextRig = rig_;
+  bool reload = false;
+  std::optional<EditTier> highest;
+  for (SessionEdit& edit : edits) {
+    SessionSettings trial = next;
+    DisplaySettings trialDisplay = nextDisplay;
+    if (edit.apply) edit.apply(trial, trialDisplay);
+    if (!trial.pathTracer()) trial.photon.method = trial.method;
+    if (std::string problem = validateSessionSettings(trial); !problem.empty()) {
+      log_->warning("edit '" + edit.what + "' refused: " + problem);
+      continue;
+    }
+    next = std::move(trial);
+    nextDisplay = trialDisplay;
+    if (edit.camera) {
+      const CameraMove& m = *edit.camera;
+      if (m.kind == CameraMove::Kind::Orbit) nextRig = orbitCamera(nextRig, m.a, m.b);
+      if (m.kind == CameraMove::Kind::Pan) nextRig = panCamera(nextRig, m.a, m.b);
+      if (m.kind == CameraMove::Kind::Dolly) nextRig = dollyCamera(nextRig, m.a);
+    }
+    reload = reload || edit.reloadScene;
+    ++appliedEdits_[static_cast<int>(edit.tier)];
+    if (!highest || edit.tier > *highest) highest = edit.tier;
+    if (!edit.what.empty()) {
+      std::string line = std::string(editTierName(edit.tier)) + " edit: " + edit.what;
+      log_->info(line);
+    }
+  }
+  if (!highest) return;
+  const bool sceneChanged =
+      next.scenePath != settings_.scenePath || next.cameraSpec != settings_.cameraSpec;
+  if (*highest == EditTier::Scene && (reload || sceneChanged || !scene_)) {
+    if (!loadScene(next)) {
+      // Keep what was there, with the new non-scene settings.
+      next.scenePath = settings_.scenePath;
+      next.cameraSpec = settings_.cameraSpec;
+    }
+  } else if (*highest == EditTier::Scene) {
+    rig_ = nextRig;
+  }
+  settings_ = std::move(next);
+  display_ = nextDisplay;
+  if (*highest == EditTier::Display || !scene_) return;
+  if (*highest == EditTier::Proposal && (tracer_ || photon_)) {
+    // Proposal settings reach the running chains from the next iteration, no reset; the path
+    // tracer has none.
+    if (tracer_) return;
+    const std::string problem = photon_->applyProposalSettings(settings_.photon);
+    if (problem.empty()) return;
+    log_->warning("proposal edit needs a reset: " + problem);
+  }
+  buildIntegrator();
+}
+
+bool RenderSession::loadScene(const SessionSettings& next) {
+  const auto t0 = Clock::now();
+  try {
+    auto scene = std::make_unique<Scene>(loadGltfScene(next.scenePath));
+    std::vector<std::string> warnings = scene->warnings;
+    const Camera camera = selectCamera(*scene, next.cameraSpec, &warnings);
+    // The integrators reference the old scene: drop them before it goes.
+    photon_.reset();
+    tracer_.reset();
+    bvh_.reset();
+    bvh_ = std::make_unique<EmbreeBvh>(*scene);
+    scene_ = std::move(scene);
+    rig_ = makeCameraRig(camera, scene_->bounds);
+    sceneWarnings_ = warnings;
+    ++sceneGeneration_;
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "loaded %s in %.2fs: %zu triangles, %zu lights, camera '%s'; effects: %s",
+                  next.scenePath.c_str(), secondsSince(t0), scene_->triangles.size(),
+                  scene_->lights.size(), camera.name.c_str(), scene_->effects.describe().c_str());
+    log_->info(line);
+    for (const std::string& w : warnings) log_->warning(w);
+    for (const std::string& ext : scene_->effects.ignoredExtensions)
+      log_->warning("unsupported extension ignored: " + ext);
+    return true;
+  } catch (const std::exception& e) {
+    log_->error(std::string("cannot load scene: ") + e.what());
+    return false;
+  }
+}
+
+bool RenderSession::buildIntegrator() {
+  photon_.reset();
+  tracer_.reset();
+  try {
+    if (settings_.pathTracer()) {
+      PathTracerSettings ps;
+      ps.width = settings_.photon.width;
+      ps.height = settings_.photon.height;
+      ps.maxDepth = settings_.photon.maxDepth;
+      ps.seed = settings_.photon.seed;
+      ps.threads = settings_.photon.threads;
+      tracer_ = std::make_unique<PathTracer>(*scene_, *bvh_, rig_.camera, ps);
+    } else {
+      photon_ = std::make_unique<PhotonIntegrator>(*scene_, *bvh_, rig_.camera, settings_.photon);
+    }
+  } catch (const std::exception& e) {
+    log_->error(std::string("cannot start the integrator: ") + e.what());
+    return false;
+  }
+  ++integratorGeneration_;
+  elapsed_ = 0.0;
+  lastAutosave_ = 0.0;
+  history_.clear();
+  warnedNoVisiblePath_ = false;
+  droppedReported_ = 0;
+  budgetReached_ = false;
+  return true;
+}
+
+void RenderSession::iterate() {
+  const auto t0 = Clock::now();
+  if (tracer_) {
+    tracer_->renderPass();
+  } else {
+    photon_->runIteration();
+  }
+  lastIterationSeconds_ = secondsSince(t0);
+  elapsed_ += lastIterationSeconds_;
+
+  if (photon_) {
+    const PhotonStats& st = photon_->stats();
+    if (!st.visiblePathFound && !warnedNoVisiblePath_ && st.iterations >= 1) {
+      log_->warning("no visible light path found yet");
+      warnedNoVisiblePath_ = true;
+    }
+    if (st.droppedNonFinite > droppedReported_) {
+      log_->warning(std::to_string(st.droppedNonFinite - droppedReported_) +
+                    " non-finite contributions dropped");
+      droppedReported_ = st.droppedNonFinite;
+    }
+  } else if (tracer_->stats().droppedNonFinite > droppedReported_) {
+    log_->warning(std::to_string(tracer_->stats().droppedNonFinite - droppedReported_) +
+                  " non-finite samples dropped");
+    droppedReported_ = tracer_->stats().droppedNonFinite;
+  }
+}
+
+void RenderSession::recordHistory(const Image& image) {
+  StatsHistory& h = history_;
+  const uint64_t iterations =
+      photon_ ? photon_->stats().iterations : tracer_->film().samplesPerPixel();
+  if (iterations % h.stride != 0) return;
+  h.seconds.push_back(static_cast<float>(elapsed_));
+  if (photon_) {
+    const PhotonStats& st = photon_->stats();
+    for (int c = 0; c < kChainCount; ++c) {
+      const ChainReport& r = st.chains[c];
+      h.normalization[c].push_back(static_cast<float>(r.normalization));
+      h.acceptance[c].push_back(static_cast<float>(rate(r.acceptsIteration, r.proposalsIteration)));
+    }
+    for (int p = 0; p < kChainCount - 1; ++p) {
+      const ExchangeReport& r = st.exchanges[p];
+      h.swapRate[p].push_back(static_cast<float>(rate(r.acceptsIteration, r.attemptsIteration)));
+    }
+  }
+  if (reference_ && reference_->width == image.width && reference_->height == image.height) {
+    const ErrorMetrics m = computeErrorMetrics(image.rgb, reference_->rgb);
+    h.error.push_back({elapsed_, iterations, m.relMse, m.rmse});
+  }
+  if (h.seconds.size() >= kHistoryCapacity) {
+    thinByTwo(h.seconds);
+    for (auto& v : h.normalization) thinByTwo(v);
+    for (auto& v : h.acceptance) thinByTwo(v);
+    for (auto& v : h.swapRate) thinByTwo(v);
+    h.stride *= 2;
+  }
+  if (h.error.size() >= kHistoryCapacity) thinByTwo(h.error);
+}
+
+void RenderSession::publish() {
+  auto frame = std::make_shared<SessionFrame>();
+  frame->image.width = settings_.photon.width;
+  frame->image.height = settings_.photon.height;
+  const size_t pixels = frame->image.pixelCount();
+  StatsSnapshot& s = frame->stats;
+  if (photon_) {
+    frame->image.rgb = photon_->radiance();
+    frame->radius = photon_->film().radii();
+    frame->sampleCount.resize(pixels);
+    const auto sppm = photon_->film().pixels();
+    for (size_t i = 0; i < pixels; ++i) frame->sampleCount[i] = static_cast<float>(sppm[i].n);
+    s.photon = photon_->stats();
+    s.iterations = s.photon.iterations;
+    s.lightPathsPerSecond =
+        elapsed_ > 0.0 ? static_cast<double>(s.photon.lightPaths) / elapsed_ : 0.0;
+  } else {
+    frame->image.rgb = tracer_->film().meanRgb();
+    s.pathTracer = tracer_->stats();
+    s.iterations = tracer_->film().samplesPerPixel();
+    frame->sampleCount.assign(pixels, static_cast<float>(s.iterations));
+    s.lightPathsPerSecond =
+        elapsed_ > 0.0 ? static_cast<double>(s.pathTracer.samples) / elapsed_ : 0.0;
+  }
+  recordHistory(frame->image);
+  s.settings = settings_;
+  s.sceneName = settings_.scenePath;
+  s.cameraName = rig_.camera.name;
+  s.effects = scene_->effects.describe();
+  s.integratorGeneration = integratorGeneration_;
+  s.sceneGeneration = sceneGeneration_;
+  s.appliedEdits = appliedEdits_;
+  s.elapsedSeconds = elapsed_;
+  s.iterationSeconds = lastIterationSeconds_;
+  s.paused = paused_.load();
+  s.budgetReached = budgetReached_;
+  s.history = history_;
+  s.referencePath = referencePath_;
+  if (reference_ && reference_->width == frame->image.width &&
+      reference_->height == frame->image.height)
+    frame->reference = reference_;
+  if (sequence_ == 0) {
+    char line[96];
+    std::snprintf(line, sizeof line, "first iteration done in %.2fs", lastIterationSeconds_);
+    log_->info(line);
+  }
+  frame->sequence = ++sequence_;
+  frames_.publish(std::move(frame));
+
+  const uint64_t n = s.iterations;
+  const bool byIterations =
+      settings_.autosaveIterations > 0 && n % settings_.autosaveIterations == 0;
+  const bool bySeconds =
+      settings_.autosaveSeconds > 0.0 && elapsed_ - lastAutosave_ >= settings_.autosaveSeconds;
+  if (byIterations || bySeconds) {
+    lastAutosave_ = elapsed_;
+    writeSnapshot(SnapshotKind::Autosave);
+  }
+}
+
+void RenderSession::checkBudget() {
+  if (budgetReached_) {
+    // A raised budget lets the render continue.
+    const uint64_t n = photon_   ? photon_->stats().iterations
+                       : tracer_ ? tracer_->film().samplesPerPixel()
+                                 : 0;
+    const bool stillReached =
+        (settings_.budgetIterations > 0 && n >= settings_.budgetIterations) ||
+        (settings_.budgetSeconds > 0.0 && elapsed_ >= settings_.budgetSeconds);
+    budgetReached_ = stillReached;
+    return;
+  }
+  const uint64_t n = photon_   ? photon_->stats().iterations
+                     : tracer_ ? tracer_->film().samplesPerPixel()
+                               : 0;
+  if ((settings_.budgetIterations > 0 && n >= settings_.budgetIterations) ||
+      (settings_.budgetSeconds > 0.0 && elapsed_ >= settings_.budgetSeconds)) {
+    budgetReached_ = true;
+    char line[160];
+    std::snprintf(line, sizeof line, "budget reached: %llu iterations in %.1fs",
+                  static_cast<unsigned long long>(n), elapsed_);
+    log_->info(line);
+  }
+}
+
+void RenderSession::loadReference(const std::string& path) {
+  if (path.empty()) {
+    reference_.reset();
+    referencePath_.clear();
+    log_->info("reference unloaded");
+    return;
+  }
+  try {
+    auto image = std::make_shared<Image>(readExr(path));
+    if (image->width != settings_.photon.width || image->height != settings_.photon.height)
+      log_->warning("reference " + path + " is " + std::to_string(image->width) + "x" +
+                    std::to_string(image->height) + ", the render " +
+                    std::to_string(settings_.photon.width) + "x" +
+                    std::to_string(settings_.photon.height) +
+                    ": no error metrics until the sizes match");
+    else
+      log_->info("reference loaded: " + path);
+    reference_ = std::move(image);
+    referencePath_ = path;
+    history_.error.clear();
+  } catch (const std::exception& e) {
+    log_->error(std::string("cannot load reference: ") + e.what());
+  }
+}
+
+std::filesystem::path snapshotPrefix(const std::filesystem::path& folder,
+                                     const std::string& scenePath, const std::string& method,
+                                     uint64_t iterations) {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  const std::string base = std::filesystem::path(scenePath).stem().string() + "-" + method + "-" +
+                           stamp + "-i" + std::to_string(iterations);
+  auto taken = [&](const std::string& name) {
+    for (const char* ext : {".exr", ".png", ".json"})
+      if (std::filesystem::exists(folder / (name + ext))) return true;
+    return false;
+  };
+  std::string name = base;
+  for (int k = 2; taken(name); ++k) name = base + "-" + std::to_string(k);
+  return folder / name;
+}
+
+void RenderSession::writeSnapshot(SnapshotKind kind) {
+  const std::shared_ptr<const SessionFrame> frame = frames_.latest();
+  if (!frame) {
+    log_->warning("nothing to save yet: no iteration has finished");
+    return;
+  }
+  const StatsSnapshot& s = frame->stats;
+  try {
+    const auto prefix = snapshotPrefix(settings_.snapshotFolder, s.settings.scenePath,
+                                       s.settings.method, s.iterations);
+    nlohmann::json j;
+    j["quartet"] = "0.1";
+    j["scene"] = s.settings.scenePath;
+    j["camera"] = s.cameraName;
+    j["effects"] = s.effects;
+    j["warnings"] = sceneWarnings_;
+    j["settings"] = settingsJson(s.settings);
+    j["stats"] = statsJson(s);
+    j["viewer"] = {{"snapshot", kind == SnapshotKind::Manual ? "manual" : "autosave"},
+                   {"display", displayJson(display_)},
+                   {"reference", s.referencePath}};
+    j["timings"] = {{"renderSeconds", s.elapsedSeconds}};
+    lastSnapshot_ = writeOutputs(prefix, frame->image, j, display_.exposureStops, Overwrite::No,
+                                 display_.curve);
+    snapshotsWritten_.fetch_add(1);
+    log_->info(std::string(kind == SnapshotKind::Manual ? "snapshot" : "autosave") +
+               " written: " + lastSnapshot_.exr.string() + ", " + lastSnapshot_.png.string() +
+               ", " + lastSnapshot_.json.string());
+  } catch (const std::exception& e) {
+    log_->error(std::string("snapshot failed: ") + e.what());
+  }
+}
+
+}  // namespace quartet

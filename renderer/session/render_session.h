@@ -1,0 +1,141 @@
+#pragma once
+// The RenderSession (architecture.md "Threads", "Edit tiers"): owns the scene, its BVH, the
+// camera and the current integrator; runs one iteration at a time on the render thread; drains
+// an edit queue between iterations, applying each edit in its tier; publishes an immutable
+// SessionFrame after every iteration. Everything marked "any thread" is safe to call from the
+// GUI while the render thread runs; the rest belongs to the render thread (or a test driving
+// the session without one).
+#include <atomic>
+#include <condition_variable>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "integrator/path_tracer.h"
+#include "integrator/photon_integrator.h"
+#include "io/output_set.h"
+#include "scene/embree_bvh.h"
+#include "scene/scene.h"
+#include "session/camera_control.h"
+#include "session/frame_exchange.h"
+#include "session/session_log.h"
+#include "session/session_settings.h"
+#include "session/stats_snapshot.h"
+
+namespace quartet {
+
+struct CameraMove {
+  enum class Kind : uint8_t { Orbit, Pan, Dolly };
+  Kind kind = Kind::Orbit;
+  float a = 0.f, b = 0.f;  // orbit: yaw, pitch (radians); pan: dx, dy (fractions); dolly: factor
+};
+
+struct SessionEdit {
+  EditTier tier = EditTier::Display;
+  std::string what;  // for the log; empty: not logged (camera drags)
+  std::function<void(SessionSettings&, DisplaySettings&)> apply;  // may be empty
+  std::optional<CameraMove> camera;                               // scene tier
+  bool reloadScene = false;                                       // scene tier: read the file again
+};
+
+SessionEdit makeEdit(EditTier tier, std::string what,
+                     std::function<void(SessionSettings&, DisplaySettings&)> apply);
+SessionEdit makeCameraEdit(CameraMove move);
+
+enum class SnapshotKind : uint8_t { Manual, Autosave };
+
+class RenderSession {
+ public:
+  RenderSession(SessionSettings settings, DisplaySettings display, SessionLog* log);
+  ~RenderSession();
+  RenderSession(const RenderSession&) = delete;
+  RenderSession& operator=(const RenderSession&) = delete;
+
+  // Any thread.
+  void post(SessionEdit edit);
+  void setPaused(bool paused);
+  bool paused() const { return paused_.load(); }
+  void requestStep();                       // one iteration, then paused
+  void requestSnapshot();                   // written from the latest published frame
+  void requestReference(std::string path);  // "" unloads
+  void requestStop();
+  FrameExchange& frames() { return frames_; }
+  SessionLog& log() { return *log_; }
+  uint64_t snapshotsWritten() const { return snapshotsWritten_.load(); }
+
+  // The render thread's loop, until requestStop().
+  void run();
+  // One turn of the loop: applies queued edits and requests, then runs one iteration unless
+  // paused, the budget is reached or no scene is loaded. Returns whether it ran an iteration.
+  bool runOnce();
+
+  // Render thread (or a test without one).
+  const SessionSettings& settings() const { return settings_; }
+  const DisplaySettings& display() const { return display_; }
+  const CameraRig& cameraRig() const { return rig_; }
+  bool sceneLoaded() const { return scene_ != nullptr; }
+  // The last snapshot's files (empty before the first).
+  const OutputSet& lastSnapshot() const { return lastSnapshot_; }
+  const std::array<uint64_t, kEditTierCount>& appliedEdits() const { return appliedEdits_; }
+  uint64_t integratorGeneration() const { return integratorGeneration_; }
+  uint64_t sceneGeneration() const { return sceneGeneration_; }
+
+ private:
+  struct Requests;
+  void drainRequests();
+  void applyEdits(std::vector<SessionEdit>& edits);
+  bool loadScene(const SessionSettings& next);
+  bool buildIntegrator();
+  void iterate();
+  void publish();
+  void recordHistory(const Image& image);
+  void checkBudget();
+  void writeSnapshot(SnapshotKind kind);
+  void loadReference(const std::string& path);
+
+  SessionLog* log_;
+  SessionSettings settings_;
+  DisplaySettings display_;
+
+  // Render-thread state. Destruction order matters: integrators hold references to the BVH and
+  // scene, so they are declared after them.
+  std::unique_ptr<Scene> scene_;
+  std::unique_ptr<EmbreeBvh> bvh_;
+  std::vector<std::string> sceneWarnings_;
+  CameraRig rig_;
+  std::unique_ptr<PhotonIntegrator> photon_;
+  std::unique_ptr<PathTracer> tracer_;
+  uint64_t integratorGeneration_ = 0, sceneGeneration_ = 0;
+  std::array<uint64_t, kEditTierCount> appliedEdits_{};
+  double elapsed_ = 0.0, lastIterationSeconds_ = 0.0;
+  double lastAutosave_ = 0.0;
+  StatsHistory history_;
+  std::shared_ptr<const Image> reference_;
+  std::string referencePath_;
+  bool warnedNoVisiblePath_ = false;
+  uint64_t droppedReported_ = 0;
+  bool budgetReached_ = false;
+  uint64_t sequence_ = 0;
+  OutputSet lastSnapshot_;
+
+  // Shared with other threads.
+  std::unique_ptr<Requests> requests_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::atomic<bool> paused_{false};
+  std::atomic<bool> stop_{false};
+  std::atomic<uint64_t> snapshotsWritten_{0};
+  FrameExchange frames_;
+};
+
+// The prefix of a snapshot: FOLDER/SCENE-METHOD-YYYYMMDD-HHMMSS-iN, with -2, -3, ... appended
+// when files of that name exist already.
+std::filesystem::path snapshotPrefix(const std::filesystem::path& folder,
+                                     const std::string& scenePath, const std::string& method,
+                                     uint64_t iterations);
+
+}  // namespace quartet

@@ -1,0 +1,74 @@
+#include "session/stats_snapshot.h"
+
+namespace quartet {
+
+nlohmann::json settingsJson(const SessionSettings& s) {
+  const PhotonSettings& p = s.photon;
+  nlohmann::json j = {{"method", s.method},
+                      {"width", p.width},
+                      {"height", p.height},
+                      {"seed", p.seed},
+                      {"threads", p.threads},
+                      {"maxDepth", p.maxDepth},
+                      {"camera", s.cameraSpec},
+                      {"budgetIterations", s.budgetIterations},
+                      {"budgetSeconds", s.budgetSeconds}};
+  if (!s.pathTracer()) {
+    j.update({{"photonsPerIteration", p.photonsPerIteration},
+              {"alpha", p.alpha},
+              {"radiusScale", p.radiusScale},
+              {"direct", p.direct == DirectLight::NextEvent ? "nee" : "photons"},
+              {"targetAcceptance", p.targetAcceptance},
+              {"mutationMin", p.minMutation},
+              {"mutationMax", p.maxMutation},
+              {"mutationInitial", p.initialMutation},
+              {"mis", !p.mis                            ? "method default"
+                      : *p.mis == MisHeuristic::Balance ? "balance"
+                                                        : "power"},
+              {"lazySplat", p.lazySplat},
+              {"burnIn", p.burnIn},
+              {"epsilonS", p.epsilonS},
+              {"epsilonD", p.epsilonD},
+              {"seedCandidates", p.seedCandidates}});
+  }
+  return j;
+}
+
+nlohmann::json statsJson(const StatsSnapshot& s) {
+  nlohmann::json j;
+  if (s.settings.pathTracer()) {
+    const PathTracerStats& st = s.pathTracer;
+    j = {{"samplesPerPixel", s.iterations},
+         {"samples", st.samples},
+         {"rays", st.rays},
+         {"shadowRays", st.shadowRays},
+         {"droppedNonFinite", st.droppedNonFinite}};
+  } else {
+    j = toJson(s.photon);
+  }
+  j["session"] = {{"iterations", s.iterations},
+                  {"elapsedSeconds", s.elapsedSeconds},
+                  {"pathsPerSecond", s.lightPathsPerSecond},
+                  {"integratorGeneration", s.integratorGeneration},
+                  {"sceneGeneration", s.sceneGeneration},
+                  {"appliedEdits",
+                   {{"display", s.appliedEdits[0]},
+                    {"proposal", s.appliedEdits[1]},
+                    {"estimator", s.appliedEdits[2]},
+                    {"scene", s.appliedEdits[3]}}}};
+  if (!s.history.error.empty()) {
+    const ErrorSample& e = s.history.error.back();
+    j["session"]["reference"] = {{"path", s.referencePath}, {"relMse", e.relMse}, {"rmse", e.rmse}};
+  }
+  return j;
+}
+
+nlohmann::json displayJson(const DisplaySettings& d) {
+  static constexpr const char* kModes[] = {"color", "false-color", "difference", "relative-error"};
+  return {{"exposure", d.exposureStops},
+          {"tonemap", std::string(toneCurveName(d.curve))},
+          {"mode", kModes[static_cast<int>(d.mode)]},
+          {"falseColorStops", {d.falseColorMinStops, d.falseColorMaxStops}}};
+}
+
+}  // namespace quartet
