@@ -53,9 +53,13 @@ class SppmFilm {
 
   // One iteration's update. phiHat[j]: flux per emitted light path deposited at pixel j's point
   // (Σ_c b_c/N_c Φ_{c,j}); photons[j]: M_j, distinct light paths that deposited there;
-  // nRef = M; direct[j]: this iteration's direct and emitted radiance.
+  // nRef = M; direct[j]: this iteration's direct and emitted radiance. perChain (optional, one
+  // span per chain, summing to phiHat) keeps each chain's share of τ under the same radius
+  // schedule, for the viewer's per-chain contribution view.
   void update(std::span<const dvec3> phiHat, std::span<const uint32_t> photons, double nRef, double alpha,
-              std::span<const vec3> direct) {
+              std::span<const vec3> direct, std::span<const std::vector<dvec3>> perChain = {}) {
+    if (!perChain.empty() && chainTau_.size() != perChain.size())
+      chainTau_.assign(perChain.size(), std::vector<dvec3>(pixels_.size(), dvec3(0.0)));
     for (size_t j = 0; j < pixels_.size(); ++j) {
       SppmPixel& p = pixels_[j];
       p.directSum += dvec3(direct[j]);
@@ -63,12 +67,26 @@ class SppmFilm {
       if (m <= 0.0) continue;
       const double nNew = p.n + alpha * m;
       const double shrink = nNew / (p.n + m);  // r'²/r²
+      for (size_t c = 0; c < perChain.size(); ++c) chainTau_[c][j] = (chainTau_[c][j] + nRef * perChain[c][j]) * shrink;
       p.tau = (p.tau + nRef * phiHat[j]) * shrink;
       p.radius = static_cast<float>(p.radius * std::sqrt(shrink));
       p.n = nNew;
     }
     emitted_ += nRef;
     ++iterations_;
+  }
+
+  // Chain c's share of the photon term τ_c/(π r² N_e) (no direct term), interleaved float RGB;
+  // all zeros when the film was not given per-chain fluxes or c is out of range.
+  std::vector<float> chainRadiance(size_t c) const {
+    std::vector<float> out(pixels_.size() * 3, 0.f);
+    if (c >= chainTau_.size() || emitted_ <= 0.0) return out;
+    for (size_t j = 0; j < pixels_.size(); ++j) {
+      const double area = 3.141592653589793 * double(pixels_[j].radius) * pixels_[j].radius;
+      if (!(area > 0.0)) continue;
+      for (int k = 0; k < 3; ++k) out[3 * j + k] = static_cast<float>(chainTau_[c][j][k] / (area * emitted_));
+    }
+    return out;
   }
 
   // L = τ/(π r² N_e) + mean direct term, as interleaved float RGB.
@@ -88,6 +106,7 @@ class SppmFilm {
  private:
   int width_, height_;
   std::vector<SppmPixel> pixels_;
+  std::vector<std::vector<dvec3>> chainTau_;  // per chain, when update() is given per-chain fluxes
   uint64_t iterations_ = 0;
   double emitted_ = 0.0;
   bool radiiInitialized_ = false;

@@ -60,6 +60,7 @@ struct PhotonIntegrator::Impl {
   Rng clusterRng;
   std::vector<float> radius, importanceS, importanceSD, area, density;
   std::vector<dvec3> phiHat;
+  std::vector<std::vector<dvec3>> phiChain;  // b_c/N_c Φ_c per chain, summing to phiHat
   std::vector<uint32_t> photons;
   std::vector<double> psi;
   std::array<double, kChainCount> previousNorm{};  // b^(p); 0 where unknown
@@ -275,6 +276,8 @@ void PhotonIntegrator::runIteration() {
     scale[c] = n > 0.0 && b[c] > 0.0 && std::isfinite(b[c]) ? b[c] / n : 0.0;
   }
   m.phiHat.assign(pixels, dvec3(0.0));
+  m.phiChain.resize(kChainCount);
+  for (auto& p : m.phiChain) p.assign(pixels, dvec3(0.0));
   m.photons.assign(pixels, 0);
   m.psi.assign(pixels, 0.0);
   m.arena.execute([&] {
@@ -283,7 +286,11 @@ void PhotonIntegrator::runIteration() {
         const PhotonEvaluator& e = k->evaluator;
         for (size_t j = r.begin(); j != r.end(); ++j) {
           dvec3 phi(0.0);
-          for (int c : enabled) phi += scale[c] * e.phi()[c][j];
+          for (int c : enabled) {
+            const dvec3 share = scale[c] * e.phi()[c][j];
+            m.phiChain[c][j] += share;
+            phi += share;
+          }
           m.phiHat[j] += phi;
           m.photons[j] += e.photons()[j];
           double psi = 0.0;
@@ -295,7 +302,7 @@ void PhotonIntegrator::runIteration() {
   });
 
   // 7. SPPM update (method.md §2.7) with N_ref = M; 8. the D_uni estimate for the next iteration.
-  film_.update(m.phiHat, m.photons, M, settings_.alpha, points_.direct);
+  film_.update(m.phiHat, m.photons, M, settings_.alpha, points_.direct, m.phiChain);
   if (method_->chains[3]) m.clusters.accumulate(m.psi, m.area, m.clusterRng);
   for (int c = 1; c < kChainCount; ++c)
     if (b[c] > 0.0 && std::isfinite(b[c])) m.previousNorm[c] = b[c];

@@ -54,6 +54,9 @@ class PhotonIntegrator {
   // are ignored (they need a new integrator). Returns a one-line problem, or "" when applied.
   std::string applyProposalSettings(const PhotonSettings& s);
   std::vector<float> radiance() const { return film_.radiance(); }
+  // Chain c's contribution to the photon term (seed Eq. 2 share, MIS-weighted), for the
+  // viewer's per-chain view; the chains' images sum to radiance() minus the direct term.
+  std::vector<float> chainRadiance(int c) const { return film_.chainRadiance(static_cast<size_t>(c)); }
   const SppmFilm& film() const { return film_; }
   const PhotonStats& stats() const { return stats_; }
   const PhotonSettings& settings() const { return settings_; }

@@ -62,3 +62,33 @@ TEST(Reduction, MeanRadianceDoesNotDriftWithIterationsWithOrWithoutBurnIn) {
 
 }  // namespace
 }  // namespace quartet
+
+namespace quartet {
+namespace {
+
+TEST(ChainImages, SumToThePhotonTerm) {
+  // In the furnace with direct light through photons, the camera pass adds only the emission
+  // seen directly (Le = 1 exactly), so radiance − Σ_c chain images = 1 at every pixel.
+  static test::LoadedScene ls("furnace.gltf");
+  PhotonSettings s;
+  s.method = "fourchain";
+  s.width = s.height = 8;
+  s.photonsPerIteration = 3000;
+  s.seedCandidates = 1000;
+  s.direct = DirectLight::Photons;
+  PhotonIntegrator integrator(ls.scene, *ls.bvh, ls.camera, s);
+  for (int i = 0; i < 3; ++i) integrator.runIteration();
+  const std::vector<float> total = integrator.radiance();
+  std::vector<double> sum(total.size(), 0.0);
+  for (int c = 0; c < kChainCount; ++c) {
+    const std::vector<float> chain = integrator.chainRadiance(c);
+    double mass = 0;
+    for (size_t i = 0; i < chain.size(); ++i) sum[i] += chain[i], mass += chain[i];
+    EXPECT_GT(mass, 0.0) << "chain " << c << " contributes nothing";
+  }
+  for (size_t i = 0; i < total.size(); ++i) EXPECT_NEAR(total[i] - sum[i], 1.0, 1e-4) << i;
+  EXPECT_TRUE(integrator.chainRadiance(7).size() == total.size());
+}
+
+}  // namespace
+}  // namespace quartet
