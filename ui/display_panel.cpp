@@ -1,11 +1,45 @@
-// Display: exposure, tone curve, view mode, false-colour range, zoom, hover readout.
+// Display: exposure, tone curve, shown image (estimate or one chain), view mode, false-colour
+// range, zoom, hover readout.
 #include <imgui.h>
 
 #include <algorithm>
+#include <string>
 
 #include "panels.h"
 
 namespace quartet::ui {
+
+namespace {
+
+// The estimate or one chain's contribution; only the chains the running method enables.
+void drawChainViewControl(UiState& ui) {
+  DisplaySettings& d = ui.display;
+  const SessionSettings& running = ui.frame ? ui.frame->stats.settings : ui.settings;
+  const PhotonMethod* method = running.pathTracer() ? nullptr : findPhotonMethod(running.method);
+  const char* labels[kChainCount + 1] = {"estimate"};
+  int views[kChainCount + 1] = {kEstimateView};
+  int count = 1, current = 0;
+  for (int c = 0; method && c < kChainCount; ++c) {
+    if (!method->chains[c]) continue;
+    if (d.chainView == c) current = count;
+    labels[count] = kChainNames[c];
+    views[count++] = c;
+  }
+  ImGui::BeginDisabled(!method);
+  if (ImGui::Combo("image", &current, labels, count)) d.chainView = views[current];
+  ImGui::EndDisabled();
+  tierLabel(EditTier::Display);
+  if (!method) {
+    ImGui::TextDisabled("per-chain view needs a photon method");
+  } else if (d.chainView != kEstimateView && current == 0) {
+    ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "%s does not run that chain: showing the estimate",
+                       std::string(method->name).c_str());
+  } else if (d.chainView != kEstimateView) {
+    ImGui::TextDisabled("chain %d's share of the photon term (no direct light)", d.chainView);
+  }
+}
+
+}  // namespace
 
 void drawDisplayPanel(RenderSession& /*session*/, UiState& ui) {
   const ImVec2 screen = ImGui::GetIO().DisplaySize;
@@ -25,6 +59,7 @@ void drawDisplayPanel(RenderSession& /*session*/, UiState& ui) {
                                  "difference vs reference", "relative error vs reference"};
   if (ImGui::Combo("view", &mode, kModes, 4)) d.mode = static_cast<DisplayMode>(mode);
   tierLabel(EditTier::Display);
+  drawChainViewControl(ui);
   if (d.mode == DisplayMode::FalseColor) {
     ImGui::DragFloatRange2("log2 Y range", &d.falseColorMinStops, &d.falseColorMaxStops, 0.1f,
                            -30.f, 30.f);
@@ -41,7 +76,7 @@ void drawDisplayPanel(RenderSession& /*session*/, UiState& ui) {
   const SessionFrame* f = ui.frame.get();
   if (f && ui.hover.valid && ui.hover.x < f->image.width && ui.hover.y < f->image.height) {
     const size_t i = size_t(ui.hover.y) * f->image.width + ui.hover.x;
-    const vec3 c = f->image.at(ui.hover.x, ui.hover.y);
+    const vec3 c = f->shownImage(d.chainView).at(ui.hover.x, ui.hover.y);
     ImGui::Text("pixel (%d, %d)", ui.hover.x, ui.hover.y);
     ImGui::Text("linear RGB %.4g %.4g %.4g", c.r, c.g, c.b);
     if (i < f->sampleCount.size())

@@ -18,8 +18,11 @@ void syncDisplaySettings(RenderSession& session, UiState& ui) {
   const DisplaySettings& d = ui.display;
   const DisplaySettings& p = ui.postedDisplay;
   if (d.exposureStops == p.exposureStops && d.curve == p.curve && d.mode == p.mode &&
-      d.falseColorMinStops == p.falseColorMinStops && d.falseColorMaxStops == p.falseColorMaxStops)
+      d.falseColorMinStops == p.falseColorMinStops &&
+      d.falseColorMaxStops == p.falseColorMaxStops && d.chainView == p.chainView)
     return;
+  // The render thread reads the chain view when it publishes, not when it drains the queue.
+  if (d.chainView != p.chainView) session.setChainView(d.chainView);
   session.post(makeEdit(EditTier::Display, "",
                         [d](SessionSettings&, DisplaySettings& target) { target = d; }));
   ui.postedDisplay = d;

@@ -187,6 +187,7 @@ int runViewer(const SessionSettings& settings, const DisplaySettings& display,
              ", OpenGL " + reinterpret_cast<const char*>(glGetString(GL_VERSION)));
     RenderThread renderThread(session);
     const Image* uploadedReference = nullptr;
+    const Image* uploadedImage = nullptr;  // of ui.frame: the estimate or its chain image
     while (!glfwWindowShouldClose(window)) {
       // Wakes on input or after a frame's time: the GUI redraws at most ~60 times a second and
       // leaves the cores to the render thread otherwise.
@@ -194,7 +195,7 @@ int runViewer(const SessionSettings& settings, const DisplaySettings& display,
       const auto frameStart = Clock::now();
       if (auto frame = session.frames().takeIfNew()) {
         ui.frame = std::move(frame);
-        gl.uploadImage(ui.frame->image);
+        uploadedImage = nullptr;
         if (ui.frame->reference.get() != uploadedReference) {
           uploadedReference = ui.frame->reference.get();
           gl.uploadReference(uploadedReference);
@@ -221,6 +222,11 @@ int runViewer(const SessionSettings& settings, const DisplaySettings& display,
       quad.halfHeight = 0.5f * float(imageH) * place.pixelSize / float(fbH) * 2.f;
       quad.centerX = 2.f * ui.panX / float(fbW);
       quad.centerY = -2.f * ui.panY / float(fbH);
+      if (ui.frame && &ui.frame->shownImage(ui.display.chainView) != uploadedImage) {
+        // After the panels: switching back to the estimate shows at once.
+        uploadedImage = &ui.frame->shownImage(ui.display.chainView);
+        gl.uploadImage(*uploadedImage);
+      }
       gl.draw(ui.display, quad);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       ui.guiFrameMilliseconds =

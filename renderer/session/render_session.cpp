@@ -36,7 +36,10 @@ struct RenderSession::Requests {
   bool step = false;
   int snapshots = 0;
   std::optional<std::string> reference;
-  bool any() const { return !edits.empty() || step || snapshots > 0 || reference.has_value(); }
+  bool chainView = false;  // the chain view changed
+  bool any() const {
+    return !edits.empty() || step || snapshots > 0 || reference.has_value() || chainView;
+  }
 };
 
 SessionEdit makeEdit(EditTier tier, std::string what,
@@ -80,7 +83,8 @@ RenderSession::RenderSession(SessionSettings settings, DisplaySettings display, 
     : log_(log),
       settings_(std::move(settings)),
       display_(display),
-      requests_(std::make_unique<Requests>()) {
+      requests_(std::make_unique<Requests>()),
+      chainView_(display.chainView) {
   if (!settings_.pathTracer()) settings_.photon.method = settings_.method;
   // The first runOnce() loads the scene as a scene-tier edit, on the render thread, so the
   // window opens at once.
@@ -135,6 +139,15 @@ void RenderSession::requestStop() {
   wake_.notify_one();
 }
 
+void RenderSession::setChainView(int view) {
+  chainView_.store(view, std::memory_order_relaxed);
+  {
+    std::lock_guard lock(mutex_);
+    requests_->chainView = true;
+  }
+  wake_.notify_one();
+}
+
 void RenderSession::run() {
   while (!stop_.load()) {
     if (runOnce()) continue;
@@ -156,7 +169,13 @@ bool RenderSession::runOnce() {
   drainRequests();
   if (!scene_ || (!photon_ && !tracer_)) return false;
   checkBudget();
-  if (!step && (paused_.load() || budgetReached_)) return false;
+  if (!step && (paused_.load() || budgetReached_)) {
+    // No iteration will publish the new view: show it in the frame already there.
+    if (chainViewChanged_) republishChainView();
+    chainViewChanged_ = false;
+    return false;
+  }
+  chainViewChanged_ = false;
   iterate();
   checkBudget();
   publish();
@@ -169,6 +188,7 @@ void RenderSession::drainRequests() {
     std::lock_guard lock(mutex_);
     std::swap(taken, *requests_);
   }
+  chainViewChanged_ = chainViewChanged_ || taken.chainView;
   if (taken.reference) loadReference(*taken.reference);
   if (!taken.edits.empty()) applyEdits(taken.edits);
   for (int i = 0; i < taken.snapshots; ++i) writeSnapshot(SnapshotKind::Manual);
@@ -218,6 +238,12 @@ void RenderSession::applyEdits(std::vector<SessionEdit>& edits) {
     rig_ = nextRig;
   }
   settings_ = std::move(next);
+  if (nextDisplay.chainView != display_.chainView) {
+    // A display edit carries the view too (tests, scripts); setChainView only publishes it
+    // sooner.
+    chainView_.store(nextDisplay.chainView, std::memory_order_relaxed);
+    chainViewChanged_ = true;
+  }
   display_ = nextDisplay;
   if (*highest == EditTier::Display || !scene_) return;
   if (*highest == EditTier::Proposal && (tracer_ || photon_)) {
@@ -375,6 +401,7 @@ void RenderSession::publish() {
     s.lightPathsPerSecond =
         elapsed_ > 0.0 ? static_cast<double>(s.pathTracer.samples) / elapsed_ : 0.0;
   }
+  fillChainView(*frame);
   recordHistory(frame->image);
   s.settings = settings_;
   s.sceneName = settings_.scenePath;
@@ -409,6 +436,30 @@ void RenderSession::publish() {
     lastAutosave_ = elapsed_;
     writeSnapshot(SnapshotKind::Autosave);
   }
+}
+
+void RenderSession::fillChainView(SessionFrame& frame) const {
+  frame.chainView = kEstimateView;
+  frame.chainImage = Image{};
+  const int view = chainView_.load(std::memory_order_relaxed);
+  if (!photon_ || view < 0 || view >= kChainCount) return;
+  const PhotonMethod* method = findPhotonMethod(settings_.method);
+  if (!method || !method->chains[view]) return;
+  // One image per frame, and only while it is shown: at 512² a copy of 3 MB instead of 12.
+  frame.chainImage = Image{frame.image.width, frame.image.height, photon_->chainRadiance(view)};
+  frame.chainView = view;
+}
+
+void RenderSession::republishChainView() {
+  const std::shared_ptr<const SessionFrame> latest = frames_.latest();
+  // A frame of an earlier integrator would pair its estimate with this one's chain image.
+  if (!latest || !photon_ || latest->stats.integratorGeneration != integratorGeneration_ ||
+      latest->stats.sceneGeneration != sceneGeneration_)
+    return;
+  auto frame = std::make_shared<SessionFrame>(*latest);
+  fillChainView(*frame);
+  frame->sequence = ++sequence_;
+  frames_.publish(std::move(frame));
 }
 
 void RenderSession::checkBudget() {

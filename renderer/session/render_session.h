@@ -63,6 +63,10 @@ class RenderSession {
   void requestSnapshot();                   // written from the latest published frame
   void requestReference(std::string path);  // "" unloads
   void requestStop();
+  // The display's chain view (DisplaySettings::chainView): read by the render thread when it
+  // publishes, so the next frame carries that chain's image; a paused session republishes its
+  // latest frame with it.
+  void setChainView(int view);
   FrameExchange& frames() { return frames_; }
   SessionLog& log() { return *log_; }
   uint64_t snapshotsWritten() const { return snapshotsWritten_.load(); }
@@ -92,6 +96,8 @@ class RenderSession {
   bool buildIntegrator();
   void iterate();
   void publish();
+  void fillChainView(SessionFrame& frame) const;
+  void republishChainView();
   void recordHistory(const Image& image);
   void checkBudget();
   void writeSnapshot(SnapshotKind kind);
@@ -120,6 +126,7 @@ class RenderSession {
   uint64_t droppedReported_ = 0;
   bool budgetReached_ = false;
   uint64_t sequence_ = 0;
+  bool chainViewChanged_ = false;
   OutputSet lastSnapshot_;
 
   // Shared with other threads.
@@ -129,6 +136,7 @@ class RenderSession {
   std::atomic<bool> paused_{false};
   std::atomic<bool> stop_{false};
   std::atomic<uint64_t> snapshotsWritten_{0};
+  std::atomic<int> chainView_{kEstimateView};
   FrameExchange frames_;
 };
 

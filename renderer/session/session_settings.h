@@ -38,7 +38,12 @@ struct DisplaySettings {
   DisplayMode mode = DisplayMode::Color;
   // False colour maps log2 luminance from minStops (blue) to maxStops (red).
   float falseColorMinStops = -8.f, falseColorMaxStops = 4.f;
+  // Which image is shown: kEstimateView (the full estimate) or chain c's contribution to the
+  // photon term (photon methods whose method enables chain c; the path tracer has no chains).
+  int chainView = -1;
 };
+
+inline constexpr int kEstimateView = -1;
 
 struct SessionSettings {
   std::string scenePath;

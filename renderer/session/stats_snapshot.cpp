@@ -68,7 +68,10 @@ nlohmann::json displayJson(const DisplaySettings& d) {
   return {{"exposure", d.exposureStops},
           {"tonemap", std::string(toneCurveName(d.curve))},
           {"mode", kModes[static_cast<int>(d.mode)]},
-          {"falseColorStops", {d.falseColorMinStops, d.falseColorMaxStops}}};
+          {"falseColorStops", {d.falseColorMinStops, d.falseColorMaxStops}},
+          // What the window showed; the snapshot's images are always the estimate.
+          {"chainView",
+           d.chainView >= 0 && d.chainView < kChainCount ? kChainNames[d.chainView] : "estimate"}};
 }
 
 }  // namespace quartet

@@ -57,11 +57,21 @@ struct StatsSnapshot {
 // One published frame: the image, per-pixel readouts and the stats, all of the same iteration.
 struct SessionFrame {
   Image image;
+  // Chain chainView's contribution (PhotonIntegrator::chainRadiance), published only while the
+  // display asks for it; empty when chainView is kEstimateView.
+  Image chainImage;
+  int chainView = kEstimateView;
   std::vector<float> radius;               // SPPM radius per pixel (empty for pt)
   std::vector<float> sampleCount;          // SPPM accumulated photon count N per pixel, pt: spp
   std::shared_ptr<const Image> reference;  // the loaded reference, if its size matches
   StatsSnapshot stats;
   uint64_t sequence = 0;  // increases with every publication
+
+  // What the display shows for the requested view: the estimate at once when it is asked for,
+  // else the chain image this frame carries (until a frame of the newly asked chain arrives).
+  const Image& shownImage(int requestedView) const {
+    return requestedView != kEstimateView && chainView != kEstimateView ? chainImage : image;
+  }
 };
 
 // The "stats" object of a snapshot sidecar (as quartet-render writes it, plus the session's).

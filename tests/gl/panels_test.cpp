@@ -29,15 +29,20 @@ TEST(Panels, EveryPanelRendersAFrameWithoutGlErrors) {
   ASSERT_TRUE(context.ok());
   SessionLog log(false);
   RenderSession session(tinySettings(), {}, &log);
+  // With a chain shown: the Display panel's chain control and its hover readout of that image.
+  DisplaySettings chainShown;
+  chainShown.chainView = 2;
+  session.setChainView(chainShown.chainView);
   for (int i = 0; i < 3; ++i) ASSERT_TRUE(session.runOnce());
-  ui::UiState ui = ui::makeUiState(session.settings(), {});
+  ui::UiState ui = ui::makeUiState(session.settings(), chainShown);
   ui.frame = session.frames().latest();
+  ASSERT_EQ(ui.frame->chainView, 2);
   ui.panels = {true, true, true, true, true, true, true, true};  // all open
   ui.hover = {true, 3, 4};
 
   GlDisplay display;
   ASSERT_EQ(display.init(), "");
-  display.uploadImage(ui.frame->image);
+  display.uploadImage(ui.frame->shownImage(ui.display.chainView));
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
