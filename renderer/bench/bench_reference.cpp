@@ -1,0 +1,64 @@
+#include "bench/bench_reference.h"
+
+#include <stdexcept>
+
+#include "io/exr_io.h"
+#include "io/png_io.h"
+
+namespace quartet {
+
+namespace {
+
+std::string sizeText(int width, int height) {
+  return std::to_string(width) + "x" + std::to_string(height);
+}
+
+template <class Pixels>
+std::vector<unsigned char> nonzeroPixels(const Pixels& rgb) {
+  std::vector<unsigned char> mask(rgb.size() / 3);
+  for (std::size_t p = 0; p < mask.size(); ++p)
+    mask[p] = (rgb[3 * p] != 0 || rgb[3 * p + 1] != 0 || rgb[3 * p + 2] != 0) ? 1 : 0;
+  return mask;
+}
+
+}  // namespace
+
+BenchReference loadBenchReference(const std::filesystem::path& directory, const std::string& name,
+                                  int width, int height) {
+  BenchReference ref;
+  ref.path = directory / (name + ".exr");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(ref.path, ec))
+    throw std::runtime_error(ref.path.string() + ": no reference image for scene '" + name +
+                             "' (render one with quartet-render, or pass --references DIR)");
+  ref.image = readExr(ref.path);
+  if (ref.image.width != width || ref.image.height != height)
+    throw std::runtime_error(ref.path.string() + ": reference is " +
+                             sizeText(ref.image.width, ref.image.height) +
+                             " but the benchmark renders " + sizeText(width, height) +
+                             " (pass --width and --height to match)");
+
+  int maskWidth = 0, maskHeight = 0;
+  if (const auto png = directory / (name + ".mask.png");
+      std::filesystem::is_regular_file(png, ec)) {
+    const DisplayImage mask = readPng(png);
+    ref.maskPath = png;
+    maskWidth = mask.width;
+    maskHeight = mask.height;
+    ref.mask = nonzeroPixels(mask.rgb);
+  } else if (const auto exr = directory / (name + ".mask.exr");
+             std::filesystem::is_regular_file(exr, ec)) {
+    const Image mask = readExr(exr);
+    ref.maskPath = exr;
+    maskWidth = mask.width;
+    maskHeight = mask.height;
+    ref.mask = nonzeroPixels(mask.rgb);
+  }
+  if (!ref.maskPath.empty() && (maskWidth != width || maskHeight != height))
+    throw std::runtime_error(ref.maskPath.string() + ": mask is " +
+                             sizeText(maskWidth, maskHeight) + " but the reference is " +
+                             sizeText(width, height));
+  return ref;
+}
+
+}  // namespace quartet

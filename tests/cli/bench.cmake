@@ -1,0 +1,29 @@
+# quartet-bench from the command line: a tiny run against a reference rendered in the test, and
+# the refusals (missing or mis-sized reference, bad schedule) with exit 2 and one line.
+set(bench $<TARGET_FILE:quartet-bench>)
+set(bench_out ${CMAKE_BINARY_DIR}/test-output/cli/bench)
+
+add_test(NAME cli.bench_reference COMMAND ${CMAKE_COMMAND}
+         "-DCOMMAND=${render};${scenes}/cornell-box.gltf;--spp;16;--width;16;--height;16;--out;${bench_out}/refs/cornell-box;--overwrite;--quiet"
+         -DEXPECT_CODE=0 "-DFILES=${bench_out}/refs/cornell-box.exr" -P ${expect})
+set_tests_properties(cli.bench_reference PROPERTIES FIXTURES_SETUP bench_reference LABELS cli)
+
+# 2 checkpoints of one method and one seed: the header and two rows.
+add_test(NAME cli.bench_run COMMAND ${CMAKE_COMMAND}
+         "-DCOMMAND=${bench};--scenes;${scenes}/cornell-box.gltf;--methods;sppm;--time;1;--checkpoints;2;--seeds;1;--width;16;--height;16;--photons;2000;--references;${bench_out}/refs;--out;${bench_out}/run;--overwrite;--quiet"
+         -DEXPECT_CODE=0 "-DFILES=${bench_out}/run/results.csv;${bench_out}/run/report.md"
+         -DCSV=${bench_out}/run/results.csv -DCSV_LINES=3 -P ${expect})
+set_tests_properties(cli.bench_run PROPERTIES FIXTURES_REQUIRED bench_reference LABELS cli)
+
+quartet_cli_test(bench_missing_reference 2 "door-ajar.exr: no reference"
+                 ${bench} --scenes ${scenes}/door-ajar.gltf --methods sppm --time 1 --width 16 --height 16
+                 --references ${bench_out}/refs --out ${bench_out}/missing)
+quartet_cli_test(bench_reference_size 2 "reference is 16x16 but the benchmark renders 8x8"
+                 ${bench} --scenes ${scenes}/cornell-box.gltf --methods sppm --time 1 --width 8 --height 8
+                 --references ${bench_out}/refs --out ${bench_out}/size)
+set_tests_properties(cli.bench_reference_size PROPERTIES FIXTURES_REQUIRED bench_reference)
+quartet_cli_test(bench_bad_checkpoints 2 "first checkpoint"
+                 ${bench} --scenes ${scenes}/cornell-box.gltf --time 1 --checkpoints 3 --first-checkpoint 5
+                 --references ${bench_out}/refs --out ${bench_out}/bad)
+quartet_cli_test(bench_unknown_method 2 "unknown method 'mlt'"
+                 ${bench} --scenes ${scenes}/cornell-box.gltf --methods sppm,mlt --time 1 --out ${bench_out}/bad)
