@@ -9,6 +9,13 @@ endif()
 option(QUARTET_WERROR "Treat warnings as errors (CI builds)" OFF)
 option(QUARTET_TESTS "Build the GoogleTest suite" ON)
 option(QUARTET_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+# A ThreadSanitizer copy of the renderer library and of test_session, registered with CTest, so
+# the session's threaded tests check for races and deadlocks in every build. ASan and TSan cannot
+# share a process, so QUARTET_SANITIZE turns it off.
+option(QUARTET_TSAN_TESTS "Build and run test_session under ThreadSanitizer" ON)
+if(QUARTET_SANITIZE OR NOT QUARTET_TESTS)
+  set(QUARTET_TSAN_TESTS OFF)
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -27,3 +27,7 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.cmake)
 endif()
+# tests/session again, under ThreadSanitizer (option QUARTET_TSAN_TESTS).
+if(QUARTET_TSAN_TESTS)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/session/tsan_test.cmake)
+endif()

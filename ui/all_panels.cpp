@@ -5,6 +5,7 @@
 namespace quartet::ui {
 
 void drawAllPanels(RenderSession& session, UiState& ui) {
+  syncAppliedSettings(session, ui);
   if (ImGui::BeginMainMenuBar()) {
     if (ImGui::BeginMenu("Windows")) {
       PanelVisibility& p = ui.panels;

@@ -28,6 +28,14 @@ void syncDisplaySettings(RenderSession& session, UiState& ui) {
   ui.postedDisplay = d;
 }
 
+void syncAppliedSettings(const RenderSession& session, UiState& ui) {
+  const uint64_t version = session.appliedSettingsVersion();
+  if (version == ui.appliedSettingsVersion || session.editsPending() || ImGui::IsAnyItemActive())
+    return;
+  ui.settings = session.appliedSettings();
+  ui.appliedSettingsVersion = version;
+}
+
 void tierLabel(EditTier tier) {
   static const ImVec4 kColours[kEditTierCount] = {{0.55f, 0.8f, 0.55f, 1.f},
                                                   {0.55f, 0.75f, 0.95f, 1.f},

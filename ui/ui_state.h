@@ -26,6 +26,7 @@ struct UiState {
   DisplaySettings display;                    // applied by the GUI at once
   DisplaySettings postedDisplay;              // last sent to the session (for snapshots)
   SessionSettings settings;                   // what the Settings controls show and edit
+  uint64_t appliedSettingsVersion = 0;        // of the session's settings last copied in
   PanelVisibility panels;
   HoverReadout hover;
   float zoom = 1.f;                   // image pixels per framebuffer pixel × fit
@@ -42,6 +43,11 @@ UiState makeUiState(const SessionSettings& settings, const DisplaySettings& disp
 
 // Sends the display settings to the session when they changed (so snapshots record them).
 void syncDisplaySettings(RenderSession& session, UiState& ui);
+
+// Copies the session's applied settings into ui.settings once they change (an edit applied or
+// refused), so a refused value does not stay on screen; waits while an edit is still queued or
+// a control is being edited, so neither a value in flight nor a drag is overwritten.
+void syncAppliedSettings(const RenderSession& session, UiState& ui);
 
 // A small "[tier]" label after a control: what a change will cost.
 void tierLabel(EditTier tier);

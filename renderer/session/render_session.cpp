@@ -86,6 +86,7 @@ RenderSession::RenderSession(SessionSettings settings, DisplaySettings display, 
       requests_(std::make_unique<Requests>()),
       chainView_(display.chainView) {
   if (!settings_.pathTracer()) settings_.photon.method = settings_.method;
+  appliedSettings_ = settings_;
   // The first runOnce() loads the scene as a scene-tier edit, on the render thread, so the
   // window opens at once.
   SessionEdit load;
@@ -102,6 +103,16 @@ void RenderSession::post(SessionEdit edit) {
     requests_->edits.push_back(std::move(edit));
   }
   wake_.notify_one();
+}
+
+SessionSettings RenderSession::appliedSettings() const {
+  std::lock_guard lock(mutex_);
+  return appliedSettings_;
+}
+
+bool RenderSession::editsPending() const {
+  std::lock_guard lock(mutex_);
+  return !requests_->edits.empty();
 }
 
 void RenderSession::setPaused(bool paused) {
@@ -190,7 +201,14 @@ void RenderSession::drainRequests() {
   }
   chainViewChanged_ = chainViewChanged_ || taken.chainView;
   if (taken.reference) loadReference(*taken.reference);
-  if (!taken.edits.empty()) applyEdits(taken.edits);
+  if (!taken.edits.empty()) {
+    applyEdits(taken.edits);
+    {
+      std::lock_guard lock(mutex_);
+      appliedSettings_ = settings_;
+    }
+    appliedVersion_.fetch_add(1, std::memory_order_release);
+  }
   for (int i = 0; i < taken.snapshots; ++i) writeSnapshot(SnapshotKind::Manual);
 }
 

@@ -70,6 +70,12 @@ class RenderSession {
   FrameExchange& frames() { return frames_; }
   SessionLog& log() { return *log_; }
   uint64_t snapshotsWritten() const { return snapshotsWritten_.load(); }
+  // The settings in force, copied after every batch of edits is applied or refused, so a GUI
+  // can show what the session kept instead of a refused value. The version rises with each
+  // copy; editsPending() says whether posted edits are still queued (their outcome unknown).
+  SessionSettings appliedSettings() const;
+  uint64_t appliedSettingsVersion() const { return appliedVersion_.load(); }
+  bool editsPending() const;
 
   // The render thread's loop, until requestStop().
   void run();
@@ -136,6 +142,8 @@ class RenderSession {
   std::atomic<bool> paused_{false};
   std::atomic<bool> stop_{false};
   std::atomic<uint64_t> snapshotsWritten_{0};
+  SessionSettings appliedSettings_;  // guarded by mutex_
+  std::atomic<uint64_t> appliedVersion_{0};
   std::atomic<int> chainView_{kEstimateView};
   FrameExchange frames_;
 };

@@ -89,5 +89,36 @@ TEST(Panels, EveryPanelRendersAFrameWithoutGlErrors) {
   EXPECT_EQ(session.integratorGeneration(), 1u);
 }
 
+// After a refused edit the Settings controls show the session's kept value again, but not while
+// another edit is still queued (its value would flicker back and forth).
+TEST(Panels, SettingsShowTheAppliedValueAfterARefusedEdit) {
+  SessionLog log(false);
+  RenderSession session(tinySettings(), {}, &log);
+  ASSERT_TRUE(session.runOnce());
+  ui::UiState ui = ui::makeUiState(session.settings(), {});
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = ImVec2(float(kWidth), float(kHeight));
+  io.DeltaTime = 1.f / 60.f;
+  unsigned char* fontPixels = nullptr;
+  int fontWidth = 0, fontHeight = 0;
+  io.Fonts->GetTexDataAsRGBA32(&fontPixels, &fontWidth, &fontHeight);
+  auto guiFrame = [&] {
+    ImGui::NewFrame();
+    ui::syncAppliedSettings(session, ui);
+    ImGui::EndFrame();
+  };
+  ui.settings.photon.alpha = 2.0;  // what a control would hold and post
+  ui::postSetting(session, EditTier::Estimator, "alpha",
+                  [](SessionSettings& s) { s.photon.alpha = 2.0; });
+  guiFrame();
+  EXPECT_EQ(ui.settings.photon.alpha, 2.0) << "queued: its outcome is not known yet";
+  ASSERT_TRUE(session.runOnce());
+  guiFrame();
+  EXPECT_EQ(ui.settings.photon.alpha, 0.7) << "refused: the kept value is shown";
+  ImGui::DestroyContext();
+}
+
 }  // namespace
 }  // namespace quartet

@@ -117,6 +117,26 @@ TEST(RenderSession, RefusesAnInvalidEditAndKeepsRendering) {
   EXPECT_TRUE(refused);
 }
 
+// The GUI's Settings panel re-reads appliedSettings() after a refusal, so the copy must hold the
+// kept value, and the version must rise although nothing was applied.
+TEST(RenderSession, AppliedSettingsKeepTheValueARefusedEditWouldHaveChanged) {
+  SessionLog log(false);
+  RenderSession session(tinySettings(), {}, &log);
+  ASSERT_TRUE(session.runOnce());
+  const uint64_t before = session.appliedSettingsVersion();
+  session.post(makeEdit(EditTier::Estimator, "alpha",
+                        [](SessionSettings& s, DisplaySettings&) { s.photon.alpha = 2.0; }));
+  EXPECT_TRUE(session.editsPending());
+  ASSERT_TRUE(session.runOnce());
+  EXPECT_FALSE(session.editsPending());
+  EXPECT_GT(session.appliedSettingsVersion(), before);
+  EXPECT_EQ(session.appliedSettings().photon.alpha, 0.7);
+  session.post(makeEdit(EditTier::Estimator, "alpha",
+                        [](SessionSettings& s, DisplaySettings&) { s.photon.alpha = 0.5; }));
+  ASSERT_TRUE(session.runOnce());
+  EXPECT_EQ(session.appliedSettings().photon.alpha, 0.5);
+}
+
 TEST(RenderSession, BadSceneIsLoggedAndNothingRuns) {
   SessionLog log(false);
   SessionSettings s = tinySettings();

@@ -110,6 +110,11 @@ TEST(RenderSessionThreads, RandomEditsOfEveryTierWhileRendering) {
         EXPECT_EQ(f->image.width, f->stats.settings.photon.width);
         EXPECT_EQ(f->image.rgb.size(), 3 * f->image.pixelCount());
       }
+      // What the Settings panel reads each GUI frame (ui::syncAppliedSettings).
+      if (!session->editsPending()) {
+        const SessionSettings applied = session->appliedSettings();
+        EXPECT_GE(applied.photon.width, 1);
+      }
       if (i % 16 == 0) std::this_thread::sleep_for(std::chrono::microseconds(300));
     }
     session->setPaused(false);
