@@ -3,6 +3,8 @@
 // (renderer/bench/checkpoint_schedule.h); writes OUT/results.csv and OUT/report.md.
 #include <CLI/CLI.hpp>
 
+#include "../cli_support.h"
+
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -46,10 +48,7 @@ struct Options {
   bool quiet = false;
 };
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "quartet-bench: %s\n", message.c_str());
-  return 2;
-}
+int fail(const std::string& message) { return quartet::failWith("quartet-bench", message); }
 
 // A scene is a .gltf/.glb path or a bare name looked up in --scene-dir; its reference is named
 // by the file stem.
@@ -199,13 +198,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out, "output directory")->required();
   app.add_flag("--overwrite", o.overwrite, "replace an existing OUT/results.csv and OUT/report.md");
   app.add_flag("--quiet", o.quiet, "no progress lines");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    return fail(std::string(e.what()) + " (see --help)");
-  }
+  if (std::optional<int> code = quartet::parseCommandLine(app, argc, argv, "quartet-bench")) return *code;
   if (std::string problem = checkOptions(o); !problem.empty()) return fail(problem);
   const Overwrite overwrite = o.overwrite ? Overwrite::Yes : Overwrite::No;
   const std::vector<double> schedule =

@@ -1,6 +1,8 @@
 // quartet-render: headless rendering. SCENE + method + budget → PREFIX.exr/.png/.json.
 #include <CLI/CLI.hpp>
 
+#include "../cli_support.h"
+
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -49,10 +51,7 @@ struct Options {
   bool quiet = false;
 };
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "quartet-render: %s\n", message.c_str());
-  return 2;
-}
+int fail(const std::string& message) { return quartet::failWith("quartet-render", message); }
 
 // Settings no render can honour, checked before any work is done.
 std::string methodList() {
@@ -136,13 +135,7 @@ int main(int argc, char** argv) {
   app.add_option("--tonemap", o.tonemap, "PNG tone curve: clamp or aces")->capture_default_str();
   app.add_flag("--overwrite", o.overwrite, "replace existing output files (default: refuse)");
   app.add_flag("--quiet", o.quiet, "no progress output");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    return fail(std::string(e.what()) + " (see --help)");
-  }
+  if (std::optional<int> code = quartet::parseCommandLine(app, argc, argv, "quartet-render")) return *code;
   if (std::string problem = checkSettings(o); !problem.empty()) return fail(problem);
   const Overwrite overwrite = o.overwrite ? Overwrite::Yes : Overwrite::No;
 

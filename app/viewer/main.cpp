@@ -1,6 +1,8 @@
 // quartet: the interactive progressive viewer. `quartet [SCENE.gltf] [render options]`.
 #include <CLI/CLI.hpp>
 
+#include "../cli_support.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -12,10 +14,7 @@ namespace {
 
 using namespace quartet;
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "quartet: %s\n", message.c_str());
-  return 2;
-}
+int fail(const std::string& message) { return quartet::failWith("quartet", message); }
 
 }  // namespace
 
@@ -75,13 +74,7 @@ int main(int argc, char** argv) {
   app.add_option("--window-width", viewer.windowWidth, "window width")->capture_default_str();
   app.add_option("--window-height", viewer.windowHeight, "window height")->capture_default_str();
   app.add_flag("--paused", viewer.startPaused, "start paused (Space plays)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    return fail(std::string(e.what()) + " (see --help)");
-  }
+  if (std::optional<int> code = quartet::parseCommandLine(app, argc, argv, "quartet")) return *code;
   if (direct != "nee" && direct != "photons")
     return fail("unknown --direct '" + direct + "' (nee, photons)");
   p.direct = direct == "nee" ? DirectLight::NextEvent : DirectLight::Photons;
