@@ -1,3 +1,7 @@
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/assetgen/CMakeLists.txt)
   add_subdirectory(assetgen)
 endif()
+add_subdirectory(references)
+if(QUARTET_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,159 @@
+// quartet-reference SCENE --method pt|sppm (--spp N | --iterations N) --width W --height H --out DIR
+// Renders SCENE twice with independent seeds, writes DIR/NAME.exr (the mean of the two halves),
+// DIR/NAME.png (a tone-mapped preview) and DIR/NAME.json (provenance and the error estimate).
+//
+// Error estimate: with halves a = t + e1, b = t + e2, e1 and e2 independent, zero-mean, of equal
+// variance s², E[(a − b)²] = 2 s² and the mean m = (a + b) / 2 has E[(m − t)²] = s² / 2, so
+// relMSE(mean) ≈ relMSE(a, b) / 4 (method.md §8 relMSE, with b² standing in for t² in the
+// denominator). It measures variance only: an estimator's bias (SPPM's radius bias) is not in it.
+#include <CLI/CLI.hpp>
+
+#include "cli_support.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "integrator/path_tracer.h"
+#include "integrator/photon_integrator.h"
+#include "io/exr_io.h"
+#include "io/json_io.h"
+#include "io/png_io.h"
+#include "metrics/error_metrics.h"
+#include "scene/camera_select.h"
+#include "scene/embree_bvh.h"
+#include "scene/gltf_loader.h"
+
+namespace {
+
+using namespace quartet;
+using Clock = std::chrono::steady_clock;
+
+struct Options {
+  std::string scene;
+  std::string method = "pt";
+  int spp = 0;
+  int iterations = 0;
+  uint64_t photons = 1000000;
+  int width = 128, height = 128;
+  int maxDepth = 16;
+  int threads = 0;
+  std::string out;
+  bool overwrite = false;
+};
+
+struct Half {
+  std::vector<float> rgb;
+  double seconds = 0.0;
+  uint64_t dropped = 0;
+};
+
+Half renderHalf(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera, const Options& o,
+                uint64_t seed) {
+  Half half;
+  const auto t0 = Clock::now();
+  if (o.method == "pt") {
+    PathTracerSettings s;
+    s.width = o.width;
+    s.height = o.height;
+    s.maxDepth = o.maxDepth;
+    s.seed = seed;
+    s.threads = o.threads;
+    PathTracer tracer(scene, bvh, camera, s);
+    for (int i = 0; i < o.spp; ++i) tracer.renderPass();
+    half.rgb = tracer.film().meanRgb();
+    half.dropped = tracer.stats().droppedNonFinite;
+  } else {
+    PhotonSettings s;
+    s.method = "sppm";
+    s.width = o.width;
+    s.height = o.height;
+    s.maxDepth = o.maxDepth;
+    s.seed = seed;
+    s.threads = o.threads;
+    s.photonsPerIteration = o.photons;
+    if (std::string problem = validatePhotonSettings(s); !problem.empty())
+      throw std::runtime_error(problem);
+    PhotonIntegrator sppm(scene, bvh, camera, s);
+    for (int i = 0; i < o.iterations; ++i) sppm.runIteration();
+    half.rgb = sppm.radiance();
+    half.dropped = sppm.stats().droppedNonFinite;
+  }
+  half.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return half;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{
+      "quartet-reference: a reference image as the mean of two independent halves, with the\n"
+      "relMSE left in it estimated from their difference (written to DIR/NAME.json)."};
+  app.add_option("scene", o.scene, "glTF scene")->required();
+  app.add_option("--method", o.method, "pt (path tracer) or sppm (uniform SPPM, for caustics)")
+      ->check(CLI::IsMember({"pt", "sppm"}))
+      ->capture_default_str();
+  app.add_option("--spp", o.spp, "samples per pixel per half (pt)");
+  app.add_option("--iterations", o.iterations, "iterations per half (sppm)");
+  app.add_option("--photons", o.photons, "light paths per iteration (sppm)")->capture_default_str();
+  app.add_option("--width", o.width)->check(CLI::Range(1, 4096))->capture_default_str();
+  app.add_option("--height", o.height)->check(CLI::Range(1, 4096))->capture_default_str();
+  app.add_option("--max-depth", o.maxDepth)->check(CLI::Range(1, 1024))->capture_default_str();
+  app.add_option("--threads", o.threads, "0 = all cores")->check(CLI::Range(0, 1024));
+  app.add_option("--out", o.out, "output directory")->required();
+  app.add_flag("--overwrite", o.overwrite, "replace an existing reference");
+  if (auto code = parseCommandLine(app, argc, argv, "quartet-reference")) return *code;
+  if ((o.method == "pt") != (o.spp > 0) || (o.method == "sppm") != (o.iterations > 0))
+    return failWith("quartet-reference", "pt takes --spp N, sppm takes --iterations N (N > 0)");
+
+  try {
+    const std::string name = std::filesystem::path(o.scene).stem().string();
+    const std::filesystem::path base = std::filesystem::path(o.out) / name;
+    const Overwrite overwrite = o.overwrite ? Overwrite::Yes : Overwrite::No;
+    for (const char* ext : {".exr", ".png", ".json"}) {
+      std::filesystem::path p = base;
+      requireWritableDestination(p += ext, overwrite);
+    }
+    const Scene scene = loadGltfScene(o.scene);
+    std::vector<std::string> warnings = scene.warnings;
+    const Camera camera = selectCamera(scene, "", &warnings);
+    const EmbreeBvh bvh(scene);
+    const Half a = renderHalf(scene, bvh, camera, o, 1);
+    const Half b = renderHalf(scene, bvh, camera, o, 2);
+    Image mean{o.width, o.height, std::vector<float>(a.rgb.size())};
+    for (size_t i = 0; i < a.rgb.size(); ++i) mean.rgb[i] = 0.5f * (a.rgb[i] + b.rgb[i]);
+    const ErrorMetrics halves = computeErrorMetrics(a.rgb, b.rgb);
+
+    nlohmann::json j;
+    j["scene"] = std::filesystem::path(o.scene).filename().string();
+    j["method"] = o.method;
+    j["width"] = o.width;
+    j["height"] = o.height;
+    j["maxDepth"] = o.maxDepth;
+    j["seeds"] = {1, 2};
+    if (o.method == "pt") j["sppPerHalf"] = o.spp;
+    else j["iterationsPerHalf"] = o.iterations, j["photonsPerIteration"] = o.photons;
+    j["secondsPerHalf"] = {a.seconds, b.seconds};
+    j["droppedNonFinite"] = a.dropped + b.dropped;
+    j["relMseBetweenHalves"] = halves.relMse;
+    j["estimatedRelMse"] = halves.relMse / 4.0;  // see the derivation at the top of this file
+    j["rmseBetweenHalves"] = halves.rmse;
+    j["meanValue"] = (halves.meanImage + halves.meanReference) / 2.0;
+    j["warnings"] = warnings;
+    j["rebuild"] = "tools/make_references.sh";
+
+    std::filesystem::path exr = base, png = base, json = base;
+    writeExr(exr += ".exr", mean, overwrite);
+    writePng(png += ".png", mean, DisplayTransform{}, overwrite);
+    writeJson(json += ".json", j, overwrite);
+    std::printf("%s: %s, relMSE between halves %.3g (estimated relMSE of the mean %.3g), %.0f s\n",
+                exr.c_str(), o.method.c_str(), halves.relMse, halves.relMse / 4.0,
+                a.seconds + b.seconds);
+  } catch (const std::exception& e) {
+    return failWith("quartet-reference", e.what());
+  }
+  return 0;
+}
