@@ -13,7 +13,10 @@ namespace quartet {
 
 struct SppmPixel {
   double n = 0.0;        // accumulated photon count N (α-reduced)
-  float radius = 0.f;    // r
+  // r, in double like τ: both are rescaled every iteration, and a float r stops shrinking once
+  // the step (1/α − 1)/(2i) falls below half an ulp (i ≈ 3.6e6 at α = 0.7, 1e5 at α = 0.99)
+  // while τ keeps shrinking, so the estimate τ/(π r² N_e) would drift low (issue 6).
+  double radius = 0.0;
   dvec3 tau{0.0};        // τ
   dvec3 directSum{0.0};  // Σ over iterations of the camera pass's direct/emitted term
 };
@@ -40,14 +43,14 @@ class SppmFilm {
     const float fallback = count ? static_cast<float>(sum / count) : 1e-3f;
     for (size_t i = 0; i < pixels_.size(); ++i) {
       const float f = footprint[i] > 0.f && std::isfinite(footprint[i]) ? footprint[i] : fallback;
-      pixels_[i].radius = s0 * f;
+      pixels_[i].radius = static_cast<double>(s0 * f);
     }
     radiiInitialized_ = true;
   }
 
   std::vector<float> radii() const {
     std::vector<float> r(pixels_.size());
-    for (size_t i = 0; i < r.size(); ++i) r[i] = pixels_[i].radius;
+    for (size_t i = 0; i < r.size(); ++i) r[i] = static_cast<float>(pixels_[i].radius);
     return r;
   }
 
@@ -69,7 +72,7 @@ class SppmFilm {
       const double shrink = nNew / (p.n + m);  // r'²/r²
       for (size_t c = 0; c < perChain.size(); ++c) chainTau_[c][j] = (chainTau_[c][j] + nRef * perChain[c][j]) * shrink;
       p.tau = (p.tau + nRef * phiHat[j]) * shrink;
-      p.radius = static_cast<float>(p.radius * std::sqrt(shrink));
+      p.radius *= std::sqrt(shrink);
       p.n = nNew;
     }
     emitted_ += nRef;
@@ -82,7 +85,7 @@ class SppmFilm {
     std::vector<float> out(pixels_.size() * 3, 0.f);
     if (c >= chainTau_.size() || emitted_ <= 0.0) return out;
     for (size_t j = 0; j < pixels_.size(); ++j) {
-      const double area = 3.141592653589793 * double(pixels_[j].radius) * pixels_[j].radius;
+      const double area = 3.141592653589793 * pixels_[j].radius * pixels_[j].radius;
       if (!(area > 0.0)) continue;
       for (int k = 0; k < 3; ++k) out[3 * j + k] = static_cast<float>(chainTau_[c][j][k] / (area * emitted_));
     }
@@ -95,7 +98,7 @@ class SppmFilm {
     if (iterations_ == 0) return out;
     for (size_t j = 0; j < pixels_.size(); ++j) {
       const SppmPixel& p = pixels_[j];
-      const double area = 3.141592653589793 * double(p.radius) * p.radius;
+      const double area = 3.141592653589793 * p.radius * p.radius;
       const dvec3 photon = area > 0.0 && emitted_ > 0.0 ? p.tau / (area * emitted_) : dvec3(0.0);
       const dvec3 l = photon + p.directSum / double(iterations_);
       for (int c = 0; c < 3; ++c) out[3 * j + c] = static_cast<float>(l[c]);

@@ -141,7 +141,7 @@ void PhotonIntegrator::runIteration() {
   // 2. Range search over the points with their current radii.
   auto t = Clock::now();
   m.radius.resize(pixels);
-  for (size_t j = 0; j < pixels; ++j) m.radius[j] = film_.pixels()[j].radius;
+  for (size_t j = 0; j < pixels; ++j) m.radius[j] = static_cast<float>(film_.pixels()[j].radius);
   m.grid.build(points_, m.radius, m.arena);
   phase.gridBuild = since(t);
   t = Clock::now();
@@ -333,6 +333,9 @@ void PhotonIntegrator::runIteration() {
     r.acceptsTotal += k.accepts;
     r.staleSteps += k.staleSteps;
     r.splatWeight += k.splatWeight;
+    r.misWeightMin = std::min(r.misWeightMin, k.misWeightMin);
+    r.misWeightMax = std::max(r.misWeightMax, k.misWeightMax);
+    r.misWeightsOutOfRange += k.misWeightsOutOfRange;
     r.normalization = b[c];
     r.normalizationHistory.push_back(b[c]);
     double size = 0.0;

@@ -25,7 +25,11 @@ nlohmann::json toJson(const PhotonStats& s) {
                       {"mutationSize", r.mutationSize},
                       {"normalization", r.normalization},
                       {"normalizationHistory", r.normalizationHistory},
-                      {"splatWeight", r.splatWeight}});
+                      {"splatWeight", r.splatWeight},
+                      // JSON has no infinity: an empty range is written as [0, 0].
+                      {"misWeightMin", r.misWeightMin <= r.misWeightMax ? r.misWeightMin : 0.0},
+                      {"misWeightMax", r.misWeightMin <= r.misWeightMax ? r.misWeightMax : 0.0},
+                      {"misWeightsOutOfRange", r.misWeightsOutOfRange}});
   }
   json exchanges = json::array();
   for (size_t i = 0; i + 1 < enabled.size(); ++i) {

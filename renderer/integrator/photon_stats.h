@@ -4,6 +4,7 @@
 // StatsSnapshot and written to PREFIX.json under "stats".
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,11 @@ struct ChainReport {
   double normalization = 0.0;     // b_c this iteration (0: unknown)
   std::vector<double> normalizationHistory;
   double splatWeight = 0.0;       // expected-value weight splatted, all iterations
+  // Chain MIS weights applied, all iterations (min > max: none yet), and how many were outside
+  // [0, 1] or NaN (must stay 0).
+  double misWeightMin = std::numeric_limits<double>::infinity();
+  double misWeightMax = -std::numeric_limits<double>::infinity();
+  uint64_t misWeightsOutOfRange = 0;
 };
 
 struct ExchangeReport {

@@ -1,8 +1,10 @@
 #pragma once
 // Per-chain and per-exchange counters of one replica set, merged across workers at the end of
 // an iteration (plain sums, like Tungsten's per-thread trackers).
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 
 #include "mcmc/targets.h"
 
@@ -16,11 +18,24 @@ struct ChainCounters {
   double splatWeight = 0.0;   // expected-value weight splatted (Σ a + Σ (1 − a))
   double normAccum = 0.0;     // Σ T_c(X_{c−1}) / T_{c−1}(X_{c−1}) (seed Alg. 4), for c ≥ 1
   uint64_t normSamples = 0;   // number of terms in normAccum
+  // Range of the chain MIS weights applied to splats (seed Alg. 5), and how many fell outside
+  // [0, 1] or were NaN: a partition of unity can do neither (issue 6 stability checks).
+  double misWeightMin = std::numeric_limits<double>::infinity();
+  double misWeightMax = -std::numeric_limits<double>::infinity();
+  uint64_t misWeightsOutOfRange = 0;
 
+  void recordMisWeight(double w) {
+    misWeightMin = std::min(misWeightMin, w);
+    misWeightMax = std::max(misWeightMax, w);
+    misWeightsOutOfRange += !(w >= 0.0 && w <= 1.0);
+  }
   void merge(const ChainCounters& o) {
     proposals += o.proposals, accepts += o.accepts, samples += o.samples;
     staleSteps += o.staleSteps, splatWeight += o.splatWeight;
     normAccum += o.normAccum, normSamples += o.normSamples;
+    misWeightMin = std::min(misWeightMin, o.misWeightMin);
+    misWeightMax = std::max(misWeightMax, o.misWeightMax);
+    misWeightsOutOfRange += o.misWeightsOutOfRange;
   }
 };
 

@@ -156,6 +156,7 @@ class ReplicaSet {
     if (!(weight > 0.0) || !(s.T.t[c] > 0.0)) return;
     counters_->chain[c].splatWeight += weight;
     const double w = chainMisWeight(*mis_, s.T, c);
+    counters_->chain[c].recordMisWeight(w);
     if (w > 0.0) e.splat(s.record, c, weight * w / s.T.t[c]);
   }
 

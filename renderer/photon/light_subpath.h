@@ -37,7 +37,8 @@ int traceLightSubpath(const Scene& scene, const EmbreeBvh& bvh, PrimarySample& u
     return 0;
   vec3 beta = le.beta;
   // Area lights emit from their surface: offset off it like any surface ray.
-  Ray ray{glm::dot(le.n, le.n) > 0.f ? offsetRayOrigin(le.p, le.n, le.dir) : le.p, le.dir};
+  const bool area = glm::dot(le.n, le.n) > 0.f;
+  Ray ray{area ? offsetRayOrigin(le.p, le.n, le.dir, le.pErrorMagnitude) : le.p, le.dir};
   int hits = 0;
   const bool absorption = scene.effects.has(Effect::Absorption);
   const Material* medium = nullptr;  // the absorbing dielectric the photon travels inside

@@ -114,6 +114,7 @@ SurfaceHit makeSurfaceHit(const Scene& scene, const Ray& ray, const RayHit& hit)
   h.material = scene.triMaterial[hit.triangle];
   h.light = scene.triLight[hit.triangle];
   h.p = b0 * p0 + hit.b1 * p1 + hit.b2 * p2;
+  h.errorMagnitude = errorMagnitude(b0, hit.b1, hit.b2, p0, p1, p2);
   vec3 ng = glm::cross(p1 - p0, p2 - p0);
   float len = glm::length(ng);
   ng = len > 0.f ? ng / len : -ray.d;

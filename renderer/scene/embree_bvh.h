@@ -39,11 +39,11 @@ SurfaceHit makeSurfaceHit(const Scene& scene, const Ray& ray, const RayHit& hit)
 
 // Ray from a surface point towards dir, offset off the surface (math/ray_offset.h).
 inline Ray spawnRay(const SurfaceHit& h, vec3 dir) {
-  return Ray{offsetRayOrigin(h.p, h.ng, dir), dir, 0.f, kInfinity};
+  return Ray{offsetRayOrigin(h.p, h.ng, dir, h.errorMagnitude), dir, 0.f, kInfinity};
 }
 // Shadow ray between a surface point and a point `to` (on a light), ending just short of it.
 inline Ray spawnRayTo(const SurfaceHit& h, vec3 to) {
-  vec3 o = offsetRayOrigin(h.p, h.ng, to - h.p);
+  vec3 o = offsetRayOrigin(h.p, h.ng, to - h.p, h.errorMagnitude);
   vec3 d = to - o;
   float dist = glm::length(d);
   return Ray{o, d / dist, 0.f, dist * (1.f - kShadowEpsilon)};

@@ -152,7 +152,10 @@ AccessorView viewAccessor(const Context& ctx, int accessorIndex, const std::stri
   return v;
 }
 
-std::vector<vec3> readFloatVec3(const Context& ctx, int accessorIndex, const std::string& what) {
+namespace {
+
+std::vector<vec3> readVec3(const Context& ctx, int accessorIndex, const std::string& what,
+                           bool finiteOnly) {
   expectShape(ctx, accessorIndex, what, 3, "VEC3");
   if (componentTypeOf(ctx, accessorIndex) != TINYGLTF_COMPONENT_TYPE_FLOAT)
     ctx.fail(label(accessorIndex, what) + " must have FLOAT components, has " +
@@ -162,11 +165,21 @@ std::vector<vec3> readFloatVec3(const Context& ctx, int accessorIndex, const std
   for (size_t i = 0; i < v.count; ++i) {
     const uint8_t* e = v.element(i);
     out[i] = vec3(load<float>(e), load<float>(e + 4), load<float>(e + 8));
-    if (!isFinite(out[i]))
+    if (finiteOnly && !isFinite(out[i]))
       ctx.fail(label(accessorIndex, what) + " has a NaN or infinite value at element " +
                std::to_string(i));
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<vec3> readFloatVec3(const Context& ctx, int accessorIndex, const std::string& what) {
+  return readVec3(ctx, accessorIndex, what, true);
+}
+
+std::vector<vec3> readNormals(const Context& ctx, int accessorIndex, const std::string& what) {
+  return readVec3(ctx, accessorIndex, what, false);
 }
 
 std::vector<vec2> readTexcoords(const Context& ctx, int accessorIndex, const std::string& what) {

@@ -26,8 +26,12 @@ struct AccessorView {
 // `what` names the use in messages, e.g. "mesh 0 'Cube' primitive 1 POSITION".
 AccessorView viewAccessor(const Context& ctx, int accessorIndex, const std::string& what);
 
-// POSITION / NORMAL: FLOAT VEC3 (glTF 2.0 §3.7.2.1). Non-finite values are an error.
+// POSITION: FLOAT VEC3 (glTF 2.0 §3.7.2.1). Non-finite values are an error.
 std::vector<vec3> readFloatVec3(const Context& ctx, int accessorIndex, const std::string& what);
+// NORMAL: FLOAT VEC3 like POSITION, but NaN and infinite values are returned as they are: a bad
+// normal says nothing about where the surface is, so the geometry code repairs it per vertex
+// (gltf_geometry.cpp) instead of refusing the file.
+std::vector<vec3> readNormals(const Context& ctx, int accessorIndex, const std::string& what);
 // TEXCOORD_n: FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT, VEC2.
 std::vector<vec2> readTexcoords(const Context& ctx, int accessorIndex, const std::string& what);
 // Indices: SCALAR UNSIGNED_BYTE / UNSIGNED_SHORT / UNSIGNED_INT, each < vertexCount.

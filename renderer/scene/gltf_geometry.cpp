@@ -82,7 +82,7 @@ std::vector<T> readOptional(const Context& ctx, const tinygltf::Primitive& prim,
 }
 
 void appendPrimitive(Context& ctx, const tinygltf::Primitive& prim, const std::string& what,
-                     const glm::dmat4& world, size_t* degenerate) {
+                     const glm::dmat4& world, size_t* degenerate, size_t* repairedNormals) {
   const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
   if (mode >= TINYGLTF_MODE_POINTS && mode <= TINYGLTF_MODE_LINE_STRIP)
     ctx.fail(what + " draws " + modeName(mode) + " (mode " + std::to_string(mode) +
@@ -96,7 +96,7 @@ void appendPrimitive(Context& ctx, const tinygltf::Primitive& prim, const std::s
   const std::vector<vec3> local = readFloatVec3(ctx, posIt->second, what + " POSITION");
   const size_t vertexCount = local.size();
   const std::vector<vec3> normalsIn =
-      readOptional<vec3>(ctx, prim, "NORMAL", vertexCount, what, readFloatVec3);
+      readOptional<vec3>(ctx, prim, "NORMAL", vertexCount, what, readNormals);
   const std::vector<vec2> uv0 =
       readOptional<vec2>(ctx, prim, "TEXCOORD_0", vertexCount, what, readTexcoords);
   const std::vector<vec2> uv1 =
@@ -124,7 +124,7 @@ void appendPrimitive(Context& ctx, const tinygltf::Primitive& prim, const std::s
     for (auto& t : tris) std::swap(t.y, t.z);
 
   // Drop zero-area triangles (the renderer divides by area) and gather area-weighted face
-  // normals, |cross| = 2·area, for vertices whose normal is missing or zero.
+  // normals, |cross| = 2·area, for vertices whose normal is missing, zero, NaN or infinite.
   std::vector<glm::dvec3> faceSum(vertexCount, glm::dvec3(0.0));
   std::vector<uvec3> kept;
   kept.reserve(tris.size());
@@ -153,6 +153,9 @@ void appendPrimitive(Context& ctx, const tinygltf::Primitive& prim, const std::s
     if (!normalsIn.empty()) n = normalTransform.apply(normalsIn[i]);
     double len = glm::length(n);
     if (!(len > 0.0) || !std::isfinite(len)) {
+      // A stored normal that is zero or not finite (also after the transform) is repaired with
+      // the vertex's geometric normal; a missing one is generated the same way, silently.
+      if (!normalsIn.empty()) ++*repairedNormals;
       n = faceSum[i];
       len = glm::length(n);
     }
@@ -179,9 +182,10 @@ void appendMeshInstance(Context& ctx, int meshIndex, const glm::dmat4& world,
   const tinygltf::Mesh& mesh = ctx.model.meshes[meshIndex];
   const std::string name = describeObject("mesh", meshIndex, mesh.name);
   size_t& degenerate = stats.degenerateByMesh[meshIndex];
+  size_t& repaired = stats.repairedNormalsByMesh[meshIndex];
   for (size_t p = 0; p < mesh.primitives.size(); ++p)
     appendPrimitive(ctx, mesh.primitives[p], name + " primitive " + std::to_string(p), world,
-                    &degenerate);
+                    &degenerate, &repaired);
 }
 
 void reportDegenerates(Context& ctx, const GeometryStats& stats) {
@@ -190,6 +194,17 @@ void reportDegenerates(Context& ctx, const GeometryStats& stats) {
     ctx.warn(describeObject("mesh", mesh, ctx.model.meshes[mesh].name) + ": dropped " +
              std::to_string(count) + " degenerate (zero-area) triangle" + (count == 1 ? "" : "s"));
   }
+  size_t repaired = 0;
+  std::string meshes;
+  for (const auto& [mesh, count] : stats.repairedNormalsByMesh) {
+    if (count == 0) continue;
+    repaired += count;
+    if (!meshes.empty()) meshes += ", ";
+    meshes += describeObject("mesh", mesh, ctx.model.meshes[mesh].name);
+  }
+  if (repaired > 0)
+    ctx.warn("repaired " + std::to_string(repaired) + " zero, NaN or infinite vertex normal" +
+             (repaired == 1 ? "" : "s") + " with the geometric normal (" + meshes + ")");
 }
 
 }  // namespace quartet::gltf

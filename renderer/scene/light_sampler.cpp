@@ -1,5 +1,6 @@
 #include "scene/light_sampler.h"
 
+#include "math/ray_offset.h"
 #include "sampling/warp.h"
 
 namespace quartet {
@@ -8,6 +9,7 @@ namespace {
 struct TrianglePoint {
   vec3 p, n;
   vec2 uv0, uv1;
+  float errorMagnitude;
 };
 
 TrianglePoint pointOnTriangle(const Scene& scene, uint32_t t, vec2 u) {
@@ -18,6 +20,7 @@ TrianglePoint pointOnTriangle(const Scene& scene, uint32_t t, vec2 u) {
   TrianglePoint tp;
   // Barycentrics (b.x, b.y, b2) weight vertices 0, 1, 2.
   tp.p = b.x * p0 + b.y * p1 + b2 * p2;
+  tp.errorMagnitude = errorMagnitude(b.x, b.y, b2, p0, p1, p2);
   tp.n = glm::normalize(glm::cross(p1 - p0, p2 - p0));
   tp.uv0 = b.x * scene.uv0[tri.x] + b.y * scene.uv0[tri.y] + b2 * scene.uv0[tri.z];
   tp.uv1 = b.x * scene.uv1[tri.x] + b.y * scene.uv1[tri.y] + b2 * scene.uv1[tri.z];
@@ -120,6 +123,7 @@ bool sampleLightLe(const Scene& scene, float uLight, vec2 uPos, vec2 uDir, Light
       if (local.z <= 0.f) return false;
       out->p = tp.p;
       out->n = tp.n;
+      out->pErrorMagnitude = tp.errorMagnitude;
       out->dir = Frame::fromNormal(tp.n).toWorld(local);
       out->pdfPos = 1.f / l.area;
       out->pdfDir = cosineHemispherePdf(local.z);

@@ -33,6 +33,8 @@ struct LightLeSample {
   float pdfDir = 0.f; // solid-angle density (1 for directional: a delta direction)
   float pmf = 0.f;    // probability of choosing this light
   int light = -1;
+  // Area lights: scale of p's rounding error, which the ray origin is offset by (ray_offset.h).
+  float pErrorMagnitude = 1.f;
 };
 
 // Photon emission from 5 primary coordinates [light choice, position 2, direction 2], the fixed

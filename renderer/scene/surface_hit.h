@@ -15,6 +15,8 @@ struct SurfaceHit {
   uint32_t triangle = 0;
   uint32_t material = 0;
   int32_t light = -1;      // emitter index if the triangle emits
+  // Scale of p's rounding error, which ray origins are offset by (math/ray_offset.h).
+  float errorMagnitude = 1.f;
   bool frontFace = true;   // the ray arrived from the side ng points to
 };
 

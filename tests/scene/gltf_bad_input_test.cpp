@@ -138,14 +138,22 @@ void expectSceneError(const test::GltfBuilder& b, const std::string& name,
   }
 }
 
-TEST(BadInput, NonFiniteNormalsAndTexcoords) {
+// NaN or infinite NORMALs are not bad input (issue 6: a hard scene has them): each such vertex
+// gets its geometric normal and the loader says how many it repaired. Texcoords stay strict.
+TEST(BadInput, NonFiniteNormalsAreRepairedNonFiniteTexcoordsAreNot) {
   const float inf = std::numeric_limits<float>::infinity();
   test::GltfBuilder normals = test::litBuilder();
   int pos = normals.addPositions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
-  int nrm = normals.addVec3({{0, 0, 1}, {0, 0, std::nanf("")}, {0, 0, 1}});
+  int nrm = normals.addVec3({{0, 1, 0}, {0, 0, std::nanf("")}, {inf, 0, 0}});
   normals.addNode({{"mesh", normals.addMesh({{"POSITION", pos}, {"NORMAL", nrm}})}});
   test::rootsAll(normals);
-  expectSceneError(normals, "nan-normal", "NORMAL) has a NaN or infinite value at element 1");
+  const Scene repaired = test::load(normals, "nan-normal");
+  ASSERT_EQ(repaired.normals.size(), 3u);
+  test::expectVecNear(repaired.normals[0], {0, 1, 0});
+  test::expectVecNear(repaired.normals[1], {0, 0, 1});
+  test::expectVecNear(repaired.normals[2], {0, 0, 1});
+  EXPECT_TRUE(
+      test::hasWarningContaining(repaired, "repaired 2 zero, NaN or infinite vertex normals"));
 
   test::GltfBuilder uvs = test::litBuilder();
   pos = uvs.addPositions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});

@@ -171,6 +171,7 @@ TEST(GltfGeometry, ZeroNormalsAreReplacedByFaceNormals) {
   expectVecNear(s.normals[0], {1, 0, 0});
   expectVecNear(s.normals[1], {1, 0, 0});
   expectVecNear(s.normals[2], {1, 0, 0});
+  EXPECT_TRUE(test::hasWarningContaining(s, "repaired 2 zero, NaN or infinite vertex normals"));
 }
 
 TEST(GltfGeometry, DegenerateTrianglesAreDroppedWithWarning) {

@@ -23,10 +23,14 @@ Box Box::yawedAbout(dvec3 pivot, double angle) const {
 }
 
 uint32_t MeshBuilder::addVertex(dvec3 p, dvec3 n, glm::dvec2 uv) {
-  mesh_.positions.emplace_back(p);
+  mesh_.positions.emplace_back(scale_ * p);
   mesh_.normals.emplace_back(n);
   mesh_.uvs.emplace_back(uv);
   return static_cast<uint32_t>(mesh_.positions.size() - 1);
+}
+
+void MeshBuilder::addTriangle(uint32_t a, uint32_t b, uint32_t c) {
+  mesh_.indices.insert(mesh_.indices.end(), {a, b, c});
 }
 
 void MeshBuilder::addQuad(dvec3 p0, dvec3 p1, dvec3 p2, dvec3 p3) {

@@ -48,6 +48,10 @@ struct Box {
 
 class MeshBuilder {
  public:
+  // Every position (not normal) is multiplied by `scale`, so one builder function can write the
+  // same scene at several sizes (the hard scale variants).
+  explicit MeshBuilder(double scale = 1.0) : scale_(scale) {}
+
   // The planar quad p0 p1 p2 p3, counter-clockwise seen from its front face.
   void addQuad(dvec3 p0, dvec3 p1, dvec3 p2, dvec3 p3);
   // The rectangle centre ± u ± v; its front face looks along cross(u, v).
@@ -56,10 +60,15 @@ class MeshBuilder {
   // UV sphere with smooth normals: `segments` around +y, `rings` from pole to pole.
   void addUvSphere(dvec3 centre, double radius, int segments, int rings, Facing facing);
 
+  // Raw vertices and index triples, for geometry no primitive above makes (the degenerate
+  // hard scene: NaN or zero normals, repeated indices, reversed winding).
+  uint32_t addVertex(dvec3 p, dvec3 n, glm::dvec2 uv);
+  void addTriangle(uint32_t a, uint32_t b, uint32_t c);
+
   const MeshData& data() const { return mesh_; }
 
  private:
-  uint32_t addVertex(dvec3 p, dvec3 n, glm::dvec2 uv);
+  double scale_;
   MeshData mesh_;
 };
 

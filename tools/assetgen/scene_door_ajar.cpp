@@ -4,6 +4,7 @@
 // the door and the wall.
 #include <numbers>
 
+#include "door_rooms.h"
 #include "scenes.h"
 
 namespace quartet::assetgen {
@@ -21,11 +22,8 @@ constexpr double kOverlap = 0.01;
 
 }  // namespace
 
-GltfDocument doorAjar() {
-  GltfDocument doc(
-      "Door ajar: two closed rooms joined by a door opened 3 degrees; the only light is in the "
-      "far room, and the near room the camera sees is lit through the gap (mostly multi-bounce "
-      "diffuse paths through a narrow opening).");
+GltfDocument doorRooms(const DoorRoomsSpec& spec) {
+  GltfDocument doc(spec.description);
   const int wall = doc.addMaterial(diffuseMaterial("wall", {0.75, 0.75, 0.75}));
   const int floor = doc.addMaterial(diffuseMaterial("floor", {0.55, 0.5, 0.45}));
   const int wood = doc.addMaterial(diffuseMaterial("door", {0.6, 0.42, 0.28}));
@@ -55,10 +53,37 @@ GltfDocument doorAjar() {
   // latch edge stands 0.92·sin 3° ≈ 4.8 cm off the wall at the jamb. Its foot sinks 5 mm into
   // the floor so no gap opens beneath it.
   const double doorLeft = kOpeningLeft - 0.02, doorRight = kOpeningRight + 0.02;
-  const Box closedDoor = Box::fromMinMax({doorLeft, -0.005, kWallFar - 0.04},
-                                         {doorRight, kOpeningTop + 0.02, kWallFar});
+  constexpr double kDoorFoot = -0.005, kDoorTop = kOpeningTop + 0.02, kDoorThickness = 0.04;
   MeshBuilder door;
-  door.addBox(closedDoor.yawedAbout({doorRight, 0.0, kWallFar}, -3.0 * kDegree), Facing::Outward);
+  if (spec.doorAngleDegrees != 0.0) {
+    const Box closedDoor = Box::fromMinMax({doorLeft, kDoorFoot, kWallFar - kDoorThickness},
+                                           {doorRight, kDoorTop, kWallFar});
+    door.addBox(closedDoor.yawedAbout({doorRight, 0.0, kWallFar}, -spec.doorAngleDegrees * kDegree),
+                Facing::Outward);
+  } else {
+    // Closed: 5 mm into the wall, so the door's near face crosses the jambs instead of lying on
+    // the wall's far face.
+    const double zNear = kWallFar + 0.005, zFar = zNear - kDoorThickness;
+    if (!spec.keyhole) {
+      door.addBox(Box::fromMinMax({doorLeft, kDoorFoot, zFar}, {doorRight, kDoorTop, zNear}),
+                  Facing::Outward);
+    } else {
+      // Four solid boxes around the hole; the pieces above and below it reach into the side
+      // pieces by kOverlap, like the wall's lintel.
+      const double holeLeft = doorLeft + 0.17, holeRight = holeLeft + 0.015;
+      const double holeBottom = 1.0 - 0.015, holeTop = 1.0 + 0.015;
+      door.addBox(Box::fromMinMax({doorLeft, kDoorFoot, zFar}, {holeLeft, kDoorTop, zNear}),
+                  Facing::Outward);
+      door.addBox(Box::fromMinMax({holeRight, kDoorFoot, zFar}, {doorRight, kDoorTop, zNear}),
+                  Facing::Outward);
+      door.addBox(Box::fromMinMax({holeLeft - kOverlap, kDoorFoot, zFar},
+                                  {holeRight + kOverlap, holeBottom, zNear}),
+                  Facing::Outward);
+      door.addBox(Box::fromMinMax({holeLeft - kOverlap, holeTop, zFar},
+                                  {holeRight + kOverlap, kDoorTop, zNear}),
+                  Facing::Outward);
+    }
+  }
 
   // A 0.6 m square ceiling panel in the far room, facing down (cross(+x, +z) = −y), on the
   // latch side of the door so that some of its light passes the gap directly.
@@ -76,6 +101,16 @@ GltfDocument doorAjar() {
   camera.yfov = 0.96;
   doc.setCamera(camera);
   return doc;
+}
+
+GltfDocument doorAjar() {
+  DoorRoomsSpec spec;
+  spec.description =
+      "Door ajar: two closed rooms joined by a door opened 3 degrees; the only light is in the "
+      "far room, and the near room the camera sees is lit through the gap (mostly multi-bounce "
+      "diffuse paths through a narrow opening).";
+  spec.doorAngleDegrees = 3.0;
+  return doorRooms(spec);
 }
 
 }  // namespace quartet::assetgen
