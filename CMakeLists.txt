@@ -13,8 +13,15 @@ option(QUARTET_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
 # the session's threaded tests check for races and deadlocks in every build. ASan and TSan cannot
 # share a process, so QUARTET_SANITIZE turns it off.
 option(QUARTET_TSAN_TESTS "Build and run test_session under ThreadSanitizer" ON)
+# An AddressSanitizer + UBSan copy of every GoogleTest executable of tests/ (test_NAME_asan),
+# registered with CTest as asan.* (label asan): memory errors and undefined behaviour in the
+# renderer fail the suite in every build. Off with QUARTET_SANITIZE, which instruments all.
+option(QUARTET_ASAN_TESTS "Build and run an ASan + UBSan copy of the test suite" ON)
+# A libFuzzer target for the glTF loader, tools/fuzz/ (clang only; never in CI).
+option(QUARTET_FUZZ "Build the libFuzzer target quartet-fuzz-gltf (needs clang)" OFF)
 if(QUARTET_SANITIZE OR NOT QUARTET_TESTS)
   set(QUARTET_TSAN_TESTS OFF)
+  set(QUARTET_ASAN_TESTS OFF)
 endif()
 
 set(CMAKE_CXX_STANDARD 20)

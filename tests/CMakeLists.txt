@@ -2,12 +2,16 @@
 include(GoogleTest)
 set(QUARTET_ASSETS_DIR ${PROJECT_SOURCE_DIR}/assets)
 set(QUARTET_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+if(QUARTET_ASAN_TESTS)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/asan/asan_tests.cmake)
+endif()
 file(GLOB QUARTET_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${QUARTET_TEST_DIRS})
   if(IS_DIRECTORY ${dir})
     get_filename_component(name ${dir} NAME)
     # A folder with its own CMakeLists.txt needs its own link set (gl/: OSMesa, never with
-    # glvnd or glfw, deps.md pitfall 4; gui/: Xvfb end-to-end tests of the viewer).
+    # glvnd or glfw, deps.md pitfall 4; gui/: Xvfb end-to-end tests of the viewer; asan/: the
+    # sanitizer options). These have no ASan copy: see asan/README.md.
     if(EXISTS ${dir}/CMakeLists.txt)
       add_subdirectory(${dir})
       continue()
@@ -20,6 +24,9 @@ foreach(dir ${QUARTET_TEST_DIRS})
         QUARTET_ASSETS_DIR="${QUARTET_ASSETS_DIR}" QUARTET_TEST_DATA_DIR="${QUARTET_TEST_DATA_DIR}"
         QUARTET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
       gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+      if(QUARTET_ASAN_TESTS)
+        quartet_add_asan_test(${name} ${sources})
+      endif()
     endif()
   endif()
 endforeach()

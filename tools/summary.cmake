@@ -13,6 +13,7 @@ function(quartet_print_summary)
   if(QUARTET_TESTS)
     message(STATUS "  GoogleTest  ${GTest_VERSION}   ${GTest_DIR}")
   endif()
-  message(STATUS "  -Werror ${QUARTET_WERROR}, sanitizers ${QUARTET_SANITIZE}, tests ${QUARTET_TESTS}")
+  message(STATUS "  -Werror ${QUARTET_WERROR}, sanitizers ${QUARTET_SANITIZE}, tests ${QUARTET_TESTS}, "
+                 "TSan tests ${QUARTET_TSAN_TESTS}, ASan tests ${QUARTET_ASAN_TESTS}, fuzz ${QUARTET_FUZZ}")
   message(STATUS "")
 endfunction()

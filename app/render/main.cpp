@@ -2,17 +2,20 @@
 #include <CLI/CLI.hpp>
 
 #include "../cli_support.h"
+#include "../photon_options.h"
 
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <sys/resource.h>
 #include <memory>
 #include <string>
 
 #include "integrator/path_tracer.h"
 #include "integrator/photon_integrator.h"
+#include "integrator/render_memory.h"
 #include "io/output_set.h"
 #include "progress.h"
 #include "scene/camera_select.h"
@@ -37,8 +40,7 @@ struct Options {
   int iterations = 0;
   double time = 0.0;
   PhotonSettings photon;  // photon methods' settings (sppm, rapt, fourchain, ablations)
-  std::string direct = "nee";
-  std::string mis;
+  PhotonWords words;  // --direct, --mis
   int width = 512, height = 512;
   uint64_t seed = 1;
   int threads = 0;
@@ -60,6 +62,10 @@ std::string methodList() {
   return list;
 }
 
+RenderFootprint footprintOf(const Options& o) {
+  return {o.method == "pt", o.width, o.height, o.threads, false};
+}
+
 std::string checkSettings(Options& o) {
   const bool pt = o.method == "pt";
   if (!pt && !findPhotonMethod(o.method)) return "unknown method '" + o.method + "' (available: " + methodList() + ")";
@@ -68,8 +74,7 @@ std::string checkSettings(Options& o) {
   if (pt && o.iterations > 0) return "--iterations is for photon methods; the path tracer takes --spp";
   if (!pt && o.spp > 0) return "--spp is for the path tracer; photon methods take --iterations";
   if (o.spp < 0 || o.iterations < 0 || o.time < 0.0 || !std::isfinite(o.time)) return "budgets must be positive";
-  if (o.direct != "nee" && o.direct != "photons") return "unknown --direct '" + o.direct + "' (nee, photons)";
-  if (!o.mis.empty() && o.mis != "power" && o.mis != "balance") return "unknown --mis '" + o.mis + "' (power, balance)";
+  if (std::string problem = applyPhotonWords(o.words, o.photon); !problem.empty()) return problem;
   if (o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384)
     return "image size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " is outside 1..16384";
   if (o.maxDepth < 0 || o.maxDepth > 1024) return "--max-depth must be in 0..1024";
@@ -83,15 +88,10 @@ std::string checkSettings(Options& o) {
     o.photon.seed = o.seed;
     o.photon.threads = o.threads;
     o.photon.maxDepth = o.maxDepth;
-    o.photon.direct = o.direct == "nee" ? DirectLight::NextEvent : DirectLight::Photons;
-    if (o.mis == "power") o.photon.mis = MisHeuristic::Power;
-    if (o.mis == "balance") o.photon.mis = MisHeuristic::Balance;
-    // Memory: each worker keeps per-pixel accumulators for four chains (~140 B per pixel).
-    const double bytes = 140.0 * o.width * o.height * std::max(1, o.threads == 0 ? 2 : o.threads);
-    if (bytes > 16e9) return "image too large for the photon accumulators (" + std::to_string(bytes / 1e9) + " GB)";
     if (std::string problem = validatePhotonSettings(o.photon); !problem.empty()) return problem;
   }
-  return {};
+  // Refused here, before the scene loads, rather than by the OOM killer minutes into the render.
+  return checkRenderMemory(footprintOf(o), o.method);
 }
 
 }  // namespace
@@ -108,22 +108,7 @@ int main(int argc, char** argv) {
   app.add_option("--spp", o.spp, "budget: samples per pixel (pt)");
   app.add_option("--iterations", o.iterations, "budget: iterations (photon methods)");
   app.add_option("--time", o.time, "budget: seconds of rendering");
-  PhotonSettings& p = o.photon;
-  app.add_option("--photons", p.photonsPerIteration, "M: light paths (rounds of seed Alg. 1) per iteration")->capture_default_str();
-  app.add_option("--alpha", p.alpha, "SPPM radius reduction alpha in (0,1)")->capture_default_str();
-  app.add_option("--radius-scale", p.radiusScale, "initial radius = scale x pixel footprint")->capture_default_str();
-  app.add_option("--direct", o.direct, "direct light at measurement points: nee (next-event estimation) or photons")->capture_default_str();
-  app.add_option("--target-acceptance", p.targetAcceptance, "adaptive mutation target acceptance")->capture_default_str();
-  app.add_option("--mutation-min", p.minMutation, "smallest mutation size")->capture_default_str();
-  app.add_option("--mutation-max", p.maxMutation, "largest mutation size")->capture_default_str();
-  app.add_option("--mutation-initial", p.initialMutation, "initial mutation size")->capture_default_str();
-  app.add_option("--mis", o.mis, "chain MIS heuristic: power (default) or balance");
-  app.add_flag("--lazy-splat", p.lazySplat, "splat a state's expected-value weight when it leaves (default: eager, seed Alg. 2)");
-  app.add_option("--burn-in", p.burnIn, "per chain per iteration: updates that neither splat nor count")->capture_default_str();
-  app.add_option("--eps-s", p.epsilonS, "floor epsilon_S of the inverse kernel size")->capture_default_str();
-  app.add_option("--eps-d", p.epsilonD, "floor epsilon_D of the inverse density")->capture_default_str();
-  app.add_option("--seed-candidates", p.seedCandidates, "uniform candidates for seeding the chains")->capture_default_str();
-  app.add_option("--exchange-interval", p.exchangeInterval, "replica exchanges every N rounds (seed Alg. 1: 1)")->capture_default_str();
+  addPhotonOptions(app, o.photon, o.words);
   app.add_option("--width", o.width, "image width in pixels")->capture_default_str();
   app.add_option("--height", o.height, "image height in pixels")->capture_default_str();
   app.add_option("--seed", o.seed, "random seed; same seed and settings give the same image")->capture_default_str();
@@ -210,14 +195,21 @@ int main(int argc, char** argv) {
     if (photons) {
       const PhotonSettings& p = o.photon;
       j["settings"].update({{"photonsPerIteration", p.photonsPerIteration}, {"alpha", p.alpha},
-                            {"radiusScale", p.radiusScale}, {"direct", o.direct},
+                            {"radiusScale", p.radiusScale}, {"direct", o.words.direct},
                             {"targetAcceptance", p.targetAcceptance}, {"mutationMin", p.minMutation},
                             {"mutationMax", p.maxMutation}, {"mutationInitial", p.initialMutation},
-                            {"mis", o.mis.empty() ? "method default" : o.mis}, {"lazySplat", p.lazySplat},
+                            {"mis", o.words.mis.empty() ? "method default" : o.words.mis}, {"lazySplat", p.lazySplat},
                             {"burnIn", p.burnIn}, {"epsilonS", p.epsilonS}, {"epsilonD", p.epsilonD},
                             {"seedCandidates", p.seedCandidates}, {"exchangeInterval", p.exchangeInterval}});
     }
     j["timings"] = {{"loadSeconds", loadSeconds}, {"bvhSeconds", bvhSeconds}, {"renderSeconds", renderSeconds}};
+    // The process's peak resident set so far (ru_maxrss, KiB on Linux): scene, BVH and render
+    // state, before the image encoders run. quartet-bench runs one short render per size to chart
+    // memory against resolution, since a process's peak never falls.
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    j["memory"] = {{"peakRssBytes", static_cast<uint64_t>(usage.ru_maxrss) * 1024u},
+                   {"estimatedPeakBytes", static_cast<uint64_t>(estimatePeakBytes(footprintOf(o)))}};
     uint64_t dropped = 0;
     if (tracer) {
       const PathTracerStats& st = tracer->stats();

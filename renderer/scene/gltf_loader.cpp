@@ -199,10 +199,22 @@ void buildScene(gltf::Context& ctx) {
 }  // namespace
 
 Scene loadGltfScene(const std::string& path) {
+  std::vector<unsigned char> bytes;
+  try {
+    bytes = readWholeFile(path);
+  } catch (const std::bad_alloc&) {
+    throw SceneError(path, "out of memory while loading (scene too large)");
+  }
+  return loadGltfSceneFromMemory(path, bytes);
+}
+
+Scene loadGltfSceneFromMemory(const std::string& path, const std::vector<unsigned char>& bytes) {
   Scene scene;
   scene.path = path;
   try {
-    const std::vector<unsigned char> bytes = readWholeFile(path);
+    if (bytes.empty()) throw SceneError(path, "file is empty");
+    if (bytes.size() > std::numeric_limits<uint32_t>::max())
+      throw SceneError(path, "file is larger than 4 GB");
     const tinygltf::Model model = parseModel(path, bytes, scene.warnings);
     gltf::Context ctx(path, model, scene);
     buildScene(ctx);

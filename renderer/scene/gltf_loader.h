@@ -2,6 +2,7 @@
 // glTF 2.0 (.gltf with external or data-URI buffers, .glb) → Scene. Throws SceneError with one
 // line naming the file and the problem for anything Quartet cannot render faithfully.
 #include <string>
+#include <vector>
 
 #include "scene/scene.h"
 
@@ -15,5 +16,10 @@ inline constexpr const char* kSupportedExtensions[] = {
 };
 
 Scene loadGltfScene(const std::string& path);
+
+// The same from the file's bytes already in memory (the fuzz target, tools/fuzz/): path names the
+// file in errors, picks GLB by its extension when the magic is absent, and is the base that
+// relative buffer and image URIs resolve against.
+Scene loadGltfSceneFromMemory(const std::string& path, const std::vector<unsigned char>& bytes);
 
 }  // namespace quartet

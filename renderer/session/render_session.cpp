@@ -4,6 +4,7 @@
 #include <cmath>
 #include <ctime>
 
+#include "integrator/render_memory.h"
 #include "io/exr_io.h"
 #include "metrics/error_metrics.h"
 #include "scene/camera_select.h"
@@ -67,6 +68,11 @@ std::string validateSessionSettings(const SessionSettings& s) {
            " is outside 1..16384";
   if (p.maxDepth < 1 || p.maxDepth > 1024) return "max depth must be in 1..1024";
   if (p.threads < 0 || p.threads > 1024) return "threads must be in 0..1024 (0 = all cores)";
+  // Refused before the render thread allocates it (issue 6, "Faults").
+  if (std::string problem = checkRenderMemory({s.pathTracer(), p.width, p.height, p.threads, true},
+                                              s.method);
+      !problem.empty())
+    return problem;
   if (!(s.budgetSeconds >= 0.0) || !std::isfinite(s.budgetSeconds))
     return "the time budget must be >= 0";
   if (!(s.autosaveSeconds >= 0.0) || !std::isfinite(s.autosaveSeconds))

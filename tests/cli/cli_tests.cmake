@@ -1,3 +1,5 @@
 include(${CMAKE_CURRENT_LIST_DIR}/assets.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/render.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/bench.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/faults.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/references.cmake)

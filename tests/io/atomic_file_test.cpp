@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "fault_folders.h"
 #include "scratch_dir.h"
 
 namespace quartet {
@@ -136,23 +137,45 @@ TEST(AtomicFile, FileInPlaceOfDirectoryGivesOneLineError) {
   EXPECT_EQ(readFileText(dir / "notadir"), "I am a file");
 }
 
-TEST(AtomicFile, ReadOnlyDirectoryGivesOneLineErrorAndNoTemporary) {
-  ScratchDir dir;
-  std::filesystem::create_directory(dir / "ro");
-  std::filesystem::permissions(
-      dir / "ro", std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
-  if (::access((dir / "ro").c_str(), W_OK) == 0) {
-    std::filesystem::permissions(dir / "ro", std::filesystem::perms::owner_all);
-    GTEST_SKIP() << "permission bits are bypassed (running as root)";
+// Entries of dir whose name holds name: a finished file or a leftover temporary of it.
+std::set<std::string> entriesNaming(const std::filesystem::path& dir, const std::string& name) {
+  std::set<std::string> found;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string file = entry.path().filename().string();
+    if (file.find(name) != std::string::npos) found.insert(file);
   }
-  auto destination = dir / "ro" / "out.txt";
+  return found;
+}
+
+TEST(AtomicFile, ReadOnlyDirectoryGivesOneLineErrorAndNoTemporary) {
+  // A read-only mount as root (CI), permission bits otherwise (fault_folders.h).
+  ScratchDir dir;
+  test::ReadOnlyFolder ro(dir.path());
+  if (!ro.usable()) GTEST_SKIP() << "no folder refuses writes here: " << ro.whyNot();
+  auto destination = ro.path() / "quartet-atomic-out.txt";
   std::string message =
       errorMessageOf([&] { writeFileAtomically(destination, "x", Overwrite::No); });
-  std::filesystem::permissions(dir / "ro", std::filesystem::perms::owner_all);
-  EXPECT_EQ(message.rfind(destination.string() + ": ", 0), 0u) << message;
-  EXPECT_NE(message.find("Permission denied"), std::string::npos) << message;
+  EXPECT_EQ(message.rfind(destination.string() + ": cannot create temporary file: ", 0), 0u)
+      << ro.how() << ": " << message;
   EXPECT_EQ(message.find('\n'), std::string::npos);
-  EXPECT_EQ(dir.listing(), (std::set<std::string>{"ro"}));
+  EXPECT_TRUE(entriesNaming(ro.path(), "quartet-atomic-out").empty()) << ro.how();
+}
+
+TEST(AtomicFile, FullFileSystemGivesOneLineErrorAndNoTemporary) {
+  ScratchDir dir;
+  std::string message;
+  std::filesystem::path destination;
+  {
+    test::FullFolder full(dir.path());
+    destination = full.path() / "out.bin";
+    message = errorMessageOf(
+        [&] { writeFileAtomically(destination, std::string(100000, 'z'), Overwrite::No); });
+    EXPECT_NE(message.find(full.expectedError()), std::string::npos)
+        << full.how() << ": " << message;
+    EXPECT_TRUE(entriesNaming(full.path(), "out.bin").empty()) << full.how();
+  }
+  EXPECT_EQ(message.rfind(destination.string() + ": cannot ", 0), 0u) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos);
 }
 
 TEST(AtomicFile, FailedWriteMidwayRemovesTemporary) {

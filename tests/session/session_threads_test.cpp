@@ -118,6 +118,15 @@ TEST(RenderSessionThreads, RandomEditsOfEveryTierWhileRendering) {
       if (i % 16 == 0) std::this_thread::sleep_for(std::chrono::microseconds(300));
     }
     session->setPaused(false);
+    // A slow build (sanitizers, a loaded machine) may not finish an iteration between the
+    // storm's scene edits; once they stop, a frame must come (bounded wait, 30 s).
+    for (int k = 0; k < 3000 && framesSeen == 0; ++k) {
+      if (session->frames().takeIfNew()) {
+        ++framesSeen;
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+    }
     // Let the last edits land, then stop; the destructor joins (a deadlock would hang here and
     // CTest's timeout would fail the test).
     std::this_thread::sleep_for(std::chrono::milliseconds(200));

@@ -1,0 +1,95 @@
+#include "integrator/render_memory.h"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <tbb/info.h>
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <string>
+
+namespace quartet {
+namespace {
+
+// Peak RSS (ru_maxrss) of quartet-render on the Cornell box, photons 1000 and 100000 per
+// iteration, 1-2 iterations, 1024² and 2048², threads 1/2/4 (Debian 12, g++ 12, Release):
+// every photon method (sppm, rapt, fourchain and the ablations) peaks at ~970 B per pixel
+// with one worker (measurement points with their hit records, SPPM state for four chains, the
+// hash grid, the output images) plus ~132 B per pixel for each further worker (its per-chain
+// accumulators); the path tracer at ~72 B per pixel whatever the thread count (double film,
+// float image, PNG). Rounded up, so the estimate stays above the measurement.
+constexpr double kPhotonBytesPerPixel = 1024.0;
+constexpr double kPhotonBytesPerPixelPerExtraWorker = 144.0;
+constexpr double kPathTracerBytesPerPixel = 96.0;
+// A RenderSession keeps up to three frames alive (published, held by the GUI, being built),
+// each with the image, a chain image, radius and sample count: 3 x 32 B per pixel.
+constexpr double kSessionBytesPerPixel = 96.0;
+// Scene, BVH, Embree and TBB, independent of the image size (the Cornell box needs ~12 MB).
+constexpr double kFixedBytes = 64.0 * 1024 * 1024;
+
+double cgroupLimitBytes() {
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  for (const char* file :
+       {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"}) {
+    std::ifstream in(file);
+    std::string word;
+    if (!(in >> word) || word == "max") continue;
+    try {
+      return std::stod(word);
+    } catch (const std::exception&) {
+      return kNone;
+    }
+  }
+  return kNone;
+}
+
+double rlimitBytes(int resource) {
+  rlimit limit{};
+  if (::getrlimit(resource, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY)
+    return std::numeric_limits<double>::infinity();
+  return static_cast<double>(limit.rlim_cur);
+}
+
+std::string gigabytes(double bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, bytes < 10e9 ? "%.1f GB" : "%.0f GB", bytes / 1e9);
+  return text;
+}
+
+}  // namespace
+
+double estimatePeakBytes(const RenderFootprint& f) {
+  const double pixels = static_cast<double>(f.width) * static_cast<double>(f.height);
+  const int workers = f.threads > 0 ? f.threads : std::max(1, tbb::info::default_concurrency());
+  double perPixel = f.pathTracer
+                        ? kPathTracerBytesPerPixel
+                        : kPhotonBytesPerPixel + kPhotonBytesPerPixelPerExtraWorker * (workers - 1);
+  if (f.session) perPixel += kSessionBytesPerPixel;
+  return kFixedBytes + perPixel * pixels;
+}
+
+double usableMemoryBytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
+  double usable = pages > 0 && pageSize > 0 ? static_cast<double>(pages) * pageSize
+                                            : std::numeric_limits<double>::infinity();
+  usable = std::min({usable, rlimitBytes(RLIMIT_AS), rlimitBytes(RLIMIT_DATA), cgroupLimitBytes()});
+  return usable;
+}
+
+std::string checkRenderMemory(const RenderFootprint& f, const std::string& method) {
+  const double needed = estimatePeakBytes(f);
+  const double usable = usableMemoryBytes();
+  if (needed <= usable) return {};
+  const int workers = f.threads > 0 ? f.threads : std::max(1, tbb::info::default_concurrency());
+  std::string what =
+      "image " + std::to_string(f.width) + "x" + std::to_string(f.height) + " (" + method;
+  if (!f.pathTracer)
+    what += ", " + std::to_string(workers) + (workers == 1 ? " thread" : " threads");
+  return what + ") needs about " + gigabytes(needed) + " of memory, more than the " +
+         gigabytes(usable) + " this process can use; lower the image size" +
+         (f.pathTracer || workers == 1 ? "" : " or the thread count");
+}
+
+}  // namespace quartet
