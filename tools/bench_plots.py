@@ -4,7 +4,9 @@
 Usage: python3 tools/bench_plots.py OUT/results.csv OUT
 Writes OUT/SCENE-METRIC.png for relmse, rmse and mape (and hard_relmse when the scene has a
 hard-pixel mask): the line is the median over seeds at each checkpoint, the band the range
-over seeds. Needs matplotlib (Debian: python3-matplotlib, installed by tools/setup.sh).
+over seeds. With OUT/images (written by quartet-bench), also OUT/SCENE-equal-time.png: the
+reference and every method's image at the last checkpoint of seed 1, whole, and below them the
+same zoomed crop, placed where the methods' images differ most from the reference. Needs matplotlib (Debian: python3-matplotlib, installed by tools/setup.sh).
 """
 import csv
 import os
@@ -16,6 +18,7 @@ import matplotlib
 
 matplotlib.use("Agg")  # headless: no display is needed to write PNGs
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402  (ships with python3-matplotlib)
 
 METRICS = [("relmse", "relMSE"), ("rmse", "RMSE"), ("mape", "MAPE"), ("hard_relmse", "relMSE (hard pixels)")]
 
@@ -67,6 +70,59 @@ def plot(rows, scene, metric, label, out_dir):
     return path
 
 
+def worst_window(reference, images, size):
+    """Top-left corner of the size x size window where the images' mean squared difference to
+    the reference (display values, summed over methods) is largest."""
+    h, w = reference.shape[:2]
+    err = sum(((img[..., :3] - reference[..., :3]) ** 2).sum(axis=2) for img in images)
+    # Summed-area table: every window's sum in O(1).
+    sat = err.cumsum(0).cumsum(1)
+    sat = np.pad(sat, ((1, 0), (1, 0)))
+    best, corner = -1.0, (0, 0)
+    for y in range(0, h - size + 1):
+        for x in range(0, w - size + 1):
+            total = sat[y + size, x + size] - sat[y, x + size] - sat[y + size, x] + sat[y, x]
+            if total > best:
+                best, corner = total, (y, x)
+    return corner
+
+
+def equal_time_figure(rows, scene, out_dir):
+    images_dir = os.path.join(out_dir, "images")
+    ref_path = os.path.join(images_dir, f"{scene}-reference.png")
+    methods = [m for m in dict.fromkeys(r["method"] for r in rows if r["scene"] == scene)
+               if os.path.exists(os.path.join(images_dir, f"{scene}-{m}.png"))]
+    if not os.path.exists(ref_path) or not methods:
+        return None
+    reference = plt.imread(ref_path)
+    images = [plt.imread(os.path.join(images_dir, f"{scene}-{m}.png")) for m in methods]
+    seconds = {}
+    for r in rows:
+        if r["scene"] == scene and r["seed"] == "1":
+            seconds[r["method"]] = max(seconds.get(r["method"], 0.0), float(r["seconds"]))
+    size = max(8, min(reference.shape[:2]) // 4)
+    y, x = worst_window(reference, images, size)
+    columns = 1 + len(methods)
+    fig, axes = plt.subplots(2, columns, figsize=(2.2 * columns, 4.6), dpi=120, squeeze=False)
+    panels = [("reference", reference)] + [
+        (f"{m}, {seconds.get(m, 0):.3g} s", img) for m, img in zip(methods, images)]
+    for col, (title, img) in enumerate(panels):
+        axes[0][col].imshow(img, interpolation="nearest")
+        axes[0][col].add_patch(plt.Rectangle((x - 0.5, y - 0.5), size, size, fill=False, color="yellow", lw=1))
+        axes[0][col].set_title(title, fontsize=8)
+        axes[1][col].imshow(img[y:y + size, x:x + size], interpolation="nearest")
+        for row in (0, 1):
+            axes[row][col].set_xticks([])
+            axes[row][col].set_yticks([])
+    fig.suptitle(f"{scene}: equal time (seed 1); below, the {size}x{size} crop in yellow", fontsize=9)
+    fig.tight_layout()
+    path = os.path.join(out_dir, f"{scene}-equal-time.png")
+    fig.savefig(path + ".tmp.png")
+    plt.close(fig)
+    os.replace(path + ".tmp.png", path)
+    return path
+
+
 def main(argv):
     if len(argv) != 3:
         print("usage: bench_plots.py RESULTS.csv OUT_DIR", file=sys.stderr)
@@ -83,6 +139,9 @@ def main(argv):
             path = plot(rows, scene, metric, label, argv[2])
             if path:
                 print(f"wrote {path}")
+        path = equal_time_figure(rows, scene, argv[2])
+        if path:
+            print(f"wrote {path}")
     return 0
 
 

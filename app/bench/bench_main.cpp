@@ -1,6 +1,9 @@
 // quartet-bench: equal-time accuracy benchmark. For each scene x method x seed, one run of
 // --time seconds whose image is compared with the scene's reference at log-spaced checkpoints
-// (renderer/bench/checkpoint_schedule.h); writes OUT/results.csv and OUT/report.md.
+// (renderer/bench/checkpoint_schedule.h); writes OUT/results.csv and OUT/report.md. With the
+// performance figures on (the default), first measures rays and paths per second, thread scaling
+// and peak memory against resolution (bench_performance.h) into OUT/performance.csv and a
+// Performance section of the report.
 #include <CLI/CLI.hpp>
 
 #include "../cli_support.h"
@@ -11,14 +14,16 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_clock.h"
 #include "bench/bench_reference.h"
 #include "bench/bench_report.h"
 #include "bench/bench_results.h"
 #include "bench/checkpoint_schedule.h"
-#include "bench_clock.h"
-#include "integrator/path_tracer.h"
-#include "integrator/photon_integrator.h"
+#include "bench/memory_probe.h"
+#include "bench/progressive_run.h"
+#include "bench_performance.h"
 #include "io/atomic_file.h"
+#include "io/png_io.h"
 #include "metrics/error_metrics.h"
 #include "scene/camera_select.h"
 #include "scene/embree_bvh.h"
@@ -46,9 +51,14 @@ struct Options {
   std::string out;
   bool overwrite = false;
   bool quiet = false;
+  bool performance = true;
+  double performanceTime = 60.0;
+  std::vector<int> memorySizes{256, 512, 1024};
 };
 
-int fail(const std::string& message) { return quartet::failWith("quartet-bench", message); }
+int fail(const std::string& message) {
+  return quartet::failWith("quartet-bench", message);
+}
 
 // A scene is a .gltf/.glb path or a bare name looked up in --scene-dir; its reference is named
 // by the file stem.
@@ -66,6 +76,10 @@ std::string checkOptions(Options& o) {
   if (o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384)
     return "image size is outside 1..16384";
   if (o.photons < 1) return "--photons must be at least 1";
+  if (!(o.performanceTime >= 0.0) || o.performanceTime > 1e6)
+    return "--performance-time must be in 0..1e6 seconds";
+  for (int size : o.memorySizes)
+    if (size < 1 || size > 16384) return "--memory-sizes must be in 1..16384";
   if (o.firstCheckpoint == 0.0) o.firstCheckpoint = doublingFirstCheckpoint(o.time, o.checkpoints);
   try {
     logSpacedCheckpoints(o.firstCheckpoint, o.time, o.checkpoints);
@@ -75,49 +89,35 @@ std::string checkOptions(Options& o) {
   return {};
 }
 
-// One progressive renderer behind the bench's loop: a step is a path-tracer pass or a photon
-// iteration.
-struct Run {
-  std::unique_ptr<PathTracer> tracer;
-  std::unique_ptr<PhotonIntegrator> photons;
-  void step() { tracer ? tracer->renderPass() : photons->runIteration(); }
-  uint64_t iterations() const {
-    return tracer ? tracer->film().samplesPerPixel() : photons->stats().iterations;
+// The peak-memory runs spawn the quartet-render installed beside this executable.
+fs::path memoryRunRenderer() {
+  try {
+    return siblingExecutable("quartet-render");
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string(e.what()) +
+                             " (the peak-memory runs need it; or pass --no-performance)");
   }
-  uint64_t lightPaths() const {
-    return tracer ? tracer->stats().samples : photons->stats().lightPaths;
-  }
-  std::vector<float> image() const {
-    return tracer ? tracer->film().meanRgb() : photons->radiance();
-  }
-};
+}
 
-Run startRun(const Options& o, const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
-             const std::string& method, uint64_t seed) {
-  Run run;
-  if (method == "pt") {
-    PathTracerSettings ps;
-    ps.width = o.width;
-    ps.height = o.height;
-    ps.maxDepth = o.maxDepth;
-    ps.seed = seed;
-    ps.threads = o.threads;
-    run.tracer = std::make_unique<PathTracer>(scene, bvh, camera, ps);
-    return run;
-  }
-  PhotonSettings ps;
-  ps.method = method;
-  ps.width = o.width;
-  ps.height = o.height;
-  ps.seed = seed;
-  ps.threads = o.threads;
-  ps.maxDepth = o.maxDepth;
-  ps.photonsPerIteration = o.photons;
-  ps.seedCandidates = o.seedCandidates;
-  if (std::string problem = validatePhotonSettings(ps); !problem.empty())
-    throw std::runtime_error(problem);
-  run.photons = std::make_unique<PhotonIntegrator>(scene, bvh, camera, ps);
-  return run;
+RunSettings runSettings(const Options& o, const std::string& method, uint64_t seed) {
+  RunSettings s;
+  s.method = method;
+  s.width = o.width;
+  s.height = o.height;
+  s.maxDepth = o.maxDepth;
+  s.threads = o.threads;
+  s.seed = seed;
+  s.photons = o.photons;
+  s.seedCandidates = o.seedCandidates;
+  return s;
+}
+
+// OUT/images/NAME.png, clamp tone curve at exposure 0 for every method and the reference alike.
+void writeEqualTimeImage(const Options& o, const std::string& name, const Image& image) {
+  const fs::path dir = fs::path(o.out) / "images";
+  fs::create_directories(dir);
+  writePng(dir / (name + ".png"), image, DisplayTransform{},
+           o.overwrite ? Overwrite::Yes : Overwrite::No);
 }
 
 // Times only the rendering steps: evaluating the metrics at a checkpoint is not charged to the
@@ -126,7 +126,7 @@ void benchmark(const Options& o, const std::string& sceneName, const Scene& scen
                const EmbreeBvh& bvh, const Camera& camera, const BenchReference& ref,
                const std::string& method, uint64_t seed, const std::vector<double>& schedule,
                std::vector<BenchRow>& rows) {
-  Run run = startRun(o, scene, bvh, camera, method, seed);
+  ProgressiveRun run(scene, bvh, camera, runSettings(o, method, seed));
   double seconds = 0.0, cpu = 0.0;
   std::size_t recorded = 0;
   while (recorded < schedule.size()) {
@@ -138,8 +138,7 @@ void benchmark(const Options& o, const std::string& sceneName, const Scene& scen
     const std::size_t due = checkpointsDue(schedule, seconds);
     if (due <= recorded) continue;
     const std::vector<float> image = run.image();
-    BenchRow row{sceneName,        method,           seed, 0, seconds, cpu,
-                 run.iterations(), run.lightPaths(), {},   {}};
+    BenchRow row{sceneName, method, seed, 0, seconds, cpu, run.iterations(), run.paths(), {}, {}};
     row.whole = computeErrorMetrics(image, ref.image.rgb);
     if (!ref.mask.empty()) row.hard = computeErrorMetrics(image, ref.image.rgb, ref.mask);
     // One iteration can pass several checkpoints; each gets the image at that boundary.
@@ -147,6 +146,9 @@ void benchmark(const Options& o, const std::string& sceneName, const Scene& scen
       row.checkpoint = static_cast<int>(recorded);
       rows.push_back(row);
     }
+    // The image at equal time, for tools/bench_plots.py's side-by-side crops.
+    if (seed == 1 && recorded == schedule.size())
+      writeEqualTimeImage(o, sceneName + "-" + method, Image{o.width, o.height, image});
     if (!o.quiet)
       std::fprintf(stderr, "%s %s seed %llu: %.2fs, %llu iterations, relMSE %.4g\n",
                    sceneName.c_str(), method.c_str(), static_cast<unsigned long long>(seed),
@@ -161,7 +163,9 @@ int main(int argc, char** argv) {
   CLI::App app{
       "quartet-bench: equal-time accuracy benchmark of Quartet's methods against reference "
       "images.\n"
-      "Writes OUT/results.csv (one row per scene, method, seed and checkpoint) and OUT/report.md;\n"
+      "Writes OUT/results.csv (one row per scene, method, seed and checkpoint), OUT/report.md\n"
+      "and, unless --no-performance, OUT/performance.csv (rays and paths per second, thread\n"
+      "scaling, peak memory against resolution: a Performance section of the report);\n"
       "plot with: python3 tools/bench_plots.py OUT/results.csv OUT"};
   app.add_option("--scenes", o.scenes,
                  "scenes: names in --scene-dir or .gltf paths, comma-separated")
@@ -198,7 +202,21 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out, "output directory")->required();
   app.add_flag("--overwrite", o.overwrite, "replace an existing OUT/results.csv and OUT/report.md");
   app.add_flag("--quiet", o.quiet, "no progress lines");
-  if (std::optional<int> code = quartet::parseCommandLine(app, argc, argv, "quartet-bench")) return *code;
+  app.add_flag("--performance,!--no-performance", o.performance,
+               "measure rays/s against raw Embree, paths/s per method, 1 to 2 thread scaling and "
+               "peak memory against resolution into OUT/performance.csv and the report (default: "
+               "on; pt is always included)");
+  app.add_option("--performance-time", o.performanceTime,
+                 "seconds aimed at for the whole performance section: the memory runs, then the "
+                 "rest (at least half) for rays and paths per second")
+      ->capture_default_str();
+  app.add_option("--memory-sizes", o.memorySizes,
+                 "square image sizes of the peak-memory runs (one quartet-render process each, "
+                 "on the first scene)")
+      ->delimiter(',')
+      ->capture_default_str();
+  if (std::optional<int> code = quartet::parseCommandLine(app, argc, argv, "quartet-bench"))
+    return *code;
   if (std::string problem = checkOptions(o); !problem.empty()) return fail(problem);
   const Overwrite overwrite = o.overwrite ? Overwrite::Yes : Overwrite::No;
   const std::vector<double> schedule =
@@ -207,13 +225,44 @@ int main(int argc, char** argv) {
   try {
     const fs::path out(o.out);
     const fs::path csvPath = out / "results.csv", reportPath = out / "report.md";
-    // Everything that can be refused is refused before the first run: outputs, then references.
+    const fs::path performancePath = out / "performance.csv";
+    // Everything that can be refused is refused before the first run: outputs, the renderer
+    // the memory runs need, then references.
     requireWritableDestination(csvPath, overwrite);
     requireWritableDestination(reportPath, overwrite);
+    for (const std::string& scene : o.scenes) {
+      const std::string stem = scenePath(o, scene).stem().string();
+      requireWritableDestination(out / "images" / (stem + "-reference.png"), overwrite);
+      for (const std::string& method : o.methods)
+        requireWritableDestination(out / "images" / (stem + "-" + method + ".png"), overwrite);
+    }
+    PerformanceOptions po;
+    if (o.performance) {
+      requireWritableDestination(performancePath, overwrite);
+      if (!o.memorySizes.empty()) po.renderExecutable = memoryRunRenderer();
+    }
     std::vector<BenchReference> references;
     for (const std::string& scene : o.scenes)
       references.push_back(
           loadBenchReference(o.references, scenePath(o, scene).stem().string(), o.width, o.height));
+
+    // Performance first: it is bounded, and a measurement that cannot run fails before the
+    // long accuracy runs rather than after them.
+    PerformanceOutcome performance;
+    if (o.performance) {
+      for (const std::string& scene : o.scenes) po.scenes.push_back(scenePath(o, scene));
+      po.methods = o.methods;
+      po.width = o.width;
+      po.height = o.height;
+      po.maxDepth = o.maxDepth;
+      po.threads = o.threads;
+      po.photons = o.photons;
+      po.seedCandidates = o.seedCandidates;
+      po.budgetSeconds = o.performanceTime;
+      po.memorySizes = o.memorySizes;
+      po.quiet = o.quiet;
+      performance = measurePerformance(po);
+    }
 
     std::vector<BenchRow> rows;
     for (std::size_t s = 0; s < o.scenes.size(); ++s) {
@@ -224,6 +273,7 @@ int main(int argc, char** argv) {
       const Camera camera = selectCamera(scene, "", &warnings);
       for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
       const EmbreeBvh bvh(scene);
+      writeEqualTimeImage(o, name + "-reference", references[s].image);
       for (const std::string& method : o.methods)
         for (int seed = 1; seed <= o.seeds; ++seed)
           benchmark(o, name, scene, bvh, camera, references[s], method, static_cast<uint64_t>(seed),
@@ -231,7 +281,13 @@ int main(int argc, char** argv) {
     }
     fs::create_directories(out);
     writeFileAtomically(csvPath, formatResultsCsv(rows), overwrite);
-    writeFileAtomically(reportPath, formatBenchReport(rows), overwrite);
+    std::string report = formatBenchReport(rows);
+    if (o.performance) {
+      writeFileAtomically(performancePath, formatPerformanceCsv(performance.rows), overwrite);
+      report += formatPerformanceReport(performance.rows, performance.context);
+      std::printf("wrote %s (%zu rows)\n", performancePath.c_str(), performance.rows.size());
+    }
+    writeFileAtomically(reportPath, report, overwrite);
     std::printf("wrote %s (%zu rows), %s\n", csvPath.c_str(), rows.size(), reportPath.c_str());
     return 0;
   } catch (const std::exception& e) {

@@ -70,14 +70,22 @@ std::string formatBenchReport(const std::vector<BenchRow>& rows, const std::stri
       "method's time; \">\" when " +
       baseline +
       " never got there within its budget.\n\n"
-      "The plots come from a second step, `python3 tools/bench_plots.py OUT/results.csv OUT` "
-      "(python3-matplotlib).\n";
+      "The plots and the equal-time images (the last checkpoint of seed 1, whole and a zoomed "
+      "crop where the methods differ most) come from a second step, `python3 tools/bench_plots.py "
+      "OUT/results.csv OUT` (python3-matplotlib).\n";
   for (const std::string& scene : sceneOrder) {
     md += "\n## " + scene + "\n\n![" + scene + ": relMSE versus time](" + scene +
-          "-relmse.png)\n\n" + "| method | seconds | relMSE | RMSE | MAPE | speed-up over " +
-          baseline + " |\n|---|---|---|---|---|---|\n";
+          "-relmse.png)\n\n![" + scene + ": the images at equal time](" + scene +
+          "-equal-time.png)\n\n" + "| method | seconds | relMSE | RMSE | MAPE | speed-up over " +
+          baseline + " | seconds to " + baseline + "'s final relMSE |\n|---|---|---|---|---|---|---|\n";
     const auto& methods = curves[scene];
     const auto base = methods.find(baseline);
+    // The target error: the baseline's at its budget; "–" when a method never reached it.
+    auto reachTarget = [&](const Curve& c) -> std::string {
+      if (base == methods.end() || base->second.relMse.empty()) return "–";
+      const auto t = timeToReachError(c.seconds, c.relMse, base->second.relMse.back());
+      return t ? format("%.3g", *t) : std::string("–");
+    };
     for (const std::string& method : methodOrder) {
       const auto it = methods.find(method);
       if (it == methods.end() || it->second.seconds.empty()) continue;
@@ -94,7 +102,7 @@ std::string formatBenchReport(const std::vector<BenchRow>& rows, const std::stri
       }
       md += "| " + method + " | " + format("%.3g", t) + " | " + format("%.4g", e) + " | " +
             format("%.4g", c.rmse.back()) + " | " + format("%.4g", c.mape.back()) + " | " +
-            speedUp + " |\n";
+            speedUp + " | " + reachTarget(c) + " |\n";
     }
   }
   return md;

@@ -54,7 +54,9 @@ TEST(BenchReport, SpeedUpOverSppm) {
   const std::string md = formatBenchReport(rows);
   EXPECT_NE(md.find("| fast | 2 | 0.125 |"), std::string::npos) << md;
   EXPECT_NE(md.find("4×"), std::string::npos) << md;
-  EXPECT_NE(md.find("| sppm | 8 | 0.125 | 0 | 0 | 1× (baseline) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| sppm | 8 | 0.125 | 0 | 0 | 1× (baseline) | 8 |"), std::string::npos) << md;
+  // Time to reach sppm's final error (0.125): fast is there at its only checkpoint, 2 s.
+  EXPECT_NE(md.find("| fast | 2 | 0.125 | 0 | 0 | 4× | 2 |"), std::string::npos) << md;
 }
 
 }  // namespace

@@ -10,10 +10,19 @@ set_tests_properties(cli.bench_reference PROPERTIES FIXTURES_SETUP bench_referen
 
 # 2 checkpoints of one method and one seed: the header and two rows.
 add_test(NAME cli.bench_run COMMAND ${CMAKE_COMMAND}
-         "-DCOMMAND=${bench};--scenes;${scenes}/cornell-box.gltf;--methods;sppm;--time;1;--checkpoints;2;--seeds;1;--width;16;--height;16;--photons;2000;--references;${bench_out}/refs;--out;${bench_out}/run;--overwrite;--quiet"
+         "-DCOMMAND=${bench};--scenes;${scenes}/cornell-box.gltf;--methods;sppm;--time;1;--checkpoints;2;--seeds;1;--width;16;--height;16;--photons;2000;--references;${bench_out}/refs;--out;${bench_out}/run;--overwrite;--quiet;--no-performance"
          -DEXPECT_CODE=0 "-DFILES=${bench_out}/run/results.csv;${bench_out}/run/report.md"
          -DCSV=${bench_out}/run/results.csv -DCSV_LINES=3 -P ${expect})
 set_tests_properties(cli.bench_run PROPERTIES FIXTURES_REQUIRED bench_reference LABELS cli)
+
+# The Performance section on a tiny budget: memory runs of sppm and pt (added by the bench) at two
+# sizes, three ray-probe kernels, two methods at 1 and 2 threads: 11 rows and the header. Checks
+# the wiring (quartet-render spawned, its JSON read back), never the figures.
+add_test(NAME cli.bench_performance COMMAND ${CMAKE_COMMAND}
+         "-DCOMMAND=${bench};--scenes;${scenes}/cornell-box.gltf;--methods;sppm;--time;0.2;--checkpoints;1;--width;16;--height;16;--photons;2000;--seed-candidates;2000;--performance-time;1;--memory-sizes;16,32;--references;${bench_out}/refs;--out;${bench_out}/performance;--overwrite;--quiet"
+         -DEXPECT_CODE=0 "-DFILES=${bench_out}/performance/performance.csv;${bench_out}/performance/report.md"
+         -DCSV=${bench_out}/performance/performance.csv -DCSV_LINES=12 -P ${expect})
+set_tests_properties(cli.bench_performance PROPERTIES FIXTURES_REQUIRED bench_reference LABELS cli)
 
 quartet_cli_test(bench_missing_reference 2 "door-ajar.exr: no reference"
                  ${bench} --scenes ${scenes}/door-ajar.gltf --methods sppm --time 1 --width 16 --height 16
@@ -25,5 +34,7 @@ set_tests_properties(cli.bench_reference_size PROPERTIES FIXTURES_REQUIRED bench
 quartet_cli_test(bench_bad_checkpoints 2 "first checkpoint"
                  ${bench} --scenes ${scenes}/cornell-box.gltf --time 1 --checkpoints 3 --first-checkpoint 5
                  --references ${bench_out}/refs --out ${bench_out}/bad)
+quartet_cli_test(bench_bad_memory_size 2 "--memory-sizes must be in 1..16384"
+                 ${bench} --scenes ${scenes}/cornell-box.gltf --memory-sizes 256,0 --out ${bench_out}/bad)
 quartet_cli_test(bench_unknown_method 2 "unknown method 'mlt'"
                  ${bench} --scenes ${scenes}/cornell-box.gltf --methods sppm,mlt --time 1 --out ${bench_out}/bad)

@@ -1,0 +1,180 @@
+#include "bench_performance.h"
+
+#include <stdlib.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <thread>
+
+#include "bench/bench_clock.h"
+#include "bench/memory_probe.h"
+#include "bench/throughput_probe.h"
+#include "scene/camera_select.h"
+#include "scene/embree_bvh.h"
+#include "scene/gltf_loader.h"
+
+namespace quartet {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kRayBounces = 4;
+constexpr int kScalingThreads[] = {1, 2};
+
+std::string loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::string one, five, fifteen;
+  if (!(in >> one >> five >> fifteen)) return {};
+  return one + " " + five + " " + fifteen;
+}
+
+// The memory runs' outputs live in a fresh temporary directory, removed however we leave.
+class TemporaryDirectory {
+ public:
+  TemporaryDirectory() {
+    std::string pattern = (fs::temp_directory_path() / "quartet-bench-XXXXXX").string();
+    if (!mkdtemp(pattern.data()))
+      throw std::runtime_error(pattern + ": cannot create a temporary directory");
+    path_ = pattern;
+  }
+  ~TemporaryDirectory() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TemporaryDirectory(const TemporaryDirectory&) = delete;
+  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// A share of the budget; none left still runs one round.
+InterleaveBudget share(double seconds) {
+  InterleaveBudget b;
+  if (seconds > 0.0)
+    b.seconds = seconds;
+  else
+    b.maxRounds = 1;
+  return b;
+}
+
+void note(const PerformanceOptions& o, const std::string& line) {
+  if (!o.quiet) std::fprintf(stderr, "performance: %s\n", line.c_str());
+}
+
+std::string fixed(const char* pattern, double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, pattern, v);
+  return buffer;
+}
+
+void measureMemory(const PerformanceOptions& o, const std::vector<std::string>& methods,
+                   std::vector<PerformanceRow>& rows) {
+  if (o.memorySizes.empty()) return;
+  const TemporaryDirectory temporary;
+  const fs::path& scene = o.scenes.front();
+  for (const std::string& method : methods)
+    for (int size : o.memorySizes) {
+      MemoryRunSettings s;
+      s.renderExecutable = o.renderExecutable;
+      s.scene = scene;
+      s.method = method;
+      s.width = s.height = size;
+      s.threads = o.threads;
+      s.maxDepth = o.maxDepth;
+      s.photons = o.photons;
+      s.seedCandidates = o.seedCandidates;
+      s.outPrefix = temporary.path() / (method + "-" + std::to_string(size));
+      const MemoryMeasurement m = measurePeakRss(s);
+      PerformanceRow r;
+      r.kind = PerformanceKind::Memory;
+      r.scene = scene.stem().string();
+      r.method = method;
+      r.threads = o.threads;
+      r.width = r.height = size;
+      r.steps = static_cast<uint64_t>(s.iterations);
+      r.wallSeconds = m.wallSeconds;
+      r.peakRssBytes = m.peakRssBytes;
+      rows.push_back(r);
+      note(o, "memory " + method + " " + std::to_string(size) +
+                  "²: " + fixed("%.1f", static_cast<double>(m.peakRssBytes) / 1048576.0) +
+                  " MiB (" + fixed("%.1f", m.wallSeconds) + " s)");
+    }
+}
+
+void measureScene(const PerformanceOptions& o, const fs::path& path,
+                  const std::vector<std::string>& methods, double seconds,
+                  std::vector<PerformanceRow>& rows) {
+  const std::string name = path.stem().string();
+  const Scene scene = loadGltfScene(path.string());
+  const Camera camera = selectCamera(scene, "", nullptr);
+  const EmbreeBvh bvh(scene);
+
+  RayProbeSettings rs;
+  rs.width = o.width;
+  rs.height = o.height;
+  rs.bounces = kRayBounces;
+  rs.budget = share(seconds / 3.0);
+  const RayThroughput rays = measureRayThroughput(scene, bvh, camera, rs);
+  for (const auto& [method, t] :
+       {std::pair{"embree-raw", rays.rawEmbree}, std::pair{"pt", rays.pathTracer},
+        std::pair{"pt-generic", rays.genericKernel}})
+    rows.push_back({PerformanceKind::Rays, name, method, 1, o.width, o.height, t.steps, t.count,
+                    "rays", t.wallSeconds, t.cpuSeconds, 0});
+  note(o, name + " rays: path tracer " + fixed("%.2f", rays.pathTracer.perCpuSecond() * 1e-6) +
+              " Mrays/s, raw Embree " + fixed("%.2f", rays.rawEmbree.perCpuSecond() * 1e-6) +
+              " Mrays/s per CPU-second");
+
+  RunSettings base;
+  base.width = o.width;
+  base.height = o.height;
+  base.maxDepth = o.maxDepth;
+  base.photons = o.photons;
+  base.seedCandidates = o.seedCandidates;
+  std::vector<MethodProbe> probes;
+  for (const std::string& m : methods)
+    for (int t : kScalingThreads) probes.push_back({m, t});
+  for (const MethodThroughput& m :
+       measureMethodThroughput(scene, bvh, camera, base, probes, share(seconds * 2.0 / 3.0))) {
+    const ProbeTiming& t = m.timing;
+    rows.push_back({PerformanceKind::Throughput, name, m.probe.method, m.probe.threads, o.width,
+                    o.height, t.steps, t.count,
+                    m.probe.method == "pt" ? "camera_paths" : "light_paths", t.wallSeconds,
+                    t.cpuSeconds, 0});
+    note(o, name + " " + m.probe.method + " " + std::to_string(m.probe.threads) +
+                " thread(s): " + fixed("%.3g", t.perWallSecond() * 1e-6) + " Mpaths/s");
+  }
+}
+
+}  // namespace
+
+PerformanceOutcome measurePerformance(const PerformanceOptions& o) {
+  if (o.scenes.empty()) throw std::runtime_error("performance: no scene to measure");
+  PerformanceOutcome out;
+  out.context.hardwareThreads = static_cast<int>(std::thread::hardware_concurrency());
+  out.context.loadAverage = loadAverage();
+  out.context.budgetSeconds = o.budgetSeconds;
+  out.context.rayBounces = kRayBounces;
+  const double start = wallSeconds();
+
+  std::vector<std::string> methods = o.methods;
+  if (std::find(methods.begin(), methods.end(), "pt") == methods.end()) methods.push_back("pt");
+  measureMemory(o, methods, out.rows);
+  // Memory runs on a loaded machine can take most of the budget; the timed measurements keep at
+  // least half of it, or their few rounds would say little. What each scene overran or left is
+  // passed on to the scenes after it.
+  const double end = std::max(o.budgetSeconds, wallSeconds() - start + o.budgetSeconds / 2.0);
+  for (std::size_t k = 0; k < o.scenes.size(); ++k) {
+    const double left = end - (wallSeconds() - start);
+    measureScene(o, o.scenes[k], methods, left / static_cast<double>(o.scenes.size() - k),
+                 out.rows);
+  }
+  out.context.elapsedSeconds = wallSeconds() - start;
+  return out;
+}
+
+}  // namespace quartet

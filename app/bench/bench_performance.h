@@ -1,0 +1,39 @@
+#pragma once
+// quartet-bench's Performance section: what it measures, on which scenes, within what budget.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bench/performance_report.h"
+#include "bench/performance_results.h"
+
+namespace quartet {
+
+struct PerformanceOptions {
+  std::vector<std::filesystem::path> scenes;  // rays and paths per second for each
+  std::vector<std::string> methods;           // the bench's; pt is added when missing
+  int width = 128, height = 128;              // the bench's size, for the timed measurements
+  int maxDepth = 16;
+  int threads = 0;  // of the memory runs, as in the bench's accuracy runs
+  uint64_t photons = 100000;
+  int seedCandidates = 100000;
+  double budgetSeconds = 60.0;                   // the whole section (see measurePerformance)
+  std::vector<int> memorySizes{256, 512, 1024};  // square images, on the first scene
+  std::filesystem::path renderExecutable;        // quartet-render, for the memory runs
+  bool quiet = false;
+};
+
+struct PerformanceOutcome {
+  std::vector<PerformanceRow> rows;
+  PerformanceContext context;
+};
+
+// Memory runs first (a fixed amount of work), then what they left of the budget, but at least
+// half of it, split evenly over the scenes: a third to rays per second and two thirds to paths
+// per second. The section thus takes max(budget, memory runs + budget / 2). Each timed
+// measurement runs at least one round, so a tiny budget is overrun rather than left without
+// figures.
+// Throws std::runtime_error (one line) when a measurement cannot run.
+PerformanceOutcome measurePerformance(const PerformanceOptions& options);
+
+}  // namespace quartet

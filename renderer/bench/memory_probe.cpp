@@ -1,0 +1,132 @@
+#include "bench/memory_probe.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "bench/bench_clock.h"
+
+extern char** environ;
+
+namespace quartet {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> memoryRunArguments(const MemoryRunSettings& s) {
+  std::vector<std::string> a{s.renderExecutable.string(),
+                             s.scene.string(),
+                             "--method",
+                             s.method,
+                             s.method == "pt" ? "--spp" : "--iterations",
+                             std::to_string(s.iterations),
+                             "--width",
+                             std::to_string(s.width),
+                             "--height",
+                             std::to_string(s.height),
+                             "--threads",
+                             std::to_string(s.threads),
+                             "--max-depth",
+                             std::to_string(s.maxDepth)};
+  if (s.method != "pt")
+    for (const std::string& x :
+         {std::string("--photons"), std::to_string(s.photons), std::string("--seed-candidates"),
+          std::to_string(s.seedCandidates)})
+      a.push_back(x);
+  for (const std::string& x : {std::string("--out"), s.outPrefix.string(),
+                               std::string("--overwrite"), std::string("--quiet")})
+    a.push_back(x);
+  return a;
+}
+
+uint64_t peakRssFromRenderJson(const std::string& text, const std::string& source) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error&) {
+    throw std::runtime_error(source + ": not JSON");
+  }
+  const auto memory = j.find("memory");
+  if (memory == j.end() || !memory->is_object())
+    throw std::runtime_error(source +
+                             ": no \"memory\" object (a quartet-render without peak RSS?)");
+  const auto peak = memory->find("peakRssBytes");
+  if (peak == memory->end() || !peak->is_number_unsigned())
+    throw std::runtime_error(source + ": memory.peakRssBytes is missing or not a byte count");
+  return peak->get<uint64_t>();
+}
+
+namespace {
+
+std::string lastLine(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+std::string readFile(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": cannot read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+MemoryMeasurement measurePeakRss(const MemoryRunSettings& s) {
+  const std::vector<std::string> args = memoryRunArguments(s);
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const std::string log = s.outPrefix.string() + ".log";
+  const std::string what = s.renderExecutable.filename().string() + " --method " + s.method +
+                           " at " + std::to_string(s.width) + "x" + std::to_string(s.height);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = 0;
+  const double start = wallSeconds();
+  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0)
+    throw std::runtime_error(s.renderExecutable.string() +
+                             ": cannot run: " + std::strerror(spawned));
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw std::runtime_error(what + ": waitpid: " + std::strerror(errno));
+  MemoryMeasurement m;
+  m.wallSeconds = wallSeconds() - start;
+  if (WIFSIGNALED(status))
+    throw std::runtime_error(what + ": killed by signal " + std::to_string(WTERMSIG(status)));
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error(what + ": exit " + std::to_string(WEXITSTATUS(status)) + ": " +
+                             lastLine(log));
+  const std::string json = s.outPrefix.string() + ".json";
+  m.peakRssBytes = peakRssFromRenderJson(readFile(json), json);
+  return m;
+}
+
+fs::path siblingExecutable(const std::string& name) {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("/proc/self/exe: cannot read: " + ec.message());
+  const fs::path sibling = self.parent_path() / name;
+  if (access(sibling.c_str(), X_OK) != 0)
+    throw std::runtime_error(sibling.string() + ": " + std::strerror(errno));
+  return sibling;
+}
+
+}  // namespace quartet

@@ -1,0 +1,228 @@
+#include "bench/performance_report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <utility>
+
+namespace quartet {
+
+namespace {
+
+std::string format(const char* pattern, double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, pattern, v);
+  return buffer;
+}
+
+double perWall(const PerformanceRow& r) {
+  return r.wallSeconds > 0.0 ? static_cast<double>(r.count) / r.wallSeconds : 0.0;
+}
+double perCpu(const PerformanceRow& r) {
+  return r.cpuSeconds > 0.0 ? static_cast<double>(r.count) / r.cpuSeconds : 0.0;
+}
+// Appends " text |" to a table row. (Not `" " + text + " |"`: gcc 12 warns falsely on that
+// pattern with -Wrestrict.)
+void addCell(std::string& row, const std::string& text) {
+  row += ' ';
+  row += text;
+  row += " |";
+}
+
+std::string millions(double perSecond) {
+  return format("%.3g", perSecond * 1e-6);
+}
+
+std::string sizeLabel(int width, int height) {
+  return width == height ? std::to_string(width) + "²"
+                         : std::to_string(width) + "×" + std::to_string(height);
+}
+
+std::vector<const PerformanceRow*> ofKind(const std::vector<PerformanceRow>& rows,
+                                          PerformanceKind kind) {
+  std::vector<const PerformanceRow*> out;
+  for (const PerformanceRow& r : rows)
+    if (r.kind == kind) out.push_back(&r);
+  return out;
+}
+
+std::string kernelLabel(const std::string& method) {
+  if (method == "embree-raw") return "raw Embree loop (rtcIntersect1 only)";
+  if (method == "pt") return "path tracer, kernel for the scene's effects";
+  if (method == "pt-generic") return "path tracer, kernel for all effects";
+  return method;
+}
+
+std::string raysSection(const std::vector<const PerformanceRow*>& rays, int bounces) {
+  const PerformanceRow& first = *rays.front();
+  std::string md =
+      "\n### Rays per second\n\nOne thread, " + sizeLabel(first.width, first.height) +
+      ", interleaved pass by pass. The raw loop traces a camera ray and up to " +
+      std::to_string(bounces) +
+      " cosine-distributed bounces per pixel with nothing but Embree calls; the path "
+      "tracer (next-event estimation and MIS, up to " +
+      std::to_string(bounces + 1) +
+      " scattering events) counts its closest-hit and shadow rays alike. Its rate over "
+      "the raw loop's, per CPU-second, is roughly the share of its time that goes to "
+      "traversal rather than to shading, sampling and bookkeeping.\n\n"
+      "| scene | kernel | rays | CPU s | Mrays/s per CPU-second | Mrays/s (wall) | "
+      "vs raw Embree |\n|---|---|---|---|---|---|---|\n";
+  std::map<std::string, double> rawRate;
+  for (const PerformanceRow* r : rays)
+    if (r->method == "embree-raw") rawRate[r->scene] = perCpu(*r);
+  for (const PerformanceRow* r : rays) {
+    const auto raw = rawRate.find(r->scene);
+    const std::string ratio =
+        raw != rawRate.end() && raw->second > 0.0 ? format("%.2f", perCpu(*r) / raw->second) : "–";
+    md += "| " + r->scene + " | " + kernelLabel(r->method) + " | " + std::to_string(r->count) +
+          " | " + format("%.3g", r->cpuSeconds) + " | " + millions(perCpu(*r)) + " | " +
+          millions(perWall(*r)) + " | " + ratio + " |\n";
+  }
+  return md;
+}
+
+std::string throughputSection(const std::vector<const PerformanceRow*>& rows) {
+  const PerformanceRow& first = *rows.front();
+  std::string md =
+      "\n### Light sub-paths per second\n\nWhole iterations (camera pass, hash grid, chains, "
+      "film update) at " +
+      sizeLabel(first.width, first.height) +
+      " over the light sub-paths they traced and evaluated against the hash grid, every chain's "
+      "proposals included (so a chained method traces more than M per iteration); pt counts "
+      "camera paths. All methods and thread counts of a scene were alive at once and interleaved "
+      "in equal time slices. \"Per path vs sppm\" is a method's wall time per path over uniform "
+      "SPPM's at the same thread count: what its chains cost on top of independent sampling.\n\n"
+      "| scene | method | threads | iterations | paths | wall s | s/iteration | Mpaths/s | "
+      "Mpaths per CPU-second | per path vs sppm |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  std::map<std::pair<std::string, int>, double> sppmRate;
+  for (const PerformanceRow* r : rows)
+    if (r->method == "sppm") sppmRate[{r->scene, r->threads}] = perWall(*r);
+  for (const PerformanceRow* r : rows) {
+    std::string relative = "–";
+    const auto base = sppmRate.find({r->scene, r->threads});
+    if (r->unit == "light_paths" && base != sppmRate.end() && perWall(*r) > 0.0)
+      relative = format("%.2f", base->second / perWall(*r));
+    md += "| " + r->scene + " | " + r->method + " | " + std::to_string(r->threads) + " | " +
+          std::to_string(r->steps) + " | " + std::to_string(r->count) + " | " +
+          format("%.3g", r->wallSeconds) + " | " +
+          format("%.3g", r->steps > 0 ? r->wallSeconds / static_cast<double>(r->steps) : 0.0) +
+          " | " + millions(perWall(*r)) + " | " + millions(perCpu(*r)) + " | " + relative + " |\n";
+  }
+  return md;
+}
+
+std::string scalingSection(const std::vector<const PerformanceRow*>& rows) {
+  std::set<int> threads;
+  std::vector<std::pair<std::string, std::string>> order;  // (scene, method) as first seen
+  std::map<std::pair<std::string, std::string>, std::map<int, const PerformanceRow*>> runs;
+  for (const PerformanceRow* r : rows) {
+    threads.insert(r->threads);
+    const auto key = std::make_pair(r->scene, r->method);
+    if (!runs.count(key)) order.push_back(key);
+    runs[key][r->threads] = r;
+  }
+  if (threads.size() < 2) return {};
+  const int lo = *threads.begin(), hi = *threads.rbegin();
+  std::string md = "\n### Scaling from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                   " threads\n\nWall-clock paths per second of the runs above. \"Cores busy\" is "
+                   "the process's CPU time over wall time in the " +
+                   std::to_string(hi) +
+                   "-thread runs: below the thread count, other work held the cores, and the "
+                   "speed-up is a lower bound of what idle cores give.\n\n| scene | method |";
+  std::string rule = "|---|---|";
+  for (int t : threads) {
+    addCell(md, "Mpaths/s, " + std::to_string(t) + (t == 1 ? " thread" : " threads"));
+    rule += "---|";
+  }
+  md += " speed-up |";
+  addCell(md, "cores busy, " + std::to_string(hi) + " threads");
+  md += "\n" + rule + "---|---|\n";
+  for (const auto& key : order) {
+    const std::map<int, const PerformanceRow*>& byThreads = runs[key];
+    md += "| " + key.first + " | " + key.second + " |";
+    for (int t : threads) {
+      const auto it = byThreads.find(t);
+      addCell(md, it == byThreads.end() ? std::string("–") : millions(perWall(*it->second)));
+    }
+    const auto a = byThreads.find(lo), b = byThreads.find(hi);
+    const bool both = a != byThreads.end() && b != byThreads.end() && perWall(*a->second) > 0.0;
+    addCell(md,
+            both ? format("%.2f×", perWall(*b->second) / perWall(*a->second)) : std::string("–"));
+    const bool busy = b != byThreads.end() && b->second->wallSeconds > 0.0;
+    addCell(md, busy ? format("%.2f", b->second->cpuSeconds / b->second->wallSeconds)
+                     : std::string("–"));
+    md += '\n';
+  }
+  return md;
+}
+
+std::string memorySection(const std::vector<const PerformanceRow*>& rows) {
+  std::set<std::pair<long long, std::pair<int, int>>> sizes;        // ordered by pixel count
+  using Key = std::pair<std::string, std::pair<std::string, int>>;  // scene, method, threads
+  std::vector<Key> order;
+  std::map<Key, std::map<std::pair<int, int>, uint64_t>> peak;
+  for (const PerformanceRow* r : rows) {
+    sizes.insert({static_cast<long long>(r->width) * r->height, {r->width, r->height}});
+    const Key key{r->scene, {r->method, r->threads}};
+    if (!peak.count(key)) order.push_back(key);
+    peak[key][{r->width, r->height}] = r->peakRssBytes;
+  }
+  std::string md =
+      "\n### Peak memory against resolution\n\nPeak resident set (MiB) of one quartet-render "
+      "process per method and size, rendering one iteration (pt: one sample per pixel): "
+      "start-up, scene, BVH and the per-pixel state together. \"Bytes per pixel\" is the growth "
+      "from the smallest size to the largest over the pixels added.\n\n"
+      "| scene | method | threads |";
+  std::string rule = "|---|---|---|";
+  for (const auto& s : sizes) {
+    addCell(md, sizeLabel(s.second.first, s.second.second));
+    rule += "---|";
+  }
+  md += " bytes per pixel |\n" + rule + "---|\n";
+  for (const Key& key : order) {
+    const auto& bySize = peak[key];
+    md += "| " + key.first + " | " + key.second.first + " |";
+    addCell(md, key.second.second == 0 ? std::string("all") : std::to_string(key.second.second));
+    for (const auto& s : sizes) {
+      const auto it = bySize.find(s.second);
+      addCell(md, it == bySize.end() ? std::string("–")
+                                     : format("%.1f", static_cast<double>(it->second) / 1048576.0));
+    }
+    const auto small = bySize.find(sizes.begin()->second);
+    const auto large = bySize.find(sizes.rbegin()->second);
+    std::string slope = "–";
+    if (sizes.size() > 1 && small != bySize.end() && large != bySize.end())
+      slope = format("%.0f", (static_cast<double>(large->second) - small->second) /
+                                 static_cast<double>(sizes.rbegin()->first - sizes.begin()->first));
+    addCell(md, slope);
+    md += '\n';
+  }
+  return md;
+}
+
+}  // namespace
+
+std::string formatPerformanceReport(const std::vector<PerformanceRow>& rows,
+                                    const PerformanceContext& c) {
+  std::string md = "\n## Performance\n\nMeasured on " + std::to_string(c.hardwareThreads) +
+                   " hardware threads" +
+                   (c.loadAverage.empty() ? std::string()
+                                          : " (load average " + c.loadAverage + " at the start)") +
+                   "; the section took " + format("%.0f", c.elapsedSeconds) + " s of its " +
+                   format("%.0f", c.budgetSeconds) +
+                   " s budget. Compared sides ran interleaved in one process, so load from other "
+                   "work falls on all alike and the ratios hold better than the absolute rates. "
+                   "The raw counts and seconds are in performance.csv.\n";
+  if (const auto rays = ofKind(rows, PerformanceKind::Rays); !rays.empty())
+    md += raysSection(rays, c.rayBounces);
+  if (const auto paths = ofKind(rows, PerformanceKind::Throughput); !paths.empty()) {
+    md += throughputSection(paths);
+    md += scalingSection(paths);
+  }
+  if (const auto memory = ofKind(rows, PerformanceKind::Memory); !memory.empty())
+    md += memorySection(memory);
+  return md;
+}
+
+}  // namespace quartet

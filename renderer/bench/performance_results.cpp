@@ -1,0 +1,123 @@
+#include "bench/performance_results.h"
+
+#include <charconv>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "bench/bench_results.h"
+
+namespace quartet {
+
+const char* const kPerformanceCsvHeader =
+    "kind,scene,method,threads,width,height,steps,count,unit,wall_seconds,cpu_seconds,"
+    "peak_rss_bytes";
+
+const char* performanceKindName(PerformanceKind kind) {
+  switch (kind) {
+    case PerformanceKind::Rays:
+      return "rays";
+    case PerformanceKind::Throughput:
+      return "throughput";
+    case PerformanceKind::Memory:
+      return "memory";
+  }
+  return "?";
+}
+
+namespace {
+
+// %.17g: doubles read back bit for bit.
+std::string number(double v) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+template <typename T>
+T parseNumber(const std::string& field, const char* column, const std::string& where) {
+  T value{};
+  const char* end = field.data() + field.size();
+  const auto [ptr, ec] = std::from_chars(field.data(), end, value);
+  if (field.empty() || ec != std::errc() || ptr != end)
+    throw std::runtime_error(where + ": " + column + " '" + field + "' is not a number");
+  return value;
+}
+
+PerformanceKind parseKind(const std::string& field, const std::string& where) {
+  for (PerformanceKind k :
+       {PerformanceKind::Rays, PerformanceKind::Throughput, PerformanceKind::Memory})
+    if (field == performanceKindName(k)) return k;
+  throw std::runtime_error(where + ": unknown kind '" + field + "'");
+}
+
+}  // namespace
+
+std::string formatPerformanceCsv(const std::vector<PerformanceRow>& rows) {
+  std::string csv = std::string(kPerformanceCsvHeader) + "\n";
+  for (const PerformanceRow& r : rows)
+    csv += std::string(performanceKindName(r.kind)) + ',' + csvEscape(r.scene) + ',' +
+           csvEscape(r.method) + ',' + std::to_string(r.threads) + ',' + std::to_string(r.width) +
+           ',' + std::to_string(r.height) + ',' + std::to_string(r.steps) + ',' +
+           std::to_string(r.count) + ',' + csvEscape(r.unit) + ',' + number(r.wallSeconds) + ',' +
+           number(r.cpuSeconds) + ',' + std::to_string(r.peakRssBytes) + '\n';
+  return csv;
+}
+
+std::vector<std::string> splitCsvRecord(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c != '"') {
+        fields.back() += c;
+      } else if (i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else {
+        quoted = false;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+std::vector<PerformanceRow> parsePerformanceCsv(const std::string& text,
+                                                const std::string& source) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line != kPerformanceCsvHeader)
+    throw std::runtime_error(source + ": line 1: not a performance.csv header");
+  std::vector<PerformanceRow> rows;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    const std::string where = source + ": line " + std::to_string(number);
+    const std::vector<std::string> f = splitCsvRecord(line);
+    if (f.size() != 12)
+      throw std::runtime_error(where + ": " + std::to_string(f.size()) + " fields, expected 12");
+    PerformanceRow r;
+    r.kind = parseKind(f[0], where);
+    r.scene = f[1];
+    r.method = f[2];
+    r.threads = parseNumber<int>(f[3], "threads", where);
+    r.width = parseNumber<int>(f[4], "width", where);
+    r.height = parseNumber<int>(f[5], "height", where);
+    r.steps = parseNumber<uint64_t>(f[6], "steps", where);
+    r.count = parseNumber<uint64_t>(f[7], "count", where);
+    r.unit = f[8];
+    r.wallSeconds = parseNumber<double>(f[9], "wall_seconds", where);
+    r.cpuSeconds = parseNumber<double>(f[10], "cpu_seconds", where);
+    r.peakRssBytes = parseNumber<uint64_t>(f[11], "peak_rss_bytes", where);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+}  // namespace quartet

@@ -1,0 +1,41 @@
+#pragma once
+// quartet-bench's performance.csv: one row per measured side (a kernel's rays, a method's paths
+// at a thread count, a method's peak memory at a resolution). Rows hold the raw counts and
+// seconds; rates and ratios are derived by whoever reads them (performance_report.h does).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace quartet {
+
+enum class PerformanceKind { Rays, Throughput, Memory };
+
+struct PerformanceRow {
+  PerformanceKind kind = PerformanceKind::Throughput;
+  std::string scene;
+  std::string method;  // rays: "embree-raw", "pt" or "pt-generic"; otherwise a bench method
+  int threads = 1;
+  int width = 0, height = 0;
+  uint64_t steps = 0;  // passes or iterations
+  uint64_t count = 0;  // units counted in those steps (memory rows: 0)
+  std::string unit;    // "rays", "light_paths", "camera_paths"; empty for memory rows
+  double wallSeconds = 0.0;
+  double cpuSeconds = 0.0;    // memory rows: 0 (the child's CPU time is not taken)
+  uint64_t peakRssBytes = 0;  // memory rows only
+};
+
+const char* performanceKindName(PerformanceKind kind);
+
+extern const char* const kPerformanceCsvHeader;
+
+// The header line, then one line per row (fields escaped as in results.csv).
+std::string formatPerformanceCsv(const std::vector<PerformanceRow>& rows);
+
+// Reads what formatPerformanceCsv wrote. Throws std::runtime_error with one line starting with
+// `source` and naming the line number when the header or a row is malformed.
+std::vector<PerformanceRow> parsePerformanceCsv(const std::string& text, const std::string& source);
+
+// One CSV record split into fields (RFC 4180 quoting; no line breaks inside fields).
+std::vector<std::string> splitCsvRecord(const std::string& line);
+
+}  // namespace quartet

@@ -1,0 +1,42 @@
+#pragma once
+// One progressive renderer behind the benchmarks' loops, whatever the method: a step is a
+// path-tracer pass (one sample per pixel) or a photon iteration (method.md §2).
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "integrator/path_tracer.h"
+#include "integrator/photon_integrator.h"
+
+namespace quartet {
+
+struct RunSettings {
+  std::string method = "sppm";  // "pt" or a photon method (photon_methods.h)
+  int width = 128, height = 128;
+  int maxDepth = 16;
+  int threads = 0;  // 0: all cores
+  uint64_t seed = 1;
+  uint64_t photons = 100000;  // light paths per iteration (photon methods)
+  int seedCandidates = 100000;
+};
+
+class ProgressiveRun {
+ public:
+  // Throws std::runtime_error (one line) when the method is unknown or its settings cannot run.
+  ProgressiveRun(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
+                 const RunSettings& settings);
+
+  void step() { tracer_ ? tracer_->renderPass() : photons_->runIteration(); }
+  bool isPathTracer() const { return tracer_ != nullptr; }
+  uint64_t iterations() const;
+  // Light sub-paths of a photon method, camera paths (samples) of the path tracer.
+  uint64_t paths() const;
+  std::vector<float> image() const;
+
+ private:
+  std::unique_ptr<PathTracer> tracer_;
+  std::unique_ptr<PhotonIntegrator> photons_;
+};
+
+}  // namespace quartet

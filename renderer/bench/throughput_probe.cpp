@@ -1,0 +1,179 @@
+#include "bench/throughput_probe.h"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cstring>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+
+#include "bench/bench_clock.h"
+#include "sampling/rng.h"
+#include "sampling/warp.h"
+
+namespace quartet {
+
+namespace {
+
+// A side runs one step and returns how many units it counted in it.
+using Side = std::function<uint64_t()>;
+
+std::vector<ProbeTiming> interleave(const std::vector<Side>& sides, const InterleaveBudget& b) {
+  const double start = wallSeconds();
+  for (const Side& side : sides) side();
+  double slice = 0.0;
+  if (b.seconds > 0.0 && !sides.empty())
+    slice = std::max(0.0, b.seconds - (wallSeconds() - start)) /
+            (static_cast<double>(sides.size()) * std::max(1, b.targetRounds));
+  std::vector<ProbeTiming> timings(sides.size());
+  for (int round = 1;; ++round) {
+    for (std::size_t k = 0; k < sides.size(); ++k) {
+      double inRound = 0.0;
+      do {
+        const double w0 = wallSeconds(), c0 = cpuSeconds();
+        timings[k].count += sides[k]();
+        const double wall = wallSeconds() - w0;
+        timings[k].wallSeconds += wall;
+        timings[k].cpuSeconds += cpuSeconds() - c0;
+        ++timings[k].steps;
+        inRound += wall;
+      } while (inRound < slice);
+    }
+    if (b.maxRounds > 0 && round >= b.maxRounds) break;
+    if (b.seconds > 0.0 && wallSeconds() - start >= b.seconds) break;
+    if (b.maxRounds <= 0 && b.seconds <= 0.0) break;
+  }
+  return timings;
+}
+
+// The raw side of the ray probe: the scene's triangles in a device and scene of its own, built
+// with EmbreeBvh's flags and quality, traced by a loop of rtcIntersect1 calls only.
+class RawEmbreeLoop {
+ public:
+  RawEmbreeLoop(const Scene& scene, const Camera& camera, int width, int height, int bounces)
+      : camera_(camera), width_(width), height_(height), bounces_(bounces) {
+    device_ = rtcNewDevice(nullptr);
+    if (!device_) throw std::runtime_error("raw Embree loop: rtcNewDevice failed");
+    scene_ = rtcNewScene(device_);
+    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    // One spare vertex: Embree may read 16 bytes at the last vertex's 12.
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, scene.positions.size() + 1));
+    std::memcpy(v, scene.positions.data(), scene.positions.size() * 12);
+    auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, scene.triangles.size()));
+    std::memcpy(idx, scene.triangles.data(), scene.triangles.size() * 12);
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(scene_, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(scene_);
+  }
+  ~RawEmbreeLoop() {
+    rtcReleaseScene(scene_);
+    rtcReleaseDevice(device_);
+  }
+  RawEmbreeLoop(const RawEmbreeLoop&) = delete;
+  RawEmbreeLoop& operator=(const RawEmbreeLoop&) = delete;
+
+  // One jittered camera ray per pixel, each followed by up to `bounces` cosine-distributed
+  // bounces off the geometric normal; returns the rays traced.
+  uint64_t pass() {
+    enableFlushToZero();
+    uint64_t rays = 0;
+    const float aspect = static_cast<float>(width_) / static_cast<float>(height_);
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x) {
+        Rng rng(hashIndices(7, pass_, static_cast<uint64_t>(y) * width_ + x));
+        const float jx = rng.uniform(), jy = rng.uniform();
+        Ray r = camera_.generateRay(vec2((x + jx) / width_, (y + jy) / height_), aspect);
+        for (int b = 0; b <= bounces_; ++b) {
+          RTCIntersectContext ctx;
+          rtcInitIntersectContext(&ctx);
+          RTCRayHit rh;
+          rh.ray.org_x = r.o.x, rh.ray.org_y = r.o.y, rh.ray.org_z = r.o.z;
+          rh.ray.dir_x = r.d.x, rh.ray.dir_y = r.d.y, rh.ray.dir_z = r.d.z;
+          rh.ray.tnear = 0.f, rh.ray.tfar = kInfinity, rh.ray.time = 0.f;
+          rh.ray.mask = ~0u, rh.ray.id = 0, rh.ray.flags = 0;
+          rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+          rtcIntersect1(scene_, &ctx, &rh);
+          ++rays;
+          if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
+          vec3 n = glm::normalize(vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+          if (glm::dot(n, r.d) > 0.f) n = -n;
+          r.o = r.o + r.d * rh.ray.tfar + n * 1e-4f;
+          r.d = Frame::fromNormal(n).toWorld(
+              sampleCosineHemisphere(vec2{rng.uniform(), rng.uniform()}));
+        }
+      }
+    ++pass_;
+    return rays;
+  }
+
+ private:
+  Camera camera_;
+  int width_, height_, bounces_;
+  uint64_t pass_ = 0;
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+};
+
+uint64_t tracedRays(const PathTracer& pt) {
+  return pt.stats().rays + pt.stats().shadowRays;
+}
+
+// A path-tracer pass as a side: the rays it traced.
+Side tracerSide(PathTracer& pt) {
+  return [&pt] {
+    const uint64_t before = tracedRays(pt);
+    pt.renderPass();
+    return tracedRays(pt) - before;
+  };
+}
+
+}  // namespace
+
+RayThroughput measureRayThroughput(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
+                                   const RayProbeSettings& s) {
+  if (s.width < 1 || s.height < 1 || s.bounces < 0)
+    throw std::runtime_error("ray probe: image size and bounces must be positive");
+  PathTracerSettings ps;
+  ps.width = s.width;
+  ps.height = s.height;
+  ps.threads = 1;
+  ps.maxDepth = s.bounces + 1;
+  PathTracer tracer(scene, bvh, camera, ps);
+  ps.genericKernel = true;
+  PathTracer generic(scene, bvh, camera, ps);
+  RawEmbreeLoop raw(scene, camera, s.width, s.height, s.bounces);
+  const std::vector<ProbeTiming> t = interleave(
+      {[&raw] { return raw.pass(); }, tracerSide(tracer), tracerSide(generic)}, s.budget);
+  return RayThroughput{t[0], t[1], t[2]};
+}
+
+std::vector<MethodThroughput> measureMethodThroughput(const Scene& scene, const EmbreeBvh& bvh,
+                                                      const Camera& camera, const RunSettings& base,
+                                                      const std::vector<MethodProbe>& probes,
+                                                      const InterleaveBudget& budget) {
+  std::vector<std::unique_ptr<ProgressiveRun>> runs;
+  std::vector<Side> sides;
+  for (const MethodProbe& p : probes) {
+    RunSettings s = base;
+    s.method = p.method;
+    s.threads = p.threads;
+    runs.push_back(std::make_unique<ProgressiveRun>(scene, bvh, camera, s));
+    sides.push_back([run = runs.back().get()] {
+      const uint64_t before = run->paths();
+      run->step();
+      return run->paths() - before;
+    });
+  }
+  const std::vector<ProbeTiming> t = interleave(sides, budget);
+  std::vector<MethodThroughput> out;
+  for (std::size_t k = 0; k < probes.size(); ++k) out.push_back({probes[k], t[k]});
+  return out;
+}
+
+}  // namespace quartet

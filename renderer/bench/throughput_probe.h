@@ -1,0 +1,75 @@
+#pragma once
+// Throughput of Quartet's kernels, shared by quartet-bench's Performance section,
+// quartet-raybench and quartet-photonbench. Every measurement runs its compared sides in one
+// process, interleaved round by round in equal time slices, so that load from other processes
+// on the shared cores hits all sides alike and their ratios stay meaningful (deps.md pitfall 9);
+// CPU time is recorded beside wall time.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "bench/progressive_run.h"
+#include "scene/camera.h"
+#include "scene/embree_bvh.h"
+#include "scene/scene.h"
+
+namespace quartet {
+
+// When an interleaved measurement stops. After one untimed warm-up step per side (seeding,
+// first-iteration allocations), rounds are run: in each, every side steps until its time in
+// that round reaches the slice (at least one step). Rounds end at maxRounds (when > 0) or once
+// `seconds` of wall time have passed since the start, warm-up included (when > 0); with neither
+// limit, one round. The slice aims at targetRounds rounds within `seconds`; without a time limit
+// a round is one step per side.
+struct InterleaveBudget {
+  double seconds = 0.0;
+  int maxRounds = 0;
+  int targetRounds = 8;
+};
+
+struct ProbeTiming {
+  uint64_t steps = 0;  // timed passes or iterations, warm-up excluded
+  uint64_t count = 0;  // rays, light sub-paths or camera paths in those steps
+  double wallSeconds = 0.0, cpuSeconds = 0.0;
+  double perWallSecond() const { return wallSeconds > 0.0 ? count / wallSeconds : 0.0; }
+  double perCpuSecond() const { return cpuSeconds > 0.0 ? count / cpuSeconds : 0.0; }
+};
+
+struct RayProbeSettings {
+  int width = 256, height = 256;
+  int bounces = 4;  // diffuse bounces after the camera ray; the path tracer gets bounces + 1 events
+  InterleaveBudget budget;
+};
+
+// All three sides on one thread: the figure is per core.
+struct RayThroughput {
+  ProbeTiming rawEmbree;      // camera rays then cosine bounces, nothing but rtcIntersect1
+  ProbeTiming pathTracer;     // NEE + MIS, the kernel specialized to the scene's effects
+  ProbeTiming genericKernel;  // the same path tracer compiled for every effect
+};
+
+// The raw loop builds its own Embree device and scene the way EmbreeBvh does, so the ratio of
+// the path tracer's rate to it is the share of time that goes to shading, sampling and
+// bookkeeping rather than to traversal.
+RayThroughput measureRayThroughput(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
+                                   const RayProbeSettings& settings);
+
+struct MethodProbe {
+  std::string method;  // "pt" or a photon method
+  int threads = 1;
+};
+
+// count: light sub-paths of a photon method, camera paths (samples) of the path tracer.
+struct MethodThroughput {
+  MethodProbe probe;
+  ProbeTiming timing;
+};
+
+// Every probe renders with `base` but its own method and thread count; all are alive at once
+// and interleaved. Throws std::runtime_error when a method cannot run with these settings.
+std::vector<MethodThroughput> measureMethodThroughput(const Scene& scene, const EmbreeBvh& bvh,
+                                                      const Camera& camera, const RunSettings& base,
+                                                      const std::vector<MethodProbe>& probes,
+                                                      const InterleaveBudget& budget);
+
+}  // namespace quartet

@@ -1,0 +1,104 @@
+#include "bench/performance_report.h"
+
+#include <gtest/gtest.h>
+
+namespace quartet {
+namespace {
+
+constexpr uint64_t kMiB = 1048576;
+
+PerformanceRow rays(const std::string& method, uint64_t count, double cpu, double wall) {
+  return {PerformanceKind::Rays, "box", method, 1, 64, 64, 4, count, "rays", wall, cpu, 0};
+}
+PerformanceRow paths(const std::string& method, int threads, uint64_t count, double wall) {
+  return {PerformanceKind::Throughput,
+          "box",
+          method,
+          threads,
+          64,
+          64,
+          10,
+          count,
+          method == "pt" ? "camera_paths" : "light_paths",
+          wall,
+          wall * threads,
+          0};
+}
+PerformanceRow memory(const std::string& method, int size, uint64_t bytes) {
+  return {PerformanceKind::Memory, "box", method, 0, size, size, 1, 0, "", 1.0, 0.0, bytes};
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(PerformanceReport, RatesAndRatiosComeFromTheRows) {
+  const std::vector<PerformanceRow> rows{
+      rays("embree-raw", 2000000, 1.0, 2.0),
+      rays("pt", 1000000, 1.0, 2.0),
+      paths("sppm", 1, 1000000, 1.0),
+      paths("sppm", 2, 1800000, 1.0),
+      paths("fourchain", 1, 500000, 1.0),
+      paths("pt", 1, 400000, 2.0),
+      paths("pt", 2, 300000, 1.0),
+      memory("sppm", 256, 64 * kMiB),
+      memory("sppm", 1024, 64 * kMiB + 1000ull * (1024 * 1024 - 256 * 256)),
+      memory("pt", 512, 40 * kMiB),
+  };
+  PerformanceContext c;
+  c.hardwareThreads = 2;
+  c.loadAverage = "1.5 1.2 0.9";
+  c.budgetSeconds = 60;
+  c.elapsedSeconds = 71.4;
+  c.rayBounces = 4;
+  const std::string md = formatPerformanceReport(rows, c);
+  EXPECT_EQ(md.rfind("\n## Performance\n", 0), 0u) << md;
+  EXPECT_TRUE(contains(md, "2 hardware threads (load average 1.5 1.2 0.9 at the start)")) << md;
+  EXPECT_TRUE(contains(md, "took 71 s of its 60 s budget")) << md;
+  // Rays: Mrays per CPU-second, per wall second, ratio to the raw loop.
+  EXPECT_TRUE(
+      contains(md, "| box | raw Embree loop (rtcIntersect1 only) | 2000000 | 1 | 2 | 1 | 1.00 |"))
+      << md;
+  EXPECT_TRUE(contains(
+      md, "| box | path tracer, kernel for the scene's effects | 1000000 | 1 | 1 | 0.5 | 0.50 |"))
+      << md;
+  EXPECT_TRUE(contains(md, "up to 4 cosine-distributed bounces")) << md;
+  // Paths: s/iteration, Mpaths/s (wall), per CPU-second, cost per path over sppm's.
+  EXPECT_TRUE(contains(md, "| box | fourchain | 1 | 10 | 500000 | 1 | 0.1 | 0.5 | 0.5 | 2.00 |"))
+      << md;
+  EXPECT_TRUE(contains(md, "| box | sppm | 2 | 10 | 1800000 | 1 | 0.1 | 1.8 | 0.9 | 1.00 |")) << md;
+  EXPECT_TRUE(contains(md, "| box | pt | 1 | 10 | 400000 | 2 | 0.2 | 0.2 | 0.2 | – |")) << md;
+  // Scaling: a column per thread count, speed-up of the most threads over the fewest, and the
+  // CPU over wall time of the most threads' run (paths() charges threads x wall).
+  EXPECT_TRUE(contains(md, "### Scaling from 1 to 2 threads")) << md;
+  EXPECT_TRUE(contains(md, "| box | sppm | 1 | 1.8 | 1.80× | 2.00 |")) << md;
+  EXPECT_TRUE(contains(md, "| box | fourchain | 0.5 | – | – | – |")) << md;
+  EXPECT_TRUE(contains(md, "| box | pt | 0.2 | 0.3 | 1.50× | 2.00 |")) << md;
+  // Memory: MiB per size (columns in pixel order), growth in bytes per added pixel.
+  EXPECT_TRUE(contains(md, "| scene | method | threads | 256² | 512² | 1024² | bytes per pixel |"))
+      << md;
+  EXPECT_TRUE(contains(md, "| box | sppm | all | 64.0 | – | 1001.5 | 1000 |")) << md;
+  EXPECT_TRUE(contains(md, "| box | pt | all | – | 40.0 | – | – |")) << md;
+}
+
+TEST(PerformanceReport, SectionsWithoutRowsAreLeftOut) {
+  const std::string md = formatPerformanceReport({paths("sppm", 1, 100, 1.0)}, {});
+  EXPECT_TRUE(contains(md, "### Light sub-paths per second")) << md;
+  EXPECT_FALSE(contains(md, "### Rays per second")) << md;
+  EXPECT_FALSE(contains(md, "### Scaling")) << md;  // one thread count: nothing to compare
+  EXPECT_FALSE(contains(md, "### Peak memory")) << md;
+  EXPECT_FALSE(contains(md, "load average")) << md;
+  const std::string none = formatPerformanceReport({}, {});
+  EXPECT_TRUE(contains(none, "## Performance")) << none;
+  EXPECT_FALSE(contains(none, "###")) << none;
+}
+
+TEST(PerformanceReport, ZeroTimesGiveNoInfiniteRates) {
+  const std::string md = formatPerformanceReport(
+      {rays("embree-raw", 10, 0.0, 0.0), rays("pt", 10, 0.0, 0.0), paths("sppm", 1, 10, 0.0)}, {});
+  EXPECT_FALSE(contains(md, "inf")) << md;
+  EXPECT_FALSE(contains(md, "nan")) << md;
+}
+
+}  // namespace
+}  // namespace quartet

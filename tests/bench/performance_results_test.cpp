@@ -1,0 +1,95 @@
+#include "bench/performance_results.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <stdexcept>
+
+namespace quartet {
+namespace {
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "no exception";
+}
+
+std::vector<PerformanceRow> sampleRows() {
+  return {
+      {PerformanceKind::Rays, "cornell-box", "embree-raw", 1, 128, 128, 9, 737280, "rays", 0.1,
+       1.0 / 3.0, 0},
+      {PerformanceKind::Throughput, "odd, \"quoted\" name", "fourchain", 2, 128, 96, 12, 3600036,
+       "light_paths", 2.718281828459045, 5.4365636569180902, 0},
+      {PerformanceKind::Throughput, "cornell-box", "pt", 1, 128, 128, 40, 655360, "camera_paths",
+       1e-9, 1e300, 0},
+      {PerformanceKind::Memory, "cornell-box", "sppm", 0, 1024, 1024, 1, 0, "", 14.57, 0.0,
+       1135599616},
+  };
+}
+
+TEST(PerformanceCsv, HeaderAndOneLinePerRow) {
+  const std::string csv = formatPerformanceCsv(sampleRows());
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "kind,scene,method,threads,width,height,steps,count,unit,wall_seconds,cpu_seconds,"
+            "peak_rss_bytes");
+  EXPECT_NE(csv.find("\nmemory,cornell-box,sppm,0,1024,1024,1,0,,14.57,0,1135599616\n"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find("\nthroughput,\"odd, \"\"quoted\"\" name\",fourchain,2,128,96,12,"),
+            std::string::npos)
+      << csv;
+  EXPECT_EQ(formatPerformanceCsv({}), std::string(kPerformanceCsvHeader) + "\n");
+}
+
+TEST(PerformanceCsv, RoundTripsEveryField) {
+  const std::vector<PerformanceRow> rows = sampleRows();
+  const std::vector<PerformanceRow> back =
+      parsePerformanceCsv(formatPerformanceCsv(rows), "performance.csv");
+  ASSERT_EQ(back.size(), rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(back[k].kind, rows[k].kind);
+    EXPECT_EQ(back[k].scene, rows[k].scene);
+    EXPECT_EQ(back[k].method, rows[k].method);
+    EXPECT_EQ(back[k].threads, rows[k].threads);
+    EXPECT_EQ(back[k].width, rows[k].width);
+    EXPECT_EQ(back[k].height, rows[k].height);
+    EXPECT_EQ(back[k].steps, rows[k].steps);
+    EXPECT_EQ(back[k].count, rows[k].count);
+    EXPECT_EQ(back[k].unit, rows[k].unit);
+    // %.17g: the same double, not merely a close one.
+    EXPECT_EQ(back[k].wallSeconds, rows[k].wallSeconds);
+    EXPECT_EQ(back[k].cpuSeconds, rows[k].cpuSeconds);
+    EXPECT_EQ(back[k].peakRssBytes, rows[k].peakRssBytes);
+  }
+}
+
+TEST(PerformanceCsv, MalformedInputNamesFileAndLine) {
+  const std::string header = std::string(kPerformanceCsvHeader) + "\n";
+  const struct {
+    std::string text, expected;
+  } cases[] = {
+      {"kind,scene\n", "p.csv: line 1: "},
+      {header + "rays,a,b,1,2,3,4,5,rays,0.5,0.5\n", "p.csv: line 2: 11 fields, expected 12"},
+      {header + "\nrays,a,b,x,2,3,4,5,rays,0.5,0.5,0\n", "p.csv: line 3: threads 'x'"},
+      {header + "rays,a,b,1,2,3,4,5,rays,0.5s,0.5,0\n", "p.csv: line 2: wall_seconds '0.5s'"},
+      {header + "rays,a,b,1,2,3,-4,5,rays,0.5,0.5,0\n", "p.csv: line 2: steps '-4'"},
+      {header + "speed,a,b,1,2,3,4,5,rays,0.5,0.5,0\n", "p.csv: line 2: unknown kind 'speed'"},
+  };
+  for (const auto& c : cases) {
+    const std::string e = errorOf([&] { parsePerformanceCsv(c.text, "p.csv"); });
+    EXPECT_EQ(e.rfind(c.expected, 0), 0u) << e;
+  }
+}
+
+TEST(PerformanceCsv, SplitsQuotedFields) {
+  EXPECT_EQ(splitCsvRecord("a,\"b,c\",\"d\"\"e\",,"),
+            (std::vector<std::string>{"a", "b,c", "d\"e", "", ""}));
+  EXPECT_EQ(splitCsvRecord(""), std::vector<std::string>{""});
+}
+
+}  // namespace
+}  // namespace quartet
