@@ -99,7 +99,8 @@ void drawRenderPanel(RenderSession& session, UiState& ui) {
     postSetting(session, EditTier::Display, "", [b](SessionSettings& s) { s.budgetSeconds = b; });
   }
   ImGui::TextDisabled("0 = no budget");
-  ImGui::Text("GUI frame %.1f ms (%.0f fps)", ui.guiFrameMilliseconds, ImGui::GetIO().Framerate);
+  ImGui::Text("GUI frame %.1f ms, every %.1f ms (%.0f fps)", ui.guiFrameMilliseconds,
+              ui.frameIntervalMilliseconds, ImGui::GetIO().Framerate);
   ImGui::End();
 }
 

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "../cli_support.h"
+#include "../photon_options.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -25,7 +26,8 @@ int main(int argc, char** argv) {
   s.photon.height = 512;
   DisplaySettings display;
   ViewerOptions viewer;
-  std::string tonemap = "clamp", direct = "nee", mis;
+  std::string tonemap = "clamp";
+  PhotonWords words;
   PhotonSettings& p = s.photon;
   CLI::App app{
       "quartet: the interactive progressive renderer. Opens SCENE (default: the Cornell box) in a "
@@ -40,19 +42,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--width", p.width, "image width")->capture_default_str();
   app.add_option("--height", p.height, "image height")->capture_default_str();
-  app.add_option("--photons", p.photonsPerIteration, "M: light paths per iteration")
-      ->capture_default_str();
-  app.add_option("--alpha", p.alpha, "SPPM radius reduction")->capture_default_str();
-  app.add_option("--radius-scale", p.radiusScale, "initial radius = scale x pixel footprint")
-      ->capture_default_str();
-  app.add_option("--direct", direct, "nee or photons")->capture_default_str();
-  app.add_option("--target-acceptance", p.targetAcceptance, "adaptive mutation target")
-      ->capture_default_str();
-  app.add_option("--mutation-min", p.minMutation, "smallest mutation size")->capture_default_str();
-  app.add_option("--mutation-max", p.maxMutation, "largest mutation size")->capture_default_str();
-  app.add_option("--mutation-initial", p.initialMutation, "initial mutation size")
-      ->capture_default_str();
-  app.add_option("--mis", mis, "chain MIS heuristic: power or balance (default: the method's)");
+  addPhotonOptions(app, p, words);
   app.add_option("--seed", p.seed, "random seed")->capture_default_str();
   app.add_option("--threads", p.threads, "worker threads, 0 = all cores")->capture_default_str();
   app.add_option("--max-depth", p.maxDepth, "maximum scattering events")->capture_default_str();
@@ -74,16 +64,12 @@ int main(int argc, char** argv) {
   app.add_option("--window-width", viewer.windowWidth, "window width")->capture_default_str();
   app.add_option("--window-height", viewer.windowHeight, "window height")->capture_default_str();
   app.add_flag("--paused", viewer.startPaused, "start paused (Space plays)");
+  app.add_option("--render-nice", viewer.renderNice,
+                 "nice increment of the render threads, so the GUI stays responsive (0..19)")
+      ->check(CLI::Range(0, 19))
+      ->capture_default_str();
   if (std::optional<int> code = quartet::parseCommandLine(app, argc, argv, "quartet")) return *code;
-  if (direct != "nee" && direct != "photons")
-    return fail("unknown --direct '" + direct + "' (nee, photons)");
-  p.direct = direct == "nee" ? DirectLight::NextEvent : DirectLight::Photons;
-  if (mis == "power")
-    p.mis = MisHeuristic::Power;
-  else if (mis == "balance")
-    p.mis = MisHeuristic::Balance;
-  else if (!mis.empty())
-    return fail("unknown --mis '" + mis + "' (power, balance)");
+  if (std::string problem = applyPhotonWords(words, p); !problem.empty()) return fail(problem);
   if (auto curve = parseToneCurve(tonemap))
     display.curve = *curve;
   else

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "frame_times.h"
 #include "gl_display.h"
 #include "panels.h"
 #include "session/render_thread.h"
@@ -185,7 +186,12 @@ int runViewer(const SessionSettings& settings, const DisplaySettings& display,
     session.setPaused(options.startPaused);
     log.info("viewer: " + std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) +
              ", OpenGL " + reinterpret_cast<const char*>(glGetString(GL_VERSION)));
-    RenderThread renderThread(session);
+    RenderThread renderThread(session, options.renderNice);
+    if (options.renderNice > 0)
+      log.info("viewer: render threads at nice +" + std::to_string(options.renderNice) +
+               ", so the GUI frame comes first");
+    FrameTimes frameTimes;
+    auto lastPresent = Clock::now();
     const Image* uploadedReference = nullptr;
     const Image* uploadedImage = nullptr;  // of ui.frame: the estimate or its chain image
     while (!glfwWindowShouldClose(window)) {
@@ -232,10 +238,15 @@ int runViewer(const SessionSettings& settings, const DisplaySettings& display,
       ui.guiFrameMilliseconds =
           std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count();
       glfwSwapBuffers(window);
+      const auto presented = Clock::now();
+      ui.frameIntervalMilliseconds =
+          std::chrono::duration<double, std::milli>(presented - lastPresent).count();
+      lastPresent = presented;
+      frameTimes.add(ui.guiFrameMilliseconds, ui.frameIntervalMilliseconds);
       if (const GLenum error = glGetError(); error != GL_NO_ERROR)
         log.warning("OpenGL error " + std::to_string(error));
     }
-    log.info("viewer: quit");
+    log.info("viewer: quit after " + frameTimes.summary());
     // renderThread stops and joins here, before the session and GL objects go.
   }
   ImGui_ImplOpenGL3_Shutdown();

@@ -11,6 +11,7 @@ struct ViewerOptions {
   int windowWidth = 1600, windowHeight = 900;
   std::string reference;  // EXR to compare against, "" for none
   bool startPaused = false;
+  int renderNice = 10;  // the render threads' nice increment (RenderThread)
 };
 
 // Returns the process exit code: 0 after Esc or closing the window, 2 when no window can open.

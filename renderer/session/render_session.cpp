@@ -122,7 +122,7 @@ bool RenderSession::editsPending() const {
 }
 
 void RenderSession::setPaused(bool paused) {
-  paused_.store(paused);
+  if (paused_.exchange(paused) != paused) log_->info(paused ? "paused" : "resumed");
   wake_.notify_one();
 }
 
@@ -430,6 +430,7 @@ void RenderSession::publish() {
   s.settings = settings_;
   s.sceneName = settings_.scenePath;
   s.cameraName = rig_.camera.name;
+  s.view = rig_.camera;
   s.effects = scene_->effects.describe();
   s.integratorGeneration = integratorGeneration_;
   s.sceneGeneration = sceneGeneration_;
@@ -570,12 +571,19 @@ void RenderSession::writeSnapshot(SnapshotKind kind) {
     j["quartet"] = "0.1";
     j["scene"] = s.settings.scenePath;
     j["camera"] = s.cameraName;
+    // The view itself: after mouse moves the named glTF camera no longer says where it was.
+    const Camera& v = s.view;
+    j["view"] = {{"position", {v.position.x, v.position.y, v.position.z}},
+                 {"forward", {v.forward.x, v.forward.y, v.forward.z}},
+                 {"up", {v.up.x, v.up.y, v.up.z}},
+                 {"yfovRadians", v.yfov}};
     j["effects"] = s.effects;
     j["warnings"] = sceneWarnings_;
     j["settings"] = settingsJson(s.settings);
     j["stats"] = statsJson(s);
     j["viewer"] = {{"snapshot", kind == SnapshotKind::Manual ? "manual" : "autosave"},
                    {"display", displayJson(display_)},
+                   {"paused", paused_.load()},
                    {"reference", s.referencePath}};
     j["timings"] = {{"renderSeconds", s.elapsedSeconds}};
     lastSnapshot_ = writeOutputs(prefix, frame->image, j, display_.exposureStops, Overwrite::No,

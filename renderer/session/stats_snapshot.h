@@ -40,6 +40,7 @@ struct StatsHistory {
 struct StatsSnapshot {
   SessionSettings settings;
   std::string sceneName, cameraName, effects;
+  Camera view;  // the camera this frame was rendered from (after any orbit, pan or dolly)
   uint64_t integratorGeneration = 0;                    // builds of the integrator (every reset)
   uint64_t sceneGeneration = 0;                         // scene loads
   std::array<uint64_t, kEditTierCount> appliedEdits{};  // per tier, since the session began

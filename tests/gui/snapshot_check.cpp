@@ -3,6 +3,8 @@
 // finite, non-black image, the PNG has the same size and is not black, the JSON holds the
 // render's stats (iterations >= MIN_ITERATIONS, per-chain and per-exchange reports). Prints one
 // line and exits 0 when all hold, 1 otherwise.
+// quartet-snapshot-check --get FOLDER POINTER: prints the JSON value at POINTER (RFC 6901, e.g.
+// /stats/iterations) of the one snapshot in FOLDER, for the test script to compare.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -21,7 +23,30 @@ int fail(const std::string& why) {
   return 1;
 }
 
+// The one snapshot JSON in folder, or "" when there is not exactly one.
+fs::path onlyJson(const fs::path& folder) {
+  fs::path json;
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(folder))
+    if (e.path().extension() == ".json") json = e.path(), ++count;
+  return count == 1 ? json : fs::path{};
+}
+
+int printValue(const fs::path& folder, const std::string& pointer) {
+  const fs::path json = onlyJson(folder);
+  if (json.empty()) return fail("expected one snapshot JSON in " + folder.string());
+  try {
+    std::ifstream in(json);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    std::printf("%s\n", j.at(nlohmann::json::json_pointer(pointer)).dump().c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    return fail(json.string() + ": " + e.what());
+  }
+}
+
 int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "--get") return printValue(argv[2], argv[3]);
   if (argc < 2) return fail("usage: quartet-snapshot-check FOLDER [MIN_ITERATIONS]");
   const long minIterations = argc > 2 ? std::stol(argv[2]) : 1;
   fs::path exr, png, json;

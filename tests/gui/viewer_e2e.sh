@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # End-to-end test of the viewer under its own Xvfb server.
 #   viewer_e2e.sh snapshot VIEWER CHECKER SCENE: launch on SCENE at 128x128, wait for iterations,
-#     Ctrl+S, check the snapshot files, Esc, expect exit 0.
+#     Ctrl+S, check the snapshot files; then drive every key and a mouse orbit, each followed by a
+#     snapshot whose JSON shows the key's effect (F, +, -, Space, R, drag); Esc, expect exit 0.
 #   viewer_e2e.sh no-display VIEWER: without DISPLAY the viewer says so in one line, exit 2.
 set -euo pipefail
 mode=$1
@@ -52,17 +53,85 @@ viewer_pid=$!
 wait_for 30 'grep -q "first iteration done" "$work/viewer.log"' || die "no iteration within 30 s"
 window=$(xdotool search --name '^Quartet' | head -n1)
 [[ -n "$window" ]] || die "no viewer window"
-# Let a few more iterations land, then Ctrl+S with pauses between the events (deps.md pitfall 8).
+# Keys with pauses between the events (deps.md pitfall 8: ImGui 1.86 has no input queue).
+press() {  # press KEY [MODIFIER]
+  if [[ -n ${2:-} ]]; then xdotool keydown --window "$window" "$2"; sleep 0.1; fi
+  xdotool keydown --window "$window" "$1"; sleep 0.15
+  xdotool keyup --window "$window" "$1"; sleep 0.1
+  if [[ -n ${2:-} ]]; then xdotool keyup --window "$window" "$2"; sleep 0.1; fi
+}
+# Ctrl+S, wait for the three files, move them into $work/NAME for the checker.
+snapshot() {
+  press s ctrl
+  wait_for 20 'ls "$work/snaps"/*.json >/dev/null 2>&1' || die "no snapshot after Ctrl+S ($1)"
+  sleep 0.5  # the three files are renamed into place one after another
+  mkdir -p "$work/$1"
+  mv "$work/snaps"/* "$work/$1/"
+}
+get() { "$checker" --get "$work/$1" "$2"; }
+# Waits until the log has one more line matching $2 than it had ($1 = count before).
+wait_log() { wait_for 20 "[[ \$(grep -c -- '$2' '$work/viewer.log') -gt $1 ]]" || die "log never said '$2'"; }
+
+# Let a few more iterations land, then the first snapshot: files, stats, the log line.
 sleep 2
 xdotool windowfocus --sync "$window" 2>/dev/null || true
-xdotool keydown --window "$window" ctrl; sleep 0.1
-xdotool keydown --window "$window" s; sleep 0.15
-xdotool keyup --window "$window" s; sleep 0.1
-xdotool keyup --window "$window" ctrl
-wait_for 20 'ls "$work/snaps"/*.json >/dev/null 2>&1' || die "no snapshot after Ctrl+S"
-sleep 0.5  # the three files are renamed into place one after another
-"$checker" "$work/snaps" 2 || die "snapshot check failed"
+snapshot first
+"$checker" "$work/first" 2 || die "snapshot check failed"
 grep -q "snapshot written: $work/snaps" "$work/viewer.log" || die "the log does not say where the snapshot went"
+
+# Thread priorities: the GUI (main) thread at nice 0, the render thread and its workers at +10.
+nice_of() { sed 's/^.*) //' "$1" | awk '{print $17}'; }
+[[ $(nice_of "/proc/$viewer_pid/task/$viewer_pid/stat") -eq 0 ]] || die "the GUI thread is not at nice 0"
+niced=0
+for task in /proc/"$viewer_pid"/task/*/stat; do
+  if [[ $(nice_of "$task") -eq 10 ]]; then niced=$((niced + 1)); fi
+done
+[[ $niced -ge 1 ]] || die "no thread at nice 10"
+
+# F toggles false colour; + twice and - once: +0.5 EV net.
+exposure0=$(get first /viewer/display/exposure)
+press f; press equal; press equal; press minus
+sleep 0.3
+snapshot keys
+[[ $(get keys /viewer/display/mode) == '"false-color"' ]] || die "F did not switch to false colour"
+awk -v a="$exposure0" -v b="$(get keys /viewer/display/exposure)" 'BEGIN { exit !(b - a > 0.49 && b - a < 0.51) }' \
+  || die "+ + - moved exposure from $exposure0 to $(get keys /viewer/display/exposure), expected +0.5"
+press f
+
+# Space pauses: two snapshots a second apart hold the same iteration; Space again resumes.
+paused_before=$(grep -c -- 'paused' "$work/viewer.log" || true)
+press space
+wait_log "$paused_before" ': paused'
+sleep 0.5
+snapshot paused1
+sleep 1.2
+snapshot paused2
+[[ $(get paused1 /stats/iterations) == $(get paused2 /stats/iterations) ]] \
+  || die "iterations went on while paused: $(get paused1 /stats/iterations) then $(get paused2 /stats/iterations)"
+[[ $(get paused2 /viewer/paused) == true ]] || die "the snapshot does not say paused"
+press space
+wait_log 0 ': resumed'
+
+# R resets: a new integrator generation.
+generation0=$(get paused2 /stats/session/integratorGeneration)
+resets_before=$(grep -c -- 'estimator edit: reset' "$work/viewer.log" || true)
+press r
+wait_log "$resets_before" 'estimator edit: reset'
+sleep 1
+snapshot reset
+[[ $(get reset /stats/session/integratorGeneration) -gt $generation0 ]] || die "R did not restart the estimate"
+
+# A left drag over the image orbits: the view moves and the estimate restarts.
+generation1=$(get reset /stats/session/integratorGeneration)
+# x 395 is inside the image between the left and right panel columns at 1024x768.
+xdotool mousemove --window "$window" 395 420; sleep 0.2
+xdotool mousedown 1; sleep 0.2
+for step in 1 2 3 4 5 6; do xdotool mousemove_relative -- -10 4; sleep 0.1; done
+xdotool mouseup 1; sleep 1.5
+snapshot orbit
+[[ "$(get orbit /view/position)" != "$(get first /view/position)" ]] || die "dragging did not move the camera"
+[[ $(get orbit /stats/session/integratorGeneration) -gt $generation1 ]] || die "the camera move did not restart the estimate (generation $generation1 -> $(get orbit /stats/session/integratorGeneration), view $(get first /view/position) -> $(get orbit /view/position))"
+"$checker" "$work/orbit" 1 || die "snapshot after the orbit failed its check"
 
 xdotool key --window "$window" Escape
 wait_for 20 '! kill -0 "$viewer_pid" 2>/dev/null' || die "the viewer did not quit on Esc"
@@ -72,4 +141,9 @@ code=$?
 set -e
 viewer_pid=""
 [[ $code -eq 0 ]] || die "viewer exit code $code after Esc, expected 0"
-echo "ok: snapshot, Esc, exit 0"
+grep -q "viewer: quit after" "$work/viewer.log" || die "no frame-time summary at quit"
+# The render threads run at a lower priority than the GUI thread (viewer --render-nice).
+grep -q "render threads at nice +10" "$work/viewer.log" || die "render threads not deprioritised"
+echo "threads at nice +10: $niced"
+grep -h "viewer: quit after" "$work/viewer.log"
+echo "ok: snapshot, F, +, -, Space, R, orbit drag, Esc, exit 0"
