@@ -31,10 +31,13 @@ inline void addPhotonOptions(CLI::App& app, PhotonSettings& p, PhotonWords& word
   app.add_option("--mutation-max", p.maxMutation, "largest mutation size")->capture_default_str();
   app.add_option("--mutation-initial", p.initialMutation, "initial mutation size")
       ->capture_default_str();
-  app.add_option("--mis", words.mis, "chain MIS heuristic: power or balance (default: the method's)");
-  app.add_flag("--lazy-splat", p.lazySplat,
-               "splat a state's expected-value weight when it leaves (default: eager, seed Alg. 2)");
-  app.add_option("--burn-in", p.burnIn, "per chain per iteration: updates that neither splat nor count")
+  app.add_option("--mis", words.mis,
+                 "chain MIS heuristic: power or balance (default: the method's)");
+  app.add_flag(
+      "--lazy-splat", p.lazySplat,
+      "splat a state's expected-value weight when it leaves (default: eager, seed Alg. 2)");
+  app.add_option("--burn-in", p.burnIn,
+                 "per chain per iteration: updates that neither splat nor count")
       ->capture_default_str();
   app.add_option("--eps-s", p.epsilonS, "floor epsilon_S of the inverse kernel size")
       ->capture_default_str();

@@ -23,11 +23,12 @@ class FrameTimes {
   std::string summary() const {
     if (count_ == 0) return "no frames";
     char line[160];
-    std::snprintf(line, sizeof line,
-                  "%zu frames; GUI work median %.2f ms, p95 %.2f ms; frame interval median %.1f ms, "
-                  "p95 %.1f ms",
-                  frames_, quantile(work_, 0.5), quantile(work_, 0.95), quantile(interval_, 0.5),
-                  quantile(interval_, 0.95));
+    std::snprintf(
+        line, sizeof line,
+        "%zu frames; GUI work median %.2f ms, p95 %.2f ms; frame interval median %.1f ms, "
+        "p95 %.1f ms",
+        frames_, quantile(work_, 0.5), quantile(work_, 0.95), quantile(interval_, 0.5),
+        quantile(interval_, 0.95));
     return line;
   }
 

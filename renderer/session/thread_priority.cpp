@@ -27,8 +27,12 @@ int threadNiceValue() {
   return errno == 0 ? nice : 0;
 }
 #else
-bool lowerThreadPriority(int) { return false; }
-int threadNiceValue() { return 0; }
+bool lowerThreadPriority(int) {
+  return false;
+}
+int threadNiceValue() {
+  return 0;
+}
 #endif
 
 }  // namespace quartet

@@ -1,5 +1,5 @@
-// quartet-reference SCENE --method pt|sppm (--spp N | --iterations N) --width W --height H --out DIR
-// Renders SCENE twice with independent seeds, writes DIR/NAME.exr (the mean of the two halves),
+// quartet-reference SCENE --method pt|sppm (--spp N | --iterations N) --width W --height H --out
+// DIR Renders SCENE twice with independent seeds, writes DIR/NAME.exr (the mean of the two halves),
 // DIR/NAME.png (a tone-mapped preview) and DIR/NAME.json (provenance and the error estimate).
 //
 // Error estimate: with halves a = t + e1, b = t + e2, e1 and e2 independent, zero-mean, of equal
@@ -113,6 +113,7 @@ int main(int argc, char** argv) {
     const std::string name = std::filesystem::path(o.scene).stem().string();
     const std::filesystem::path base = std::filesystem::path(o.out) / name;
     const Overwrite overwrite = o.overwrite ? Overwrite::Yes : Overwrite::No;
+    std::filesystem::create_directories(o.out);
     for (const char* ext : {".exr", ".png", ".json"}) {
       std::filesystem::path p = base;
       requireWritableDestination(p += ext, overwrite);
@@ -134,8 +135,10 @@ int main(int argc, char** argv) {
     j["height"] = o.height;
     j["maxDepth"] = o.maxDepth;
     j["seeds"] = {1, 2};
-    if (o.method == "pt") j["sppPerHalf"] = o.spp;
-    else j["iterationsPerHalf"] = o.iterations, j["photonsPerIteration"] = o.photons;
+    if (o.method == "pt")
+      j["sppPerHalf"] = o.spp;
+    else
+      j["iterationsPerHalf"] = o.iterations, j["photonsPerIteration"] = o.photons;
     j["secondsPerHalf"] = {a.seconds, b.seconds};
     j["droppedNonFinite"] = a.dropped + b.dropped;
     j["relMseBetweenHalves"] = halves.relMse;
