@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "integrator/path_depth.h"
 #include "bench/performance_report.h"
 #include "bench/performance_results.h"
 
@@ -13,7 +14,7 @@ struct PerformanceOptions {
   std::vector<std::filesystem::path> scenes;  // rays and paths per second for each
   std::vector<std::string> methods;           // the bench's; pt is added when missing
   int width = 128, height = 128;              // the bench's size, for the timed measurements
-  int maxDepth = 16;
+  int maxDepth = kDefaultMaxDepth;
   int threads = 0;  // of the memory runs, as in the bench's accuracy runs
   uint64_t photons = 100000;
   int seedCandidates = 100000;

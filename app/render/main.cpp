@@ -1,6 +1,7 @@
 // quartet-render: headless rendering. SCENE + method + budget → PREFIX.exr/.png/.json.
 #include <CLI/CLI.hpp>
 
+#include "integrator/path_depth.h"
 #include "../cli_support.h"
 #include "../photon_options.h"
 
@@ -44,7 +45,7 @@ struct Options {
   int width = 512, height = 512;
   uint64_t seed = 1;
   int threads = 0;
-  int maxDepth = 16;
+  int maxDepth = kDefaultMaxDepth;
   std::string camera;
   std::string out;
   float exposure = 0.f;

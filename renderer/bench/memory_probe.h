@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "integrator/path_depth.h"
+
 namespace quartet {
 
 struct MemoryRunSettings {
@@ -17,7 +19,7 @@ struct MemoryRunSettings {
   std::string method = "sppm";  // "pt" renders one sample per pixel, photon methods iterations
   int width = 256, height = 256;
   int threads = 0;
-  int maxDepth = 16;
+  int maxDepth = kDefaultMaxDepth;
   int iterations = 1;  // photon iterations, or samples per pixel of the path tracer
   uint64_t photons = 100000;
   int seedCandidates = 100000;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "integrator/path_depth.h"
 #include "integrator/path_tracer.h"
 #include "integrator/photon_integrator.h"
 
@@ -14,7 +15,7 @@ namespace quartet {
 struct RunSettings {
   std::string method = "sppm";  // "pt" or a photon method (photon_methods.h)
   int width = 128, height = 128;
-  int maxDepth = 16;
+  int maxDepth = kDefaultMaxDepth;
   int threads = 0;  // 0: all cores
   uint64_t seed = 1;
   uint64_t photons = 100000;  // light paths per iteration (photon methods)

@@ -1,5 +1,7 @@
 #include "camera/measurement_points.h"
 
+#include <algorithm>
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -8,6 +10,7 @@
 #include "camera/ray_differential.h"
 #include "material/bsdf_world.h"
 #include "sampling/rng.h"
+#include "sampling/warp.h"
 #include "scene/light_sampler.h"
 
 namespace quartet {
@@ -30,24 +33,50 @@ struct CameraTracer {
   const EmbreeBvh& bvh;
   const CameraPassSettings& s;
 
-  // Why next-event estimation alone is unbiased for direct light here: a camera path that
-  // reaches x_j is completed towards the light in exactly one way per path length. Paths whose
-  // last segment goes straight from an emitter to x_j (k = 1) are estimated only by this light
-  // sample, whose density is positive wherever emitted light can reach x_j; every longer path
-  // (k ≥ 2) only by the photons. No path is estimated by two techniques, so there is nothing to
-  // weight against: the BSDF-sampled continuation that MIS would balance against does not exist
-  // at x_j, and in this mode the gather must exclude photons with k = 1 (minPhotonDepth).
-  vec3 nextEventEstimate(const SurfaceHit& hit, const BsdfParams& bsdf, vec3 wo, Rng& rng,
-                         CameraPassCounters& counters) const {
+  // Direct light at x_j (k = 1 in method.md §1): one light sample and one BSDF sample,
+  // weighted by the power heuristic, as the path tracer does. The photons exclude k = 1 in this
+  // mode (minPhotonDepth), so the two techniques here are the only ones for those paths. Light
+  // sampling alone is unbiased too, but its variance is infinite where an emitter meets x_j's
+  // surface at an edge (cos·cos/d² grows without bound): with several samples per point per
+  // iteration, such outliers made a furnace's error *grow* from 100 to 1000 iterations. The
+  // BSDF sample carries those near-field directions with a bounded weight.
+  vec3 directEstimate(const SurfaceHit& hit, const BsdfParams& bsdf, vec3 wo, Rng& rng,
+                      CameraPassCounters& counters) const {
+    vec3 L(0.f);
     const float uLight = rng.uniform();
     const vec2 uPos{rng.uniform(), rng.uniform()};  // braces: evaluated in order
     LightLiSample ls;
-    if (!sampleLightLi(scene, hit.p, uLight, uPos, &ls) || isBlack(ls.Li)) return vec3(0.f);
-    const vec3 f = bsdfEvalWorld(bsdf, hit, wo, ls.wi, TransportMode::Radiance);
-    if (isBlack(f)) return vec3(0.f);
-    ++counters.shadowRays;
-    if (bvh.occluded(spawnRayTo(hit, ls.pLight))) return vec3(0.f);
-    return f * ls.Li / ls.pdf;
+    if (sampleLightLi(scene, hit.p, uLight, uPos, &ls) && !isBlack(ls.Li)) {
+      const vec3 f = bsdfEvalWorld(bsdf, hit, wo, ls.wi, TransportMode::Radiance);
+      if (!isBlack(f)) {
+        ++counters.shadowRays;
+        if (!bvh.occluded(spawnRayTo(hit, ls.pLight))) {
+          const float w = ls.delta ? 1.f : powerHeuristic(ls.pdf, bsdfPdfWorld(bsdf, hit, wo, ls.wi));
+          L += f * ls.Li * (w / ls.pdf);
+        }
+      }
+    }
+    const float uLobe = rng.uniform();
+    const vec2 uDir{rng.uniform(), rng.uniform()};
+    BsdfWorldSample bs;
+    if (bsdfSampleWorld(bsdf, hit, wo, uLobe, uDir, TransportMode::Radiance, &bs) && !isBlack(bs.weight)) {
+      ++counters.shadowRays;
+      RayHit rh;
+      const Ray ray = spawnRay(hit, bs.wi);
+      if (bvh.intersect(ray, &rh)) {
+        const SurfaceHit lightHit = makeSurfaceHit(scene, ray, rh);
+        if (lightHit.light >= 0) {
+          const vec3 le = areaLightLe(scene, lightHit, -bs.wi);
+          if (!isBlack(le)) {
+            const float w = bs.isDelta() ? 1.f
+                                         : powerHeuristic(bs.pdf, areaLightLiPdf(scene, lightHit.light, hit.p,
+                                                                                 lightHit.p, lightHit.ng));
+            L += bs.weight * le * w;
+          }
+        }
+      }
+    }
+    return L;
   }
 
   // Traces one camera sub-path; fills *mp and returns the direct/emitted radiance it carries.
@@ -99,8 +128,12 @@ struct CameraTracer {
         mp->transmits = (bsdfLobes(bsdf) & kLobeTransmission) != 0;
         mp->valid = true;
         ++counters.valid;
-        if (s.directLight == DirectLight::NextEvent)
-          L += beta * nextEventEstimate(hit, bsdf, wo, rng, counters);
+        if (s.directLight == DirectLight::NextEvent) {
+          vec3 direct(0.f);
+          const int n = std::max(1, s.directSamples);
+          for (int i = 0; i < n; ++i) direct += directEstimate(hit, bsdf, wo, rng, counters);
+          L += beta * direct / float(n);
+        }
         break;
       }
 

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "integrator/path_depth.h"
 #include "material/bsdf.h"
 #include "math/vec.h"
 #include "scene/camera.h"
@@ -32,8 +33,12 @@ struct CameraPassSettings {
   int width = 256;
   int height = 256;
   uint64_t seed = 1;
-  int maxDepth = 16;  // scattering events between camera and light, as PathTracerSettings
+  int maxDepth = kDefaultMaxDepth;  // scattering events between camera and light, as PathTracerSettings
   DirectLight directLight = DirectLight::NextEvent;
+  // Light samples per measurement point for next-event estimation, averaged: more than one
+  // lets direct light get its share of the effort whatever an iteration's light pass costs
+  // (photon_integrator.cpp chooses it; issue 10 item 4).
+  int directSamples = 1;
 };
 
 // One pixel's measurement point. Everything a gather needs is here, flat, so that a photon

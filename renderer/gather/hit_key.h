@@ -13,6 +13,7 @@
 // measurement point whose BSDF transmits (rough glass) does receive light from its back side,
 // so there the test accepts the opposite orientation too (|product| > 0.1); the BSDF then
 // evaluates that photon as transmission.
+#include <cmath>
 #include <cstdint>
 
 #include "camera/measurement_points.h"
@@ -22,6 +23,13 @@ namespace quartet {
 
 // Lower bound on the product of the facing normals (method.md §1).
 inline constexpr float kMinNormalAgreement = 0.1f;
+
+// A photon must lie within this fraction of r_j of x_j's tangent plane (a disc, not a ball):
+// photons on another surface with the same orientation — the inner floor of a box standing on
+// the floor, the far wall of a thin room — are rejected however large the radius, while on a
+// surface whose radius of curvature R ≥ r_j every photon of the ball lies within r_j²/(2R) ≤
+// r_j/2 of the plane and is kept.
+inline constexpr float kDiscThickness = 0.5f;
 
 // ng turned to the side direction w (pointing away from the surface) lies on.
 inline vec3 facingNormal(vec3 ng, vec3 w) {
@@ -50,11 +58,13 @@ inline HitKey hitKeyOf(const MeasurementPoint& m, float radius) {
 }
 
 // (k, j) ∈ G(X) for a photon at photonPos with facing normal photonNg at depth k:
-// |y_k − x_j| < r_j, facing normals agree (see above), k + d_j ≤ maxDepth.
+// |y_k − x_j| < r_j, within kDiscThickness·r_j of x_j's tangent plane, facing normals agree
+// (see above), k + d_j ≤ maxDepth.
 inline bool keyInHitSet(const HitKey& key, vec3 photonPos, vec3 photonNg, int k, int maxDepth) {
   if (!key.valid || k + static_cast<int>(key.deltaDepth) > maxDepth) return false;
   const vec3 d = photonPos - key.p;
   if (!(glm::dot(d, d) < key.radius * key.radius)) return false;
+  if (!(std::fabs(glm::dot(d, key.facingNormal)) < kDiscThickness * key.radius)) return false;
   const float agreement = glm::dot(photonNg, key.facingNormal);
   return agreement > kMinNormalAgreement || (key.transmits && agreement < -kMinNormalAgreement);
 }

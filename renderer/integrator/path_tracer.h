@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "integrator/path_depth.h"
 #include "film/accumulation_film.h"
 #include "scene/camera.h"
 #include "scene/embree_bvh.h"
@@ -18,7 +19,7 @@ namespace quartet {
 struct PathTracerSettings {
   int width = 256;
   int height = 256;
-  int maxDepth = 16;        // scattering events between camera and light; 1 = direct light only
+  int maxDepth = kDefaultMaxDepth;        // scattering events between camera and light; 1 = direct light only
   int rouletteDepth = 3;    // Russian roulette from this many bounces on
   uint64_t seed = 1;
   int threads = 0;          // 0: all hardware threads

@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "integrator/path_depth.h"
 #include "camera/measurement_points.h"
 #include "gather/hash_grid.h"
 #include "gather/photon_gather.h"
@@ -27,7 +28,7 @@ struct PhotonPassContext {
   std::span<const float> radius;       // r_j
   std::span<const float> importanceS;  // I_2(j) = σ_S(j)/mean (method.md §2.3)
   std::span<const float> importanceSD; // I_3(j) = σ_S(j)σ_D(j)/mean
-  int maxDepth = 16;
+  int maxDepth = kDefaultMaxDepth;
   int minDepth = 2;  // k_min (minPhotonDepth)
 };
 
@@ -47,7 +48,9 @@ struct PhotonPassCounters {
   uint64_t uniformVisible = 0;
   uint64_t deposits = 0;
   uint64_t droppedNonFinite = 0;
+  uint64_t rays = 0;            // intersection rays of the traced light sub-paths
   void merge(const PhotonPassCounters& o) {
+    rays += o.rays;
     paths += o.paths, visiblePaths += o.visiblePaths, uniformPaths += o.uniformPaths;
     uniformVisible += o.uniformVisible, deposits += o.deposits, droppedNonFinite += o.droppedNonFinite;
   }
@@ -59,7 +62,9 @@ class PhotonEvaluator {
 
   explicit PhotonEvaluator(size_t pixels) {
     for (auto& p : phi_) p.assign(pixels, dvec3(0.0));
-    for (auto& p : psi_) p.assign(pixels, 0.0);
+    for (auto& c : psi_)
+      for (auto& p : c) p.assign(pixels, 0.0);
+    splats_.assign(pixels, 0);
     photons_.assign(pixels, 0);
     stamp_.assign(pixels, 0);
   }
@@ -67,7 +72,9 @@ class PhotonEvaluator {
   void beginIteration(const PhotonPassContext* ctx) {
     ctx_ = ctx;
     for (auto& p : phi_) std::fill(p.begin(), p.end(), dvec3(0.0));
-    for (auto& p : psi_) std::fill(p.begin(), p.end(), 0.0);
+    for (auto& c : psi_)
+      for (auto& p : c) std::fill(p.begin(), p.end(), 0.0);
+    std::fill(splats_.begin(), splats_.end(), 0u);
     std::fill(photons_.begin(), photons_.end(), 0u);
     counters_ = {};
   }
@@ -81,7 +88,7 @@ class PhotonEvaluator {
     float maxS = 0.f, maxSD = 0.f;
     bool visible = false;
     ++pathId_;
-    traceLightSubpath(*c.scene, *c.bvh, u, rng, c.maxDepth, [&](const LightVertex& v) {
+    counters_.rays += 1 + traceLightSubpath(*c.scene, *c.bvh, u, rng, c.maxDepth, [&](const LightVertex& v) {
       if (v.k < c.minDepth) return;
       const vec3 ng = v.hit->frontFace ? v.hit->ng : -v.hit->ng;  // facing y_{k−1}
       forEachHit(*c.grid, *c.points, c.radius, v.hit->p, ng, v.k, c.maxDepth, [&](uint32_t j) {
@@ -113,28 +120,55 @@ class PhotonEvaluator {
     return t;
   }
 
-  // Φ_c += weight · F; chains L0–L2 also count deposits into Ψ_c, which scaled by b_c/N_c at
-  // the end of the iteration is the uniform-equivalent deposit density behind D_uni
-  // (method.md §3.1: L3 never feeds its own target).
-  void splat(const Record& r, int chain, double weight) {
-    std::vector<dvec3>& phi = phi_[chain];
-    for (const PhotonDeposit& d : r.deposits) phi[d.pixel] += dvec3(d.value) * weight;
-    if (chain < kDensityChains) {
-      std::vector<double>& psi = psi_[chain];
-      for (const PhotonDeposit& d : r.deposits) psi[d.pixel] += weight;
+  // Φ_c += weight · F. Chains L0–L2 also count deposits into Ψ_c with their density MIS weight
+  // (replica_set.h): scaled by b_c/N_c at the end of the iteration it is the uniform-equivalent
+  // deposit density behind D_uni (method.md §3.1: L3 never feeds its own target). Each deposit
+  // goes to one of two halves at random, for the clusters' agreement test.
+  void splat(const Record& r, int chain, double weight, double densityWeight) {
+    if (weight > 0.0) {
+      std::vector<dvec3>& phi = phi_[chain];
+      for (const PhotonDeposit& d : r.deposits) phi[d.pixel] += dvec3(d.value) * weight;
+    }
+    if (chain < kDensityChains && densityWeight > 0.0) {
+      auto& psi = psi_[chain];
+      for (const PhotonDeposit& d : r.deposits) {
+        psi[nextHalf()][d.pixel] += densityWeight;
+        ++splats_[d.pixel];
+      }
     }
   }
   static constexpr int kDensityChains = 3;
 
   const std::array<std::vector<dvec3>, kChainCount>& phi() const { return phi_; }
-  const std::array<std::vector<double>, kDensityChains>& psi() const { return psi_; }
+  // psi()[c][h][j]: chain c's Ψ at pixel j, half h; splats()[j]: deposits splatted into Ψ.
+  const std::array<std::array<std::vector<double>, 2>, kDensityChains>& psi() const { return psi_; }
+  const std::vector<uint32_t>& splats() const { return splats_; }
   const std::vector<uint32_t>& photons() const { return photons_; }
   const PhotonPassCounters& counters() const { return counters_; }
 
  private:
   const PhotonPassContext* ctx_ = nullptr;
   std::array<std::vector<dvec3>, kChainCount> phi_;
-  std::array<std::vector<double>, kDensityChains> psi_;
+  // One random bit per deposit from a 64-bit word (splitmix64 of a counter): cheap, and
+  // independent of the chains' random streams so it cannot change any chain's path.
+  int nextHalf() {
+    if (halfBitsLeft_ == 0) {
+      uint64_t z = (halfCounter_ += 0x9e3779b97f4a7c15ull);
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+      halfBits_ = z ^ (z >> 31);
+      halfBitsLeft_ = 64;
+    }
+    --halfBitsLeft_;
+    const int h = static_cast<int>(halfBits_ & 1u);
+    halfBits_ >>= 1;
+    return h;
+  }
+
+  std::array<std::array<std::vector<double>, 2>, kDensityChains> psi_;
+  std::vector<uint32_t> splats_;
+  uint64_t halfBits_ = 0, halfCounter_ = 0;
+  int halfBitsLeft_ = 0;
   std::vector<uint32_t> photons_;
   std::vector<uint64_t> stamp_;
   uint64_t pathId_ = 0;

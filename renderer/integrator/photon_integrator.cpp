@@ -19,7 +19,10 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 constexpr uint64_t kReplicaStream = 0x5245504c;  // "REPL"
-constexpr uint64_t kClusterStream = 0x434c5553;  // "CLUS"
+// Shadow rays per light-pass ray for automatic direct samples: the camera pass was ~1% of an
+// iteration with one sample per point; a tenth of the light pass's rays buys direct light a
+// few samples per point per iteration at 128² without taking much from the photons.
+constexpr double kDirectRayShare = 0.1;
 
 struct Worker {
   PhotonEvaluator evaluator;
@@ -27,6 +30,7 @@ struct Worker {
   ReplicaCounters counters;
   std::array<double, kChainCount> seedSums{};
   uint64_t seedCandidates = 0;
+  uint64_t rounds = 0;  // rounds of seed Alg. 1 in this iteration's light pass
   Worker(size_t pixels, const ChainConfig& config, uint64_t stream) : evaluator(pixels), replicas(config, stream) {}
 };
 
@@ -37,7 +41,10 @@ std::string validatePhotonSettings(const PhotonSettings& s) {
   if (s.width < 1 || s.height < 1) return "image size must be positive";
   if (s.photonsPerIteration < 1) return "photons per iteration (M) must be at least 1";
   if (!(s.alpha > 0.0 && s.alpha < 1.0)) return "alpha must be in (0, 1)";
-  if (!(s.radiusScale > 0.f) || !std::isfinite(s.radiusScale)) return "radius scale must be a positive number";
+  if (!(s.radiusScale >= 0.f) || !std::isfinite(s.radiusScale))
+    return "radius scale must be a positive number (or 0: chosen automatically)";
+  if (!(s.photonsPerPoint > 0.0) || !std::isfinite(s.photonsPerPoint))
+    return "photons per point must be a positive number";
   if (s.maxDepth < 1) return "max depth must be at least 1 for photon methods";
   if (!(s.targetAcceptance > 0.f && s.targetAcceptance < 1.f)) return "target acceptance must be in (0, 1)";
   if (!(s.minMutation > 0.f && s.minMutation <= s.maxMutation && s.maxMutation <= 1.f))
@@ -49,6 +56,7 @@ std::string validatePhotonSettings(const PhotonSettings& s) {
   if (s.seedCandidates < 1) return "seed candidates must be at least 1";
   if (s.exchangeInterval < 1) return "exchange interval must be at least 1";
   if (s.threads < 0) return "threads must be >= 0";
+  if (s.directSamples < 0 || s.directSamples > 4096) return "direct samples must be in [0, 4096] (0: automatic)";
   return {};
 }
 
@@ -57,20 +65,21 @@ struct PhotonIntegrator::Impl {
   HashGrid grid;
   std::vector<std::unique_ptr<Worker>> workers;
   DensityClusters clusters;
-  Rng clusterRng;
+  std::vector<vec3> clusterKeys;  // World: this iteration's point positions; Image: pixel centres
+  std::vector<uint8_t> validPoint;
   std::vector<float> radius, importanceS, importanceSD, area, density;
   std::vector<dvec3> phiHat;
   std::vector<std::vector<dvec3>> phiChain;  // b_c/N_c Φ_c per chain, summing to phiHat
   std::vector<uint32_t> photons;
-  std::vector<double> psi;
+  std::array<std::vector<double>, 2> psiHalf;  // Ψ_j (method.md §3.1), split into two halves
+  std::vector<uint32_t> splats;                // deposits splatted into Ψ
   std::array<double, kChainCount> previousNorm{};  // b^(p); 0 where unknown
   double previousMeanS = 0.0, previousMeanSD = 0.0;
   uint64_t iteration = 0;
+  uint64_t lastRounds = 0;
+  int autoDirectSamples = 1;
 
-  Impl(int threads, int width, int height, uint64_t seed)
-      : arena(threads > 0 ? threads : tbb::task_arena::automatic),
-        clusters(width, height),
-        clusterRng(hashIndices(seed, kClusterStream, 0)) {}
+  explicit Impl(int threads) : arena(threads > 0 ? threads : tbb::task_arena::automatic) {}
 };
 
 PhotonIntegrator::PhotonIntegrator(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
@@ -81,7 +90,7 @@ PhotonIntegrator::PhotonIntegrator(const Scene& scene, const EmbreeBvh& bvh, con
       settings_(settings),
       method_(findPhotonMethod(settings.method)),
       film_(settings.width, settings.height),
-      impl_(std::make_unique<Impl>(settings.threads, settings.width, settings.height, settings.seed)) {
+      impl_(std::make_unique<Impl>(settings.threads)) {
   if (!method_) throw std::invalid_argument("unknown photon method '" + settings.method + "'");
   const size_t pixels = static_cast<size_t>(settings.width) * settings.height;
   ChainConfig config;
@@ -134,8 +143,23 @@ void PhotonIntegrator::runIteration() {
   cs.seed = settings_.seed;
   cs.maxDepth = settings_.maxDepth;
   cs.directLight = settings_.direct;
+  cs.directSamples = settings_.directSamples > 0 ? settings_.directSamples : m.autoDirectSamples;
   traceCameraPass(scene_, bvh_, camera_, cs, m.iteration, m.arena, &points_);
-  if (!film_.radiiInitialized()) film_.initializeRadii(points_.footprints(), settings_.radiusScale);
+  if (!film_.radiiInitialized()) {
+    const float s0 = settings_.radiusScale;
+    if (s0 > 0.f) {
+      stats_.radiusScale = s0;
+      film_.initializeRadii(points_.footprints(), s0);
+    } else {
+      const InitialRadiusProbe probe =
+          probeInitialRadius(scene_, bvh_, points_, settings_.photonsPerIteration, minPhotonDepth(settings_.direct),
+                             settings_.maxDepth, settings_.photonsPerPoint, settings_.seed, m.arena);
+      stats_.radiusScale = probe.scale;
+      stats_.radiusScaleAutomatic = true;
+      stats_.probeMedianPhotons = probe.medianPhotons;
+      film_.initializeRadii(probe.radius, 1.f);
+    }
+  }
   phase.cameraPass = since(start);
 
   // 2. Range search over the points with their current radii.
@@ -162,6 +186,20 @@ void PhotonIntegrator::runIteration() {
       ++valid;
     }
   float dMax = 0.f;
+  if (method_->chains[3]) {
+    m.validPoint.resize(pixels);
+    for (size_t j = 0; j < pixels; ++j) m.validPoint[j] = m.area[j] > 0.f;
+    if (settings_.clusterSpace == ClusterSpace::World) {
+      m.clusterKeys.resize(pixels);
+      for (size_t j = 0; j < pixels; ++j) m.clusterKeys[j] = points_.points[j].hit.p;
+    } else if (m.clusterKeys.empty()) {
+      m.clusterKeys = DensityClusters::imageKeys(settings_.width, settings_.height);
+    }
+    // The hierarchy is built once, over the first iteration's points (the paper builds it up
+    // front); later points find their leaf by position.
+    if (!m.clusters.built()) m.clusters.build(m.clusterKeys, m.validPoint);
+    m.clusters.assign(m.clusterKeys, m.validPoint);
+  }
   const bool haveDensity = method_->chains[3] && m.clusters.densities(m.density, &dMax) && dMax > 0.f;
   double sumS = 0.0, sumSD = 0.0;
   for (size_t j = 0; j < pixels; ++j) {
@@ -228,28 +266,41 @@ void PhotonIntegrator::runIteration() {
   }
   m.previousNorm[0] = 1.0;
 
-  // 5. Light pass: M rounds of seed Alg. 1, split over the workers' independent replica sets.
+  // 5. Light pass: M traced light paths, all chains together, as the seed paper's code counts
+  // its pass (../shared/peer: "10^5 traced light paths per pass (all chains together)"), so
+  // an iteration costs about the same whichever method runs and every method shrinks its radii
+  // and averages its direct light over the same number of iterations per traced path. A round of
+  // seed Alg. 1 traces tracedPathsPerRound paths; the rounds are split over the workers'
+  // independent replica sets.
   std::vector<int> enabled;
   for (int c = 0; c < kChainCount; ++c)
     if (c == 0 || method_->chains[c]) enabled.push_back(c);
   const int last = static_cast<int>(enabled.size()) - 1;
   const double M = static_cast<double>(settings_.photonsPerIteration);
+  // N_c for the MIS weights is planned before the pass: last iteration's rounds (RAPT's
+  // schedule makes a round's cost depend on the visible fraction), else the nominal count. Any
+  // positive N_c keep the weights a partition of unity (seed, after Alg. 5).
+  const double R = m.lastRounds > 0 ? double(m.lastRounds)
+                                     : double(roundsPerIteration(*method_, settings_.photonsPerIteration));
   ChainMisContext mis;
   mis.heuristic = settings_.mis.value_or(method_->mis);
   for (int i = 0; i <= last; ++i) {
     const int c = enabled[i];
     const bool middle = i > 0 && i < last && last >= 2;
-    if (method_->splats[c]) mis.samples[c] = middle ? M / (last - 1) : M;
+    if (method_->splats[c]) mis.samples[c] = middle ? R / (last - 1) : R;
     mis.previousNorm[c] = m.previousNorm[c];
   }
+  // Ψ's own MIS over the chains that feed D_uni (method.md §3.1: L0–L2, L3's weight 0).
+  ChainMisContext densityMis = mis;
+  for (int c = PhotonEvaluator::kDensityChains; c < kChainCount; ++c) densityMis.samples[c] = 0.0;
   m.arena.execute([&] {
     tbb::parallel_for(0, workerCount, 1, [&](int w) {
       enableFlushToZero();
       Worker& k = *m.workers[w];
       k.evaluator.setCountingPhotons(true);
-      const uint64_t rounds = settings_.photonsPerIteration / workerCount +
-                              (static_cast<uint64_t>(w) < settings_.photonsPerIteration % workerCount ? 1 : 0);
-      k.replicas.run(k.evaluator, rounds, mis, &k.counters);
+      const uint64_t paths = settings_.photonsPerIteration / workerCount +
+                             (static_cast<uint64_t>(w) < settings_.photonsPerIteration % workerCount ? 1 : 0);
+      k.rounds = k.replicas.run(k.evaluator, paths, mis, densityMis, &k.counters);
     });
   });
   phase.lightPass = since(t);
@@ -259,7 +310,9 @@ void PhotonIntegrator::runIteration() {
   // accum/samples; a chain without valid samples is left out (method.md §3.3).
   ReplicaCounters pooled;
   PhotonPassCounters passCounters;
+  m.lastRounds = 0;
   for (const auto& k : m.workers) {
+    m.lastRounds += k->rounds;
     pooled.merge(k->counters);
     passCounters.merge(k->evaluator.counters());
   }
@@ -279,7 +332,8 @@ void PhotonIntegrator::runIteration() {
   m.phiChain.resize(kChainCount);
   for (auto& p : m.phiChain) p.assign(pixels, dvec3(0.0));
   m.photons.assign(pixels, 0);
-  m.psi.assign(pixels, 0.0);
+  for (auto& h : m.psiHalf) h.assign(pixels, 0.0);
+  m.splats.assign(pixels, 0);
   m.arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, pixels, 4096), [&](const tbb::blocked_range<size_t>& r) {
       for (const auto& k : m.workers) {
@@ -293,9 +347,12 @@ void PhotonIntegrator::runIteration() {
           }
           m.phiHat[j] += phi;
           m.photons[j] += e.photons()[j];
-          double psi = 0.0;
-          for (int c = 0; c < PhotonEvaluator::kDensityChains; ++c) psi += scale[c] * e.psi()[c][j];
-          m.psi[j] += psi;
+          for (int h = 0; h < 2; ++h) {
+            double psi = 0.0;
+            for (int c = 0; c < PhotonEvaluator::kDensityChains; ++c) psi += scale[c] * e.psi()[c][h][j];
+            m.psiHalf[h][j] += psi;
+          }
+          m.splats[j] += e.splats()[j];
         }
       }
     });
@@ -303,10 +360,17 @@ void PhotonIntegrator::runIteration() {
 
   // 7. SPPM update (method.md §2.7) with N_ref = M; 8. the D_uni estimate for the next iteration.
   film_.update(m.phiHat, m.photons, M, settings_.alpha, points_.direct, m.phiChain);
-  if (method_->chains[3]) m.clusters.accumulate(m.psi, m.area, m.clusterRng);
+  if (method_->chains[3]) m.clusters.accumulate(m.psiHalf[0], m.psiHalf[1], m.splats, m.area);
   for (int c = 1; c < kChainCount; ++c)
     if (b[c] > 0.0 && std::isfinite(b[c])) m.previousNorm[c] = b[c];
   phase.filmUpdate = since(t);
+
+  // Direct-light effort for the next iteration, tied to this light pass's effort.
+  if (valid > 0) {
+    const double share = kDirectRayShare * double(passCounters.rays) / double(valid);
+    m.autoDirectSamples = static_cast<int>(std::clamp(std::lround(share), 1l, 64l));
+  }
+  stats_.directSamples = cs.directSamples;
 
   // Statistics.
   ++m.iteration;

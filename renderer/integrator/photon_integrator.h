@@ -8,11 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "integrator/path_depth.h"
 #include "camera/measurement_points.h"
 #include "film/sppm_film.h"
+#include "integrator/initial_radius.h"
 #include "integrator/photon_methods.h"
 #include "integrator/photon_stats.h"
 #include "mcmc/chain_mis.h"
+#include "mcmc/density_clusters.h"
 #include "scene/camera.h"
 #include "scene/embree_bvh.h"
 #include "scene/scene.h"
@@ -24,12 +27,24 @@ struct PhotonSettings {
   int width = 256, height = 256;
   uint64_t seed = 1;
   int threads = 0;                     // 0: all cores; each thread runs its own replica set
-  uint64_t photonsPerIteration = 100000;  // M: rounds of seed Alg. 1 per iteration, all workers
+  // M: light paths traced per iteration, all chains and workers together (the seed paper's
+  // code's pass); a round of seed Alg. 1 traces tracedPathsPerRound(method) of them.
+  uint64_t photonsPerIteration = 100000;
   double alpha = 0.7;                  // SPPM radius reduction
-  float radiusScale = 1.f;             // s0: r_0 = s0 × pixel footprint
-  int maxDepth = 16;
+  // s0: r_0 = s0 × pixel footprint; 0 = chosen by the uniform probe (initial_radius.h), aiming
+  // at photonsPerPoint expected photons per iteration at the median measurement point.
+  float radiusScale = 0.f;
+  double photonsPerPoint = kDefaultPhotonsPerPoint;
+  int maxDepth = kDefaultMaxDepth;
   DirectLight direct = DirectLight::NextEvent;
-  float targetAcceptance = 0.234f;
+  // NEE light samples per measurement point per iteration; 0 = automatic: shadow rays about
+  // kDirectRayShare of the previous light pass's rays (at least 1, at most 64), so that at equal
+  // time direct light gets the same effort whichever photon method runs (issue 10 item 4).
+  int directSamples = 0;
+  // Target acceptance of the adaptive mutation size: 0.5, as the seed paper's code; the 0.234
+  // of optimal-scaling theory (method.md §4) measured 16% higher relMSE for rapt and fourchain
+  // alike on door-ajar (issue 10).
+  float targetAcceptance = 0.5f;
   float minMutation = 1e-4f, maxMutation = 0.5f, initialMutation = 0.1f;
   std::optional<MisHeuristic> mis;     // default: the method's
   bool lazySplat = false;
@@ -38,6 +53,7 @@ struct PhotonSettings {
   int exchangeInterval = 1;            // replica exchanges every this many rounds (seed: 1)
   float epsilonS = 1e-4f, epsilonD = 1e-4f;
   int seedCandidates = 100000;         // method.md §7.1
+  ClusterSpace clusterSpace = ClusterSpace::World;  // D_uni clusters (density_clusters.h)
 };
 
 // Returns an empty string when the settings can run, else one line saying what is wrong.

@@ -2,7 +2,9 @@
 // The photon methods Quartet compares, all built from the same parts (method.md §6): which
 // chains run and how their samples are weighted. Every method shares the camera pass, the
 // radius schedule and the direct-light mode.
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -27,11 +29,28 @@ inline constexpr PhotonMethod kPhotonMethods[] = {
     // the normalization and the exchange.
     {"rapt", {true, true, false, false}, {false, true, false, false}, MisHeuristic::Power,
      "RAPT: L0 + visibility chain L1 (Hachisuka & Jensen 2011)"},
-    {"fourchain", {true, true, true, true}, {true, true, true, true}, MisHeuristic::Power, "the seed: L0-L3 replica exchange with chain MIS"},
-    {"l0l3", {true, false, false, true}, {true, false, false, true}, MisHeuristic::Power, "ablation: L0 + L3"},
-    {"l0l1l3", {true, true, false, true}, {true, true, false, true}, MisHeuristic::Power, "ablation: L0, L1, L3"},
+    // Balance heuristic by default: the seed's Alg. 5 writes the power heuristic, its authors'
+    // code defaults to balance, and balance measured 15% lower relMSE on door-ajar (issue 10);
+    // --mis power gives Alg. 5 as written.
+    {"fourchain", {true, true, true, true}, {true, true, true, true}, MisHeuristic::Balance, "the seed: L0-L3 replica exchange with chain MIS"},
+    {"l0l3", {true, false, false, true}, {true, false, false, true}, MisHeuristic::Balance, "ablation: L0 + L3"},
+    {"l0l1l3", {true, true, false, true}, {true, true, false, true}, MisHeuristic::Balance, "ablation: L0, L1, L3"},
     {"fourchain-nomis", {true, true, true, true}, {true, true, true, true}, MisHeuristic::Off, "ablation: four chains, equal weights instead of MIS"},
 };
+
+// Light paths one round of seed Alg. 1 traces: L0's fresh path, then one middle chain's
+// proposal (when there is a middle chain) and the last chain's proposal.
+inline int tracedPathsPerRound(const PhotonMethod& m) {
+  int chains = 1;
+  for (int c = 1; c < kChainCount; ++c) chains += m.chains[c];
+  return chains >= 3 ? 3 : chains;
+}
+
+// Rounds of seed Alg. 1 that trace M light paths (at least one).
+inline uint64_t roundsPerIteration(const PhotonMethod& m, uint64_t tracedPaths) {
+  const uint64_t per = static_cast<uint64_t>(tracedPathsPerRound(m));
+  return std::max<uint64_t>(1, (tracedPaths + per / 2) / per);
+}
 
 inline const PhotonMethod* findPhotonMethod(std::string_view name) {
   for (const PhotonMethod& m : kPhotonMethods)

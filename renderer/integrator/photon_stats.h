@@ -50,6 +50,12 @@ struct PhotonStats {
   bool visiblePathFound = false;
   uint64_t validPoints = 0;      // this iteration
   double meanRadius = 0.0;
+  // The initial radius (initial_radius.h): s0 used, whether the probe chose it, and the probe's
+  // expected photons per iteration at the median point for s0 = 1.
+  double radiusScale = 0.0;
+  bool radiusScaleAutomatic = false;
+  double probeMedianPhotons = 0.0;
+  int directSamples = 1;  // NEE samples per point in the last iteration
   uint64_t droppedNonFinite = 0;
   std::array<ChainReport, kChainCount> chains{};
   std::array<ExchangeReport, kChainCount - 1> exchanges{};  // L0–L1, L1–L2, L2–L3 (or next enabled)

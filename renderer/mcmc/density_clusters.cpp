@@ -5,82 +5,117 @@
 
 namespace quartet {
 
-DensityClusters::DensityClusters(int width, int height, Settings settings)
-    : width_(width), height_(height), settings_(settings) {
-  nodes_.push_back(Node{0, 0, width, height});
+std::vector<vec3> DensityClusters::imageKeys(int width, int height) {
+  std::vector<vec3> keys(static_cast<size_t>(width) * height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      keys[static_cast<size_t>(y) * width + x] = vec3(x + 0.5f, y + 0.5f, 0.f);
+  return keys;
 }
 
-int DensityClusters::leafOf(int x, int y) const {
-  int n = 0;
-  while (nodes_[n].child >= 0) {
-    const Node& node = nodes_[n];
-    const int mx = (node.x0 + node.x1) / 2, my = (node.y0 + node.y1) / 2;
-    n = node.child + (x >= mx ? 1 : 0) + (y >= my ? 2 : 0);
+void DensityClusters::build(std::span<const vec3> keys, std::span<const uint8_t> valid) {
+  nodes_.assign(1, Node{});
+  std::vector<uint32_t> index;
+  for (size_t j = 0; j < keys.size(); ++j)
+    if (valid[j] && isFinite(keys[j])) index.push_back(static_cast<uint32_t>(j));
+  buildNode(0, index, 0, index.size(), keys);
+  nodes_[0].inUse = true;
+  leaf_.assign(keys.size(), -1);
+}
+
+void DensityClusters::buildNode(int32_t self, std::vector<uint32_t>& index, size_t begin,
+                                size_t end, std::span<const vec3> keys) {
+  if (end - begin <= settings_.leafPoints) return;
+  vec3 lo(INFINITY), hi(-INFINITY);
+  for (size_t i = begin; i < end; ++i)
+    lo = glm::min(lo, keys[index[i]]), hi = glm::max(hi, keys[index[i]]);
+  const vec3 extent = hi - lo;
+  const int axis =
+      extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+  if (!(extent[axis] > 0.f)) return;  // coincident points: one cluster
+  // Median split; points equal to the median go right, so the split value separates them.
+  const size_t mid = begin + (end - begin) / 2;
+  std::nth_element(index.begin() + begin, index.begin() + mid, index.begin() + end,
+                   [&](uint32_t a, uint32_t b) { return keys[a][axis] < keys[b][axis]; });
+  const float split = keys[index[mid]][axis];
+  const auto first = std::partition(index.begin() + begin, index.begin() + end,
+                                    [&](uint32_t a) { return keys[a][axis] < split; });
+  const size_t cut = static_cast<size_t>(first - index.begin());
+  if (cut == begin || cut == end) return;
+  const int32_t left = static_cast<int32_t>(nodes_.size());
+  nodes_.resize(nodes_.size() + 2);  // children are consecutive and come after their parent
+  nodes_[self].axis = static_cast<uint8_t>(axis);
+  nodes_[self].split = split;
+  nodes_[self].child = left;
+  nodes_[left].parent = nodes_[left + 1].parent = self;
+  buildNode(left, index, begin, cut, keys);
+  buildNode(left + 1, index, cut, end, keys);
+}
+
+void DensityClusters::assign(std::span<const vec3> keys, std::span<const uint8_t> valid) {
+  leaf_.assign(keys.size(), -1);
+  if (nodes_.empty()) return;
+  for (size_t j = 0; j < keys.size(); ++j) {
+    if (!valid[j] || !isFinite(keys[j])) continue;
+    int32_t n = 0;
+    while (nodes_[n].child >= 0)
+      n = nodes_[n].child + (keys[j][nodes_[n].axis] < nodes_[n].split ? 0 : 1);
+    leaf_[j] = n;
   }
-  return n;
 }
 
-void DensityClusters::accumulate(std::span<const double> psi, std::span<const float> area, Rng& rng) {
-  for (Node& n : nodes_) n.psi = n.area = 0.0, n.newSamples = 0;
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) {
-      const size_t j = static_cast<size_t>(y) * width_ + x;
-      if (!(area[j] > 0.f) || !std::isfinite(psi[j])) continue;
-      Node& leaf = nodes_[leafOf(x, y)];
-      leaf.psi += psi[j];
-      leaf.area += area[j];
-      if (psi[j] > 0.0) {
-        ++leaf.newSamples;
-        const int h = rng.uniform() < 0.5f ? 0 : 1;
-        leaf.half[h][0] += psi[j];
-        leaf.half[h][1] += area[j];
-      }
+bool DensityClusters::qualifies(const Node& n) const {
+  if (n.splats < settings_.minSplats || !(n.area > 0.0)) return false;
+  const double a = n.psi[0], b = n.psi[1];
+  return a > 0.0 && b > 0.0 && std::fabs(a - b) <= settings_.agreement * 0.5 * (a + b);
+}
+
+void DensityClusters::accumulate(std::span<const double> psiHalf0, std::span<const double> psiHalf1,
+                                 std::span<const uint32_t> splats, std::span<const float> area) {
+  for (size_t j = 0; j < leaf_.size(); ++j) {
+    if (leaf_[j] < 0 || !(area[j] > 0.f) || !std::isfinite(psiHalf0[j]) ||
+        !std::isfinite(psiHalf1[j]))
+      continue;
+    for (int32_t n = leaf_[j]; n >= 0; n = nodes_[n].parent) {
+      Node& node = nodes_[n];
+      node.psi[0] += psiHalf0[j];
+      node.psi[1] += psiHalf1[j];
+      node.area += area[j];
+      node.splats += splats[j];
     }
-  const size_t count = nodes_.size();  // splits append nodes; they start next iteration
-  for (size_t i = 0; i < count; ++i) {
-    Node& n = nodes_[i];
-    if (n.child >= 0 || !(n.area > 0.0)) continue;
-    n.ratioSum += n.psi / n.area;
-    ++n.iterations;
-    n.samples += n.newSamples;
-    maybeSplit(static_cast<int>(i));
   }
-}
-
-void DensityClusters::maybeSplit(int index) {
-  const Node n = nodes_[index];
-  if (n.samples < settings_.minSamples || n.x1 - n.x0 < 2 || n.y1 - n.y0 < 2) return;
-  const double a = n.half[0][1] > 0 ? n.half[0][0] / n.half[0][1] : 0.0;
-  const double b = n.half[1][1] > 0 ? n.half[1][0] / n.half[1][1] : 0.0;
-  if (!(a > 0.0 && b > 0.0) || std::fabs(a - b) > settings_.agreement * 0.5 * (a + b)) return;
-  const int mx = (n.x0 + n.x1) / 2, my = (n.y0 + n.y1) / 2;
-  const int first = static_cast<int>(nodes_.size());
-  nodes_[index].child = first;
-  const int rects[4][4] = {{n.x0, n.y0, mx, my}, {mx, n.y0, n.x1, my}, {n.x0, my, mx, n.y1}, {mx, my, n.x1, n.y1}};
-  for (const auto& r : rects) {
-    Node c{r[0], r[1], r[2], r[3]};
-    c.parent = index;
-    nodes_.push_back(c);
+  // Children come after their parent, so one pass in index order cascades down the tree.
+  for (Node& n : nodes_) {
+    if (!n.inUse || n.child < 0) continue;
+    Node& a = nodes_[n.child];
+    Node& b = nodes_[n.child + 1];
+    if (!a.inUse && qualifies(a) && qualifies(b)) a.inUse = b.inUse = true;
   }
 }
 
 bool DensityClusters::densities(std::span<float> out, float* dMax) const {
+  *dMax = 0.f;
+  std::fill(out.begin(), out.end(), 0.f);
+  if (nodes_.empty() || !(nodes_[0].density() > 0.0)) return false;
   double maxD = 0.0;
-  for (const Node& n : nodes_)
-    if (n.hasData()) maxD = std::max(maxD, n.ratioSum / n.iterations);
+  for (size_t j = 0; j < leaf_.size(); ++j) {
+    int32_t n = leaf_[j];
+    if (n < 0) continue;
+    while (!nodes_[n].inUse || !(nodes_[n].density() > 0.0))
+      n = nodes_[n].parent;  // the root has data
+    const double d = nodes_[n].density();
+    out[j] = static_cast<float>(d);
+    maxD = std::max(maxD, d);
+  }
   *dMax = static_cast<float>(maxD);
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) {
-      int n = leafOf(x, y);
-      while (n >= 0 && !nodes_[n].hasData()) n = nodes_[n].parent;
-      out[static_cast<size_t>(y) * width_ + x] =
-          n >= 0 ? static_cast<float>(nodes_[n].ratioSum / nodes_[n].iterations) : static_cast<float>(maxD);
-    }
   return maxD > 0.0;
 }
 
-size_t DensityClusters::leafCount() const {
-  return static_cast<size_t>(std::count_if(nodes_.begin(), nodes_.end(), [](const Node& n) { return n.child < 0; }));
+size_t DensityClusters::clustersInUse() const {
+  size_t count = 0;
+  for (const Node& n : nodes_)
+    if (n.inUse && (n.child < 0 || !nodes_[n.child].inUse)) ++count;
+  return count;
 }
 
 }  // namespace quartet

@@ -1,61 +1,80 @@
 #pragma once
-// D_uni, the density of uniformly traced photons around each measurement point (method.md §3.1
-// (recon)), estimated on an adaptive image-space quadtree of measurement-point clusters: a
-// cluster's density is the mean over iterations of Σ_{j∈C} Ψ_j / Σ_{j∈C} A_j, with Ψ_j the
-// uniform-equivalent deposits per emitted path at j (from chains L0–L2) and A_j = π r_j².
-// A leaf splits into its four quadrants once it holds ≥ minSamples samples and two random halves
-// of them agree within `agreement`; until a child has data it reads its parent's estimate.
-// A pixel without any data gets D_max, so σ_D treats unexplored regions as sparse.
+// D_uni, the density of uniformly traced photons around each measurement point (method.md §3.1,
+// the left factor of the paper's Eq. 11), estimated on a hierarchy of measurement-point
+// clusters built once, up front, as the paper builds it:
+//  - World (default): a median kd-tree over the measurement points' 3D positions, so a cluster
+//    is a patch of surface, whichever pixels see it (through a mirror or glass too).
+//  - Image: the same tree over pixel centres (an image-space partition), kept as an option.
+// Every node keeps its statistics over all iterations: Σ Ψ (split into two halves, each splat
+// drawn into one at random), Σ A and the number of photon splats. A node's density is
+// ΣΨ / ΣA. The root is used first; a node's two children are used instead of it once each holds
+// ≥ minSplats splats and each child's halves agree within `agreement` (progressive splitting).
+// A point reads the deepest node in use above its leaf. No data anywhere (ΣΨ = 0 at the root)
+// means no estimate: the caller uses σ_D = 1. A node in use always has data, so a cluster that
+// has seen no uniform photon never gets D = 0, the *maximum* importance 1/ε_D (issue 10).
 #include <cstdint>
 #include <span>
 #include <vector>
 
-#include "sampling/rng.h"
+#include "math/vec.h"
 
 namespace quartet {
+
+enum class ClusterSpace : uint8_t { World, Image };
 
 class DensityClusters {
  public:
   struct Settings {
-    uint64_t minSamples = 10000;
+    uint64_t minSplats = 10000;
     double agreement = 0.05;
+    uint32_t leafPoints = 8;  // the tree stops splitting at this many points per node
   };
 
-  DensityClusters(int width, int height) : DensityClusters(width, height, Settings{}) {}
-  DensityClusters(int width, int height, Settings settings);
+  DensityClusters() = default;
+  explicit DensityClusters(Settings s) : settings_(s) {}
 
-  // Adds one iteration: psi[j] and area[j] per pixel; pixels with area ≤ 0 (no valid point)
-  // are skipped. `rng` assigns each sample to a half for the split test.
-  void accumulate(std::span<const double> psi, std::span<const float> area, Rng& rng);
+  // Builds the hierarchy over keys[j] for the pixels with valid[j] (World: positions; Image:
+  // pixel centres, see imageKeys). Clears all statistics.
+  void build(std::span<const vec3> keys, std::span<const uint8_t> valid);
+  bool built() const { return !nodes_.empty(); }
 
-  // D_uni per pixel and D_max (the largest cluster density); false while no cluster has data.
+  // This iteration's leaf per pixel: by descending the tree with keys[j]; −1 where !valid[j].
+  void assign(std::span<const vec3> keys, std::span<const uint8_t> valid);
+
+  // Adds one iteration (after assign): Ψ's two halves, the photon splats and A_j per pixel.
+  // Pixels with area ≤ 0 or non-finite Ψ are skipped. Then activates children that qualify.
+  void accumulate(std::span<const double> psiHalf0, std::span<const double> psiHalf1,
+                  std::span<const uint32_t> splats, std::span<const float> area);
+
+  // D_uni per pixel from the deepest node in use above its leaf (0 where unassigned) and D_max
+  // over the assigned pixels; false while the root has no data.
   bool densities(std::span<float> out, float* dMax) const;
 
-  size_t leafCount() const;
-  int width() const { return width_; }
-  int height() const { return height_; }
+  size_t nodeCount() const { return nodes_.size(); }
+  size_t clustersInUse() const;  // nodes in use that have no child in use: the partition
+
+  static std::vector<vec3> imageKeys(int width, int height);
 
  private:
   struct Node {
-    int x0, y0, x1, y1;       // pixel rectangle [x0, x1) × [y0, y1)
-    int32_t child = -1;       // index of the first of four children, −1 for a leaf
     int32_t parent = -1;
-    double ratioSum = 0.0;    // Σ over iterations of ΣΨ/ΣA
-    uint64_t iterations = 0;  // iterations with data
-    uint64_t samples = 0;     // pixel-iterations with Ψ > 0
-    double half[2][2] = {{0, 0}, {0, 0}};  // [half][Ψ, A] for the split test
-    // this iteration's sums
-    double psi = 0.0, area = 0.0;
-    uint64_t newSamples = 0;
-    bool hasData() const { return iterations > 0; }
+    int32_t child = -1;  // first of two consecutive children; −1 for a leaf
+    uint8_t axis = 0;
+    float split = 0.f;  // key[axis] < split → first child
+    bool inUse = false;
+    double psi[2] = {0.0, 0.0};
+    double area = 0.0;
+    uint64_t splats = 0;
+    double density() const { return area > 0.0 ? (psi[0] + psi[1]) / area : 0.0; }
   };
 
-  int leafOf(int x, int y) const;
-  void maybeSplit(int node);
+  void buildNode(int32_t self, std::vector<uint32_t>& index, size_t begin, size_t end,
+                 std::span<const vec3> keys);
+  bool qualifies(const Node& n) const;
 
-  int width_, height_;
   Settings settings_;
   std::vector<Node> nodes_;
+  std::vector<int32_t> leaf_;
 };
 
 }  // namespace quartet

@@ -6,9 +6,14 @@
 // Evaluator requirements (static dispatch, no virtual calls in the hot loop):
 //   using Record = ...;                        // what a state must keep to be splatted again
 //   TargetValues evaluate(PrimarySample& u, Rng& rng, Record* out);   // traces X(u) once
-//   void splat(const Record& r, int chain, double weight);           // Φ_c += weight · F(X)
-// The weight passed to splat already holds the expected-value weight, the chain MIS weight
-// and 1/T_c(X) (seed Alg. 5 line 11).
+//   void splat(const Record& r, int chain, double weight, double densityWeight);
+//                                        // Φ_c += weight · F(X), Ψ_c += densityWeight · deposits
+// `weight` already holds the expected-value weight, the chain MIS weight over every splatting
+// chain and 1/T_c(X) (seed Alg. 5 line 11). `densityWeight` is the same with the MIS weight
+// taken over the chains that feed the density estimate D_uni only (method.md §3.1: Ψ has its
+// own MIS over L0–L2, L3's weight 0); it is 0 for chains that do not feed it. With the image's
+// weights instead, Ψ would estimate (1 − w_3)·density, lowest exactly where L3 already samples
+// most: a feedback that drove b_3/b_2 from 1 to ~0.25 in 40 iterations (issue 10).
 //
 // Chains may be switched off to build the other methods from the same parts (method.md §6):
 // enabled = {0} is uniform SPPM, {0,1} RAPT, {0,1,2,3} the seed, {0,3} and {0,1,3} ablations.
@@ -31,7 +36,10 @@ namespace quartet {
 
 struct ChainConfig {
   std::array<bool, kChainCount> enabled{true, true, true, true};
-  float targetAcceptance = 0.234f;
+  // Target acceptance of the adaptive mutation size: 0.5, as the seed paper's code; the 0.234
+  // of optimal-scaling theory (method.md §4) measured 16% higher relMSE for rapt and fourchain
+  // alike on door-ajar (issue 10).
+  float targetAcceptance = 0.5f;
   float minSize = 1e-4f, maxSize = 0.5f, initialSize = 0.1f;
   bool lazySplat = false;  // accumulate a state's expected-value weight, splat when it leaves
   int burnIn = 0;          // per chain per iteration: updates that neither splat nor count
@@ -42,6 +50,12 @@ struct ChainConfig {
   // Exchange schedule: attempt the replica exchanges every `exchangeInterval` rounds (1: every
   // round, as seed Alg. 1 does). Normalization sums are kept every round either way.
   int exchangeInterval = 1;
+  // RAPT's schedule (Hachisuka & Jensen 2011, as the seed paper's code runs it): in a round
+  // whose fresh uniform path is visible and so becomes L1's state, L1 records that state as its
+  // sample instead of also mutating it. L1's transition is then the mixture "with probability
+  // b_1 an independent draw from its target, else a Metropolis step", which keeps V·uniform
+  // invariant, and uniform exploration continues for as long as it finds visible paths.
+  bool uniformReplacesMutation = true;
 };
 
 template <class Evaluator>
@@ -112,30 +126,49 @@ class ReplicaSet {
     }
   }
 
-  // `rounds` rounds of seed Algorithm 1 with MIS context `mis`; counts into `counters`.
-  void run(Evaluator& e, uint64_t rounds, const ChainMisContext& mis, ReplicaCounters* counters) {
+  // Rounds of seed Algorithm 1 until `pathBudget` light paths have been traced (at least one
+  // round), with MIS context `mis` for the image and `densityMis` for the density estimate (its
+  // samples[c] = 0 for chains that do not feed D_uni); counts into `counters`. Returns the
+  // number of rounds run.
+  uint64_t run(Evaluator& e, uint64_t pathBudget, const ChainMisContext& mis, const ChainMisContext& densityMis,
+               ReplicaCounters* counters) {
     mis_ = &mis;
+    densityMis_ = &densityMis;
     counters_ = counters;
     updatesThisIteration_.fill(0);
+    traced_ = 0;
     const int m = static_cast<int>(enabled_.size()) - 1;
-    for (uint64_t j = 0; j < rounds; ++j) {
+    uint64_t rounds = 0;
+    do {
+      ++rounds;
       const bool exchanges = ++round_ % static_cast<uint64_t>(std::max(1, config_.exchangeInterval)) == 0;
       stepUniform(e);                                  // seed Alg. 1 line 3
       if (m == 0) continue;
       accumulateNormalization(0, enabled_[1]);         // line 5
-      if (exchanges) exchange(e, 0, enabled_[1]);      // line 7
+      const bool fromUniform = exchanges && exchange(e, 0, enabled_[1]) && enabled_[1] == 1 &&
+                               config_.uniformReplacesMutation;  // line 7
       if (m >= 2) {                                    // lines 9–20
         const int c = enabled_[1 + middle_];
         middle_ = (middle_ + 1) % (m - 1);
         const int next = nextEnabled(c);
-        step(e, c);
+        if (c == 1 && fromUniform) {
+          recordFreshState(e, c);
+        } else {
+          step(e, c);
+        }
         accumulateNormalization(c, next);
         if (exchanges) exchange(e, c, next);
       }
-      step(e, enabled_[m]);                            // line 22
-    }
+      if (m == 1 && fromUniform) {
+        recordFreshState(e, enabled_[m]);
+      } else {
+        step(e, enabled_[m]);                          // line 22
+      }
+    } while (traced_ < pathBudget);
     flushAll(e);
+    return rounds;
   }
+  uint64_t tracedPaths() const { return traced_; }
 
  private:
   struct State {
@@ -157,7 +190,8 @@ class ReplicaSet {
     counters_->chain[c].splatWeight += weight;
     const double w = chainMisWeight(*mis_, s.T, c);
     counters_->chain[c].recordMisWeight(w);
-    if (w > 0.0) e.splat(s.record, c, weight * w / s.T.t[c]);
+    const double wd = densityMis_->samples[c] > 0.0 ? chainMisWeight(*densityMis_, s.T, c) : 0.0;
+    if (w > 0.0 || wd > 0.0) e.splat(s.record, c, weight * w / s.T.t[c], weight * wd / s.T.t[c]);
   }
 
   void flush(Evaluator& e, int c) {
@@ -175,6 +209,7 @@ class ReplicaSet {
     State& x = states_[0];
     x.u.resetUniform();
     x.T = e.evaluate(x.u, rng_, &x.record);
+    ++traced_;
     ChainCounters& k = counters_->chain[0];
     ++k.proposals, ++k.accepts;
     if (!countsThisUpdate(0)) return;
@@ -193,6 +228,7 @@ class ReplicaSet {
     const bool stale = !(x.T.t[c] > 0.0);
     x.u.beginProposal(config_.independentProposals ? kInfinity : size_[c].size);
     const TargetValues ty = e.evaluate(x.u, rng_, &proposal_.record);
+    ++traced_;
     proposal_.T = ty;
     if (stale) {
       // method.md §7.2: accept the first proposal with T_c > 0 unconditionally; a stale state
@@ -230,6 +266,20 @@ class ReplicaSet {
     return counts;
   }
 
+  // RAPT's schedule (ChainConfig::uniformReplacesMutation): chain c has just received a fresh
+  // uniform state by exchange; it records that state as this update's sample, splatted whole.
+  void recordFreshState(Evaluator& e, int c) {
+    State& x = states_[c];
+    ChainCounters& k = counters_->chain[c];
+    if (!(x.T.t[c] > 0.0) || !countsThisUpdate(c)) return;
+    ++k.samples;
+    if (config_.lazySplat) {
+      x.pendingWeight += 1.0;
+    } else {
+      splat(e, c, x, 1.0);
+    }
+  }
+
   void acceptProposal(int c) {
     State& x = states_[c];
     x.u.accept();
@@ -253,15 +303,17 @@ class ReplicaSet {
   // min(1, T_c(X_n) T_n(X_c) / (T_c(X_c) T_n(X_n))). A neighbour with no valid state yet
   // (unseeded or stale, T_n(X_n) = 0) is seeded with a copy of X_c when T_n(X_c) > 0 instead:
   // the ratio's denominator is 0 there, and swapping would leave chain c stale in turn.
-  void exchange(Evaluator& e, int c, int n) {
+  // Returns whether chain n received chain c's state.
+  bool exchange(Evaluator& e, int c, int n) {
     State& xc = states_[c];
     State& xn = states_[n];
     if (!(xn.T.t[n] > 0.0)) {
       if (xc.T.t[n] > 0.0) {
         xn = xc;
         xn.pendingWeight = 0.0;
+        return true;
       }
-      return;
+      return false;
     }
     const double num = xn.T.t[c] * xc.T.t[n];
     const double den = xc.T.t[c] * xn.T.t[n];
@@ -275,7 +327,9 @@ class ReplicaSet {
         flush(e, n);
       }
       std::swap(xc, xn);
+      return true;
     }
+    return false;
   }
 
   ChainConfig config_;
@@ -287,7 +341,9 @@ class ReplicaSet {
   std::array<int, kChainCount> updatesThisIteration_{};
   int middle_ = 0;
   uint64_t round_ = 0;
+  uint64_t traced_ = 0;  // light paths evaluated by this run()
   const ChainMisContext* mis_ = nullptr;
+  const ChainMisContext* densityMis_ = nullptr;
   ReplicaCounters* counters_ = nullptr;
 };
 

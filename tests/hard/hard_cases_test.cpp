@@ -39,7 +39,12 @@ TEST(SealedLight, EveryMethodRendersExactlyBlackAndReportsNoVisiblePath) {
   const test::HardScene& hs = hardScene("sealed-light");
   for (const PhotonMethod& m : kPhotonMethods) {
     SCOPED_TRACE(std::string(m.name));
-    PhotonIntegrator integrator(hs.scene, *hs.bvh, hs.camera, small(std::string(m.name)));
+    // The footprint radius (s0 = 1), as the comment above says: the automatic s0 = 3 at 16²
+    // reaches photons on the box's inner floor from the room's floor below it, a leak the disc
+    // test (hit_key.h) narrows (901 → 18 deposits) but does not close; issue 11 keeps it open.
+    PhotonSettings s = small(std::string(m.name));
+    s.radiusScale = 1.f;
+    PhotonIntegrator integrator(hs.scene, *hs.bvh, hs.camera, s);
     for (int i = 0; i < 3; ++i) integrator.runIteration();
     EXPECT_TRUE(test::allZero(integrator.radiance()));
     const PhotonStats& st = integrator.stats();

@@ -17,7 +17,7 @@ TEST(HardLongRun, FourChainStaysFiniteAndConvergesOnTheIorOneFurnace) {
   PhotonSettings s;
   s.method = "fourchain";
   s.width = s.height = 8;
-  s.photonsPerIteration = 200;
+  s.photonsPerIteration = 600;  // traced paths: 200 rounds of seed Alg. 1
   s.seedCandidates = 200;
   s.threads = 1;
   s.seed = 11;

@@ -1,62 +1,169 @@
-// D_uni clusters: the estimate is ΣΨ/ΣA per cluster, leaves split only once two random halves
-// of their samples agree, and regions without data fall back as method.md §3.1 says.
+// D_uni clusters (density_clusters.h): a median kd-tree over the measurement points built up
+// front, statistics at every level, children used only once each holds enough splats and its two
+// random halves agree, and no region ever read as density 0 (the maximum importance).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "mcmc/density_clusters.h"
+#include "sampling/rng.h"
 
 namespace quartet {
 namespace {
 
-TEST(DensityClusters, UniformDensityIsRecoveredEverywhere) {
-  const int w = 16, h = 16;
-  DensityClusters::Settings settings;
-  settings.minSamples = 100;
-  DensityClusters clusters(w, h, settings);
-  std::vector<double> psi(w * h, 0.3);
-  std::vector<float> area(w * h, 2.f);
-  Rng rng(1);
-  for (int i = 0; i < 10; ++i) clusters.accumulate(psi, area, rng);
-  std::vector<float> d(w * h);
-  float dMax = 0;
-  ASSERT_TRUE(clusters.densities(d, &dMax));
-  for (float v : d) EXPECT_NEAR(v, 0.15f, 1e-6f);
-  EXPECT_NEAR(dMax, 0.15f, 1e-6f);
-  EXPECT_GT(clusters.leafCount(), 1u);  // agreeing halves and enough samples: the tree refines
+// n×n points on the plane z = 0 over [0, 1)², every one valid.
+struct Grid {
+  int n;
+  std::vector<vec3> keys;
+  std::vector<uint8_t> valid;
+  explicit Grid(int side) : n(side), keys(static_cast<size_t>(side) * side), valid(keys.size(), 1) {
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) keys[y * n + x] = vec3((x + 0.5f) / n, (y + 0.5f) / n, 0.f);
+  }
+};
+
+// One iteration of Poisson-like splats: each point receives `count(x)` deposits of weight
+// `weight`, each drawn into a random half, as PhotonEvaluator::splat does.
+struct Iteration {
+  std::vector<double> half0, half1;
+  std::vector<uint32_t> splats;
+  std::vector<float> area;
+};
+template <class Count>
+Iteration splatIteration(const Grid& g, Count count, double weight, Rng& rng) {
+  Iteration it{std::vector<double>(g.keys.size()), std::vector<double>(g.keys.size()),
+               std::vector<uint32_t>(g.keys.size()), std::vector<float>(g.keys.size(), 1.f)};
+  for (size_t j = 0; j < g.keys.size(); ++j) {
+    const int k = count(g.keys[j]);
+    for (int i = 0; i < k; ++i) (rng.uniform() < 0.5f ? it.half0 : it.half1)[j] += weight;
+    it.splats[j] = static_cast<uint32_t>(k);
+  }
+  return it;
 }
 
-TEST(DensityClusters, RefinementSeparatesADenseHalfFromASparseOne) {
-  const int w = 32, h = 32;
-  DensityClusters::Settings settings;
-  settings.minSamples = 50;
-  DensityClusters clusters(w, h, settings);
-  std::vector<double> psi(w * h);
-  std::vector<float> area(w * h, 1.f);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) psi[y * w + x] = x < w / 2 ? 4.0 : 1.0;
-  Rng rng(2);
-  for (int i = 0; i < 40; ++i) clusters.accumulate(psi, area, rng);
-  std::vector<float> d(w * h);
-  float dMax = 0;
-  ASSERT_TRUE(clusters.densities(d, &dMax));
-  EXPECT_NEAR(d[5 * w + 2], 4.f, 0.2f);
-  EXPECT_NEAR(d[5 * w + w - 3], 1.f, 0.2f);
-  EXPECT_NEAR(dMax, 4.f, 0.2f);
-}
-
-TEST(DensityClusters, NoDataMeansNoEstimateAndZeroDensityIsKept) {
-  const int w = 8, h = 8;
-  DensityClusters clusters(w, h);
-  std::vector<float> d(w * h);
+TEST(DensityClusters, NoDataMeansNoEstimate) {
+  Grid g(8);
+  DensityClusters clusters;
+  clusters.build(g.keys, g.valid);
+  clusters.assign(g.keys, g.valid);
+  std::vector<float> d(g.keys.size());
   float dMax = -1;
-  EXPECT_FALSE(clusters.densities(d, &dMax));  // nothing accumulated yet: the caller uses σ_D = 1
-  std::vector<double> psi(w * h, 0.0);
-  std::vector<float> area(w * h, 1.f);
+  EXPECT_FALSE(clusters.densities(d, &dMax));  // nothing accumulated: the caller uses σ_D = 1
+  std::vector<double> zero(g.keys.size(), 0.0);
+  std::vector<uint32_t> none(g.keys.size(), 0);
+  std::vector<float> area(g.keys.size(), 1.f);
+  clusters.accumulate(zero, zero, none, area);
+  EXPECT_FALSE(clusters.densities(d, &dMax));  // observed, but no photon: still no estimate
+  EXPECT_EQ(clusters.clustersInUse(), 1u);
+}
+
+TEST(DensityClusters, TreeIsAMedianSplitOverThePoints) {
+  Grid g(16);  // 256 points, leaves of ≤ 8: 32 leaves, 63 nodes
+  DensityClusters clusters;
+  clusters.build(g.keys, g.valid);
+  EXPECT_EQ(clusters.nodeCount(), 63u);
+  // Invalid points take no part in the tree.
+  std::fill(g.valid.begin() + 128, g.valid.end(), 0);
+  clusters.build(g.keys, g.valid);
+  EXPECT_EQ(clusters.nodeCount(), 31u);
+}
+
+TEST(DensityClusters, UniformDensityIsRecoveredAndTheTreeRefines) {
+  Grid g(16);
+  DensityClusters::Settings s;
+  s.minSplats = 200;
+  DensityClusters clusters(s);
+  clusters.build(g.keys, g.valid);
+  clusters.assign(g.keys, g.valid);
+  Rng rng(1);
+  for (int i = 0; i < 20; ++i) {
+    Iteration it = splatIteration(
+        g, [](vec3) { return 40; }, 0.01, rng);
+    clusters.accumulate(it.half0, it.half1, it.splats, it.area);
+  }
+  std::vector<float> d(g.keys.size());
+  float dMax = 0;
+  ASSERT_TRUE(clusters.densities(d, &dMax));
+  for (float v : d) EXPECT_NEAR(v, 0.4f, 1e-5f);  // 40 × 0.01 per unit area per iteration
+  EXPECT_GT(clusters.clustersInUse(), 8u);        // agreeing halves and enough splats: refined
+}
+
+TEST(DensityClusters, ChildrenWaitForEnoughSplatsInEach) {
+  Grid g(16);
+  DensityClusters::Settings s;
+  s.minSplats = 100000;  // more than any node will hold
+  DensityClusters clusters(s);
+  clusters.build(g.keys, g.valid);
+  clusters.assign(g.keys, g.valid);
+  Rng rng(2);
+  for (int i = 0; i < 5; ++i) {
+    Iteration it = splatIteration(
+        g, [](vec3 p) { return p.x < 0.5f ? 40 : 10; }, 0.01, rng);
+    clusters.accumulate(it.half0, it.half1, it.splats, it.area);
+  }
+  std::vector<float> d(g.keys.size());
+  float dMax = 0;
+  ASSERT_TRUE(clusters.densities(d, &dMax));
+  EXPECT_EQ(clusters.clustersInUse(), 1u);         // only the root
+  for (float v : d) EXPECT_NEAR(v, 0.25f, 1e-5f);  // the mean of 0.4 and 0.1
+}
+
+TEST(DensityClusters, RefinementSeparatesDenseFromSparseAndNeverReadsZero) {
+  Grid g(32);
+  DensityClusters::Settings s;
+  s.minSplats = 2000;
+  DensityClusters clusters(s);
+  clusters.build(g.keys, g.valid);
+  clusters.assign(g.keys, g.valid);
   Rng rng(3);
-  clusters.accumulate(psi, area, rng);
-  EXPECT_FALSE(clusters.densities(d, &dMax));  // observed, but D_max = 0: still no usable scale
-  for (float v : d) EXPECT_EQ(v, 0.f);
+  // Dense on the left, sparse on the right, and a corner that never receives a photon.
+  const auto count = [](vec3 p) { return p.x > 0.85f && p.y > 0.85f ? 0 : (p.x < 0.5f ? 40 : 10); };
+  for (int i = 0; i < 40; ++i) {
+    Iteration it = splatIteration(g, count, 0.01, rng);
+    clusters.accumulate(it.half0, it.half1, it.splats, it.area);
+  }
+  std::vector<float> d(g.keys.size());
+  float dMax = 0;
+  ASSERT_TRUE(clusters.densities(d, &dMax));
+  EXPECT_NEAR(d[10 * 32 + 4], 0.4f, 0.03f);   // left
+  EXPECT_NEAR(d[10 * 32 + 20], 0.1f, 0.01f);  // right
+  EXPECT_NEAR(dMax, 0.4f, 0.03f);
+  // The photon-less corner reads the cluster above it, which has data: D > 0 there, so σ_D
+  // stays bounded well below 1/ε_D.
+  EXPECT_GT(d[31 * 32 + 31], 0.f);
+  for (float v : d) EXPECT_GT(v, 0.f);
+}
+
+TEST(DensityClusters, PointsFindTheirClusterByPositionAfterTheyMove) {
+  Grid g(16);
+  DensityClusters::Settings s;
+  s.minSplats = 500;
+  DensityClusters clusters(s);
+  clusters.build(g.keys, g.valid);
+  Rng rng(4);
+  for (int i = 0; i < 30; ++i) {
+    // Points jitter within their pixel every iteration, as the camera pass's do.
+    Grid moved = g;
+    for (auto& k : moved.keys)
+      k += vec3((rng.uniform() - 0.5f) / 16, (rng.uniform() - 0.5f) / 16, 0.f);
+    clusters.assign(moved.keys, moved.valid);
+    Iteration it = splatIteration(
+        moved, [](vec3 p) { return p.x < 0.5f ? 40 : 10; }, 0.01, rng);
+    clusters.accumulate(it.half0, it.half1, it.splats, it.area);
+  }
+  clusters.assign(g.keys, g.valid);
+  std::vector<float> d(g.keys.size());
+  float dMax = 0;
+  ASSERT_TRUE(clusters.densities(d, &dMax));
+  EXPECT_NEAR(d[8 * 16 + 1], 0.4f, 0.04f);
+  EXPECT_NEAR(d[8 * 16 + 14], 0.1f, 0.015f);
+}
+
+TEST(DensityClusters, ImageKeysPartitionPixels) {
+  const auto keys = DensityClusters::imageKeys(4, 2);
+  ASSERT_EQ(keys.size(), 8u);
+  EXPECT_EQ(keys[5], vec3(1.5f, 1.5f, 0.f));
 }
 
 }  // namespace

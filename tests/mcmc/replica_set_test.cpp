@@ -16,8 +16,16 @@ using toy::Evaluator;
 struct RunResult {
   std::array<double, kChainCount> b{};  // normalizations from seed Alg. 4
   double estimate = 0;                  // Σ_c b_c/N_c Φ_c (seed Eq. 2)
+  double density = 0;                   // Σ_{c≤2} b_c/N_c Ψ_c: estimates ∫V = b_1
+  uint64_t rounds = 0, traced = 0;      // rounds of seed Alg. 1 run, light paths evaluated
   ReplicaCounters counters;
 };
+
+// The density estimate's MIS: the chains that feed D_uni (L0–L2) only (method.md §3.1).
+ChainMisContext densityMisFor(ChainMisContext mis) {
+  mis.samples[3] = 0.0;
+  return mis;
+}
 
 ChainMisContext misFor(const ChainConfig& cfg, uint64_t rounds, MisHeuristic h) {
   ChainMisContext mis;
@@ -41,18 +49,22 @@ std::array<double, kChainCount> normalizations(const std::vector<int>& enabled, 
   return b;
 }
 
-RunResult runOnce(const ChainConfig& cfg, uint64_t seed, uint64_t rounds, MisHeuristic h = MisHeuristic::Power) {
+// `paths`: the run's budget of traced paths (ReplicaSet::run), as the integrator's M.
+RunResult runOnce(const ChainConfig& cfg, uint64_t seed, uint64_t paths, MisHeuristic h = MisHeuristic::Power) {
+  const uint64_t rounds = paths;  // the MIS weights' planned N_c: any positive values are unbiased
   Evaluator e;
   ReplicaSet<Evaluator> set(cfg, seed);
   std::array<double, kChainCount> sumT{};
   set.seed(e, 1000, &sumT);
   ChainMisContext mis = misFor(cfg, rounds, h);
   RunResult r;
-  set.run(e, rounds, mis, &r.counters);
+  r.rounds = set.run(e, paths, mis, densityMisFor(mis), &r.counters);
+  r.traced = set.tracedPaths();
   r.b = normalizations(set.enabledChains(), r.counters);
   for (int c : set.enabledChains()) {
     const double n = static_cast<double>(r.counters.chain[c].samples);
     if (n > 0 && r.b[c] > 0) r.estimate += r.b[c] / n * e.phi[c];
+    if (n > 0 && r.b[c] > 0 && c < 3) r.density += r.b[c] / n * e.psi[c];
   }
   return r;
 }
@@ -101,7 +113,7 @@ void expectStatesFollowTargets(bool frozen) {
     ChainMisContext mis = misFor(cfg, 1, MisHeuristic::Power);
     ReplicaCounters k;
     for (int t = 0; t < 2000; ++t) {
-      set.run(e, 1, mis, &k);
+      set.run(e, 1, mis, densityMisFor(mis), &k);
       if (t % 50 != 49) continue;
       ++total;
       for (int c = 1; c < kChainCount; ++c) {
@@ -143,6 +155,7 @@ TEST(ReplicaSet, EstimateIsUnbiasedForEveryMethodAndSplatting) {
   const Case cases[] = {
       {"sppm", {true, false, false, false}, MisHeuristic::Power, false},
       {"rapt", {true, true, false, false}, MisHeuristic::Power, false},
+      {"rapt-lazy", {true, true, false, false}, MisHeuristic::Power, true},
       {"fourchain", {true, true, true, true}, MisHeuristic::Power, false},
       {"fourchain-lazy", {true, true, true, true}, MisHeuristic::Power, true},
       {"fourchain-balance", {true, true, true, true}, MisHeuristic::Balance, false},
@@ -158,6 +171,24 @@ TEST(ReplicaSet, EstimateIsUnbiasedForEveryMethodAndSplatting) {
     EXPECT_NEAR(s.mean, toy::kIntegralF, 4 * s.stdErr + 1e-12) << k.name << " stdErr " << s.stdErr;
     EXPECT_GT(s.stdErr, 0.0) << k.name;
   }
+}
+
+// Ψ, the deposits behind D_uni, must estimate the uniform density whichever chains run: its
+// own MIS over L0–L2 is a partition of unity among the chains that feed it. With the image's
+// four-chain weights it would estimate ∫(1 − w_3)·V, well below ∫V = 0.5 here (issue 10).
+// Tolerance: 4 standard errors of the mean over independent runs (as above).
+TEST(ReplicaSet, DensityEstimateIsUnbiasedWhicheverChainsRun) {
+  const std::array<bool, 4> sets[] = {
+      {true, true, true, true}, {true, true, false, true}, {true, false, false, true}, {true, true, true, false}};
+  for (const auto& enabled : sets)
+    for (MisHeuristic h : {MisHeuristic::Power, MisHeuristic::Balance}) {
+      ChainConfig cfg;
+      cfg.enabled = enabled;
+      Spread s = overRuns(24, [&](int i) { return runOnce(cfg, 7000 + i, 4000, h).density; });
+      EXPECT_NEAR(s.mean, toy::kNorm[1], 4 * s.stdErr + 1e-12)
+          << enabled[1] << enabled[2] << enabled[3] << " heuristic " << int(h) << " stdErr " << s.stdErr;
+      EXPECT_GT(s.stdErr, 0.0);
+    }
 }
 
 TEST(ReplicaSet, EagerAndLazySplattingAgree) {
@@ -185,7 +216,8 @@ TEST(ReplicaSet, AdaptiveSizeDrivesAcceptanceToTheTarget) {
   ReplicaSet<Evaluator> set(cfg, 4);
   set.seed(e, 1000, nullptr);
   ReplicaCounters k;
-  set.run(e, 20000, misFor(cfg, 20000, MisHeuristic::Power), &k);
+  const ChainMisContext mis = misFor(cfg, 20000, MisHeuristic::Power);
+  set.run(e, 20000, mis, densityMisFor(mis), &k);
   EXPECT_FLOAT_EQ(set.adaptiveSize(3).size, cfg.maxSize);
 }
 
@@ -196,9 +228,29 @@ TEST(ReplicaSet, ExchangeCountersAreConsistent) {
     EXPECT_LE(r.counters.exchange[c].accepts, r.counters.exchange[c].attempts);
     EXPECT_GT(r.counters.exchange[c].accepts, 0u) << c;
   }
-  EXPECT_EQ(r.counters.chain[0].samples, 10000u);
-  EXPECT_EQ(r.counters.chain[1].samples + r.counters.chain[2].samples, 10000u);
-  EXPECT_EQ(r.counters.chain[3].samples, 10000u);
+  // One sample per chain per round (L1 and L2 alternate), and the path budget is met.
+  EXPECT_EQ(r.counters.chain[0].samples, r.rounds);
+  EXPECT_EQ(r.counters.chain[1].samples + r.counters.chain[2].samples, r.rounds);
+  EXPECT_EQ(r.counters.chain[3].samples, r.rounds);
+  EXPECT_GE(r.traced, 10000u);
+  EXPECT_LT(r.traced, 10000u + 3);
+}
+
+// RAPT's schedule: a round whose uniform path is visible (probability b_1 = 0.5 in the toy)
+// traces no mutation, so a rapt round costs 1.5 paths on average instead of 2. Over 20000
+// paths (~13300 rounds) the binomial standard deviation of the visible count is ~58, so
+// [1.45, 1.55] paths per round is a > 10σ band; off, exactly 2.
+TEST(ReplicaSet, RaptScheduleReplacesTheMutationAfterAVisibleUniformPath) {
+  ChainConfig cfg;
+  cfg.enabled = {true, true, false, false};
+  RunResult on = runOnce(cfg, 21, 20000);
+  const double perRound = double(on.traced) / double(on.rounds);
+  EXPECT_GT(perRound, 1.45);
+  EXPECT_LT(perRound, 1.55);
+  EXPECT_EQ(on.counters.chain[1].samples, on.rounds);
+  cfg.uniformReplacesMutation = false;
+  RunResult off = runOnce(cfg, 21, 20000);
+  EXPECT_EQ(off.traced, 2 * off.rounds);
 }
 
 TEST(ChainMis, WeightsSumToOne) {

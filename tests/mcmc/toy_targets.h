@@ -30,6 +30,7 @@ struct Evaluator {
     double u0 = 0, u1 = 0;
   };
   std::array<double, kChainCount> phi{};  // Σ weight · F per chain
+  std::array<double, kChainCount> psi{};  // Σ densityWeight · V per chain (the Ψ of method.md §3.1)
   uint64_t evaluations = 0;
 
   TargetValues evaluate(PrimarySample& u, Rng& rng, Record* out) {
@@ -38,8 +39,9 @@ struct Evaluator {
     out->u1 = u.get(1, rng);
     return targets(out->u0, out->u1);
   }
-  void splat(const Record& r, int chain, double weight) {
+  void splat(const Record& r, int chain, double weight, double densityWeight) {
     phi[chain] += weight * (inR(r.u0) ? r.u0 + r.u1 : 0.0);
+    psi[chain] += densityWeight * (inR(r.u0) ? 1.0 : 0.0);
   }
 };
 

@@ -96,8 +96,18 @@ TEST(PhotonIntegrator, StatisticsAreConsistent) {
   // b_1 is the fraction of uniform paths that are visible (method.md §3.3), estimated from the
   // same L0 samples as the visible fraction of the last iteration: they agree to sampling noise.
   EXPECT_NEAR(st.chains[1].normalization, st.visibleFraction, 0.05);
-  EXPECT_EQ(st.chains[0].samplesTotal, 3u * 10000u);
-  EXPECT_EQ(st.chains[1].samplesTotal + st.chains[2].samplesTotal, 3u * 10000u);
+  // M = 10000 traced paths per iteration, three per round of seed Alg. 1 (fewer when RAPT's
+  // schedule skips L1's mutation after a visible uniform path): L0 and L3 take one sample per
+  // round, L1 and L2 one between them.
+  EXPECT_GE(st.chains[0].samplesTotal, 3u * 10000u / 3);
+  EXPECT_LE(st.chains[0].samplesTotal, 3u * 10000u / 2);
+  // A chain takes no sample in a step from a stale state (method.md §7.2).
+  EXPECT_LE(st.chains[1].samplesTotal + st.chains[2].samplesTotal, st.chains[0].samplesTotal);
+  EXPECT_GE(st.chains[1].samplesTotal + st.chains[2].samplesTotal + st.chains[1].staleSteps + st.chains[2].staleSteps,
+            st.chains[0].samplesTotal);
+  EXPECT_LE(st.chains[3].samplesTotal, st.chains[0].samplesTotal);
+  EXPECT_GE(st.chains[3].samplesTotal + st.chains[3].staleSteps, st.chains[0].samplesTotal);
+  EXPECT_GE(st.lightPaths, 3u * 10000u);
   for (int p = 0; p < 3; ++p) EXPECT_LE(st.exchanges[p].acceptsTotal, st.exchanges[p].attemptsTotal);
 }
 
@@ -105,12 +115,17 @@ TEST(DoorAjar, FourChainBeatsUniformSppmAtEqualIterations) {
   static LoadedScene ls("door-ajar.gltf");
   // The reference is itself noisy (the path tracer struggles here too); both methods are
   // judged against the same one, and the gap measured during development is ~7× in relMSE.
-  const std::vector<float> ref = renderReference(ls, kSize, kSize, 2048);
+  // 48²: at 24² the footprint-sized kernels leak light round the door (+20% in the mean for
+  // every method), a bias that hides the variance the chains remove.
+  constexpr int size = 2 * kSize;
+  const std::vector<float> ref = renderReference(ls, size, size, 2048);
   double sppm = 0, fourchain = 0;
   double visible = 1;
   for (int run = 0; run < 3; ++run) {
     for (const char* method : {"sppm", "fourchain"}) {
       PhotonSettings s = smallSettings(method, 300 + run);
+      s.radiusScale = 1.f;  // the visible fraction below is a property of the scene at the footprint radius
+      s.width = s.height = size;
       PhotonIntegrator integrator(ls.scene, *ls.bvh, ls.camera, s);
       for (int i = 0; i < 6; ++i) integrator.runIteration();
       const double e = computeErrorMetrics(integrator.radiance(), ref).relMse;

@@ -8,6 +8,7 @@
 // denominator). It measures variance only: an estimator's bias (SPPM's radius bias) is not in it.
 #include <CLI/CLI.hpp>
 
+#include "integrator/path_depth.h"
 #include "cli_support.h"
 
 #include <chrono>
@@ -38,7 +39,7 @@ struct Options {
   int iterations = 0;
   uint64_t photons = 1000000;
   int width = 128, height = 128;
-  int maxDepth = 16;
+  int maxDepth = kDefaultMaxDepth;
   int threads = 0;
   std::string out;
   bool overwrite = false;

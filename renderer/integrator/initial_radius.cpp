@@ -1,0 +1,132 @@
+#include "integrator/initial_radius.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "gather/hash_grid.h"
+#include "integrator/photon_evaluator.h"
+
+namespace quartet {
+
+namespace {
+constexpr uint64_t kProbeStream = 0x50524f42;  // "PROB"
+}
+
+std::vector<float> tangentClearance(const EmbreeBvh& bvh, const MeasurementPoints& points,
+                                    float maxScale, tbb::task_arena& arena) {
+  std::vector<float> clearance(points.size(), 0.f);
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<size_t>(0, points.size(), 1024),
+        [&](const tbb::blocked_range<size_t>& r) {
+          for (size_t j = r.begin(); j != r.end(); ++j) {
+            const MeasurementPoint& mp = points.points[j];
+            const float fp = mp.footprint;
+            if (!mp.valid || !(fp > 0.f) || !std::isfinite(fp)) continue;
+            const vec3 n =
+                glm::dot(mp.hit.ng, mp.wo) >= 0.f ? mp.hit.ng : -mp.hit.ng;  // the camera's side
+            const Frame frame = Frame::fromNormal(n);
+            const float reach = maxScale * fp;
+            const vec3 lifted = offsetRayOrigin(mp.hit.p, mp.hit.ng, n, mp.hit.errorMagnitude) +
+                                n * (kClearanceLift * fp);
+            float nearest = reach;
+            for (int k = 0; k < kClearanceRays; ++k) {
+              const float phi = 2.f * kPi * (k + 0.5f) / kClearanceRays;
+              Ray ray{lifted, frame.toWorld(vec3(std::cos(phi), std::sin(phi), 0.f)), 0.f, nearest};
+              RayHit rh;
+              if (bvh.intersect(ray, &rh)) nearest = std::min(nearest, rh.t);
+            }
+            clearance[j] = nearest;
+          }
+        });
+  });
+  return clearance;
+}
+
+float cappedRadius(float footprint, float scale, float clearance) {
+  return std::max(kMinClearanceScale * footprint, std::min(scale * footprint, clearance));
+}
+
+InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
+                                      const MeasurementPoints& points, uint64_t paths, int minDepth,
+                                      int maxDepth, double photonsPerPoint, uint64_t seed,
+                                      tbb::task_arena& arena) {
+  const auto start = std::chrono::steady_clock::now();
+  const size_t pixels = points.size();
+  const std::vector<float> clearance = tangentClearance(bvh, points, kProbeScale, arena);
+  std::vector<float> radius(pixels, 0.f);
+  for (size_t j = 0; j < pixels; ++j)
+    if (clearance[j] > 0.f)
+      radius[j] = cappedRadius(points.points[j].footprint, kProbeScale, clearance[j]);
+  HashGrid grid;
+  grid.build(points, radius, arena);
+
+  PhotonPassContext ctx;
+  ctx.scene = &scene;
+  ctx.bvh = &bvh;
+  ctx.points = &points;
+  ctx.grid = &grid;
+  ctx.radius = radius;
+  std::vector<float> ones(pixels, 1.f);  // the probe needs no importance; T values are unused
+  ctx.importanceS = ones;
+  ctx.importanceSD = ones;
+  ctx.maxDepth = maxDepth;
+  ctx.minDepth = minDepth;
+
+  const int workers = std::max(1, arena.max_concurrency());
+  std::vector<std::unique_ptr<PhotonEvaluator>> evaluators(static_cast<size_t>(workers));
+  arena.execute([&] {
+    tbb::parallel_for(0, workers, 1, [&](int w) {
+      enableFlushToZero();
+      auto e = std::make_unique<PhotonEvaluator>(pixels);
+      e->beginIteration(&ctx);
+      e->setCountingPhotons(true);
+      Rng rng(hashIndices(seed, kProbeStream, static_cast<uint64_t>(w)));
+      PrimarySample u;
+      PhotonRecord record;
+      const uint64_t n = paths / workers + (static_cast<uint64_t>(w) < paths % workers ? 1 : 0);
+      for (uint64_t i = 0; i < n; ++i) {
+        u.resetUniform();
+        e->evaluate(u, rng, &record);
+      }
+      evaluators[static_cast<size_t>(w)] = std::move(e);
+    });
+  });
+
+  // Expected photons per iteration of `paths` paths at s0 = 1 (radius = footprint), per valid
+  // point: the count scales with the disc's area.
+  std::vector<double> perPoint;
+  perPoint.reserve(pixels);
+  for (size_t j = 0; j < pixels; ++j) {
+    if (!(radius[j] > 0.f)) continue;
+    uint64_t count = 0;
+    for (const auto& e : evaluators) count += e->photons()[j];
+    const double ratio = double(points.points[j].footprint) / radius[j];
+    perPoint.push_back(double(count) * ratio * ratio);
+  }
+  InitialRadiusProbe out;
+  out.probePaths = paths;
+  if (!perPoint.empty()) {
+    const auto mid = perPoint.begin() + perPoint.size() / 2;
+    std::nth_element(perPoint.begin(), mid, perPoint.end());
+    out.medianPhotons = *mid;
+  }
+  // k(s0) = s0² k(1) = photonsPerPoint; no photon at the median point → the largest scale.
+  const double s =
+      out.medianPhotons > 0.0 ? std::sqrt(photonsPerPoint / out.medianPhotons) : kMaxRadiusScale;
+  out.scale = static_cast<float>(std::clamp(s, double(kMinRadiusScale), double(kMaxRadiusScale)));
+  const std::vector<float> finalClearance = tangentClearance(bvh, points, out.scale, arena);
+  out.radius.assign(pixels, 0.f);
+  for (size_t j = 0; j < pixels; ++j)
+    if (finalClearance[j] > 0.f)
+      out.radius[j] = cappedRadius(points.points[j].footprint, out.scale, finalClearance[j]);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace quartet

@@ -1,0 +1,63 @@
+#pragma once
+// The initial SPPM radius (method.md §2.1 leaves s0 = 1 × the pixel footprint; issue 10 found
+// that at the budgets users run, s0 decides most of the error, and that the best s0 moves with
+// the scene and the resolution). The rule, the same for every photon method:
+//   r_0(j) = s0 × footprint(j), with s0 chosen so that the *median* valid measurement point
+//   expects `photonsPerPoint` uniform photons per iteration of M traced paths.
+// A probe of M uniform light paths (chain L0's, whichever method runs) counts, per point, the
+// distinct paths that deposit within kProbeScale × footprint; the count at s0 is that count ×
+// (s0 / kProbeScale)² (locally constant density). The median, not the mean, because relMSE
+// weighs every pixel alike and the mean follows the brightest patch. s0 is clamped to
+// [kMinRadiusScale, kMaxRadiusScale]. The two ends are the two halves of the trade: variance
+// per pixel follows photons per *world* area (the resolution does not change it), while the
+// kernel's bias is a blur measured in *pixels* (shadow edges, the beam through a door gap,
+// light leaking round thin walls), so s0 never goes below one footprint nor above three. On
+// door-ajar at 128² s0 = 3 was best and 6 already 9× worse from leaks (docs/radius.md).
+// Each point's radius is then capped by its *tangent clearance*: kClearanceRays rays in its
+// tangent plane, lifted kClearanceLift footprints off the surface, find the nearest surface
+// that rises beside it (a wall, the door, a box standing on the floor); r_0(j) =
+// max(kMinClearanceScale·footprint, min(s0·footprint, clearance)). A disc that reaches past
+// such a surface gathers photons from the far side of it (light through walls) or loses area
+// off the edge (darkened corners); both are kernel bias, and at 24² door-ajar's mean was 2.5×
+// too bright with s0 = 3 and no cap.
+#include <tbb/task_arena.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "camera/measurement_points.h"
+#include "scene/embree_bvh.h"
+#include "scene/scene.h"
+
+namespace quartet {
+
+struct InitialRadiusProbe {
+  float scale = 1.f;           // the chosen s0
+  std::vector<float> radius;   // r_0 per pixel (0 where the point is invalid)
+  double medianPhotons = 0.0;  // expected uniform photons per iteration at the median point, s0 = 1
+  uint64_t probePaths = 0;
+  double seconds = 0.0;
+};
+
+inline constexpr float kProbeScale = 4.f;
+inline constexpr float kMinRadiusScale = 1.f;
+inline constexpr float kMaxRadiusScale = 3.f;
+inline constexpr int kClearanceRays = 8;
+inline constexpr float kClearanceLift = 0.25f;
+inline constexpr float kMinClearanceScale = 0.5f;
+// Target photons per point per iteration at the median point, from equal-time runs on
+// door-ajar, cornell-spheres and caustic-glass (docs/radius.md).
+inline constexpr double kDefaultPhotonsPerPoint = 3.0;
+
+// Per pixel, the distance to the nearest surface beside the point within maxScale × footprint
+// (maxScale × footprint when none); 0 for invalid points.
+std::vector<float> tangentClearance(const EmbreeBvh& bvh, const MeasurementPoints& points,
+                                    float maxScale, tbb::task_arena& arena);
+float cappedRadius(float footprint, float scale, float clearance);
+
+InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
+                                      const MeasurementPoints& points, uint64_t paths, int minDepth,
+                                      int maxDepth, double photonsPerPoint, uint64_t seed,
+                                      tbb::task_arena& arena);
+
+}  // namespace quartet
