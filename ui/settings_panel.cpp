@@ -68,7 +68,8 @@ void drawSettingsPanel(RenderSession& session, UiState& ui) {
     if (ImGui::DragFloat("radius alpha", &alpha, 0.005f, 0.01f, 0.99f, "%.3f")) p.alpha = alpha;
     if (released()) post(EditTier::Estimator, "alpha = " + number(p.alpha));
     tierLabel(EditTier::Estimator);
-    ImGui::DragFloat("initial radius scale", &p.radiusScale, 0.01f, 0.01f, 100.f, "%.3g");
+    // 0 = chosen by the uniform probe (renderer/integrator/initial_radius.h).
+    ImGui::DragFloat("initial radius scale", &p.radiusScale, 0.01f, 0.f, 100.f, p.radiusScale > 0.f ? "%.3g" : "auto");
     if (released()) post(EditTier::Estimator, "radius scale = " + number(p.radiusScale));
     tierLabel(EditTier::Estimator);
     ImGui::DragFloat("initial mutation", &p.initialMutation, 1e-3f, 1e-5f, 1.f, "%.4g");
