@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Error-versus-time plots of quartet-bench's results.csv (log-log, one line per method).
 
-Usage: python3 tools/bench_plots.py OUT/results.csv OUT
+Usage: python3 tools/bench_plots.py OUT/results.csv OUT [--external SCENE=CURVES.csv ...]
+--external adds another renderer's measured curves to SCENE's relMSE plots as dashed lines, from
+a CSV with columns method, wall_seconds, relmse_eps1e-2, relmse_eps1e-3 (the format of
+../shared/peer/door-ajar/seed-code-curves.csv, the seed paper's own code on door-ajar).
 Writes OUT/SCENE-METRIC.png for relmse, rmse and mape (and hard_relmse when the scene has a
 hard-pixel mask): the line is the median over seeds at each checkpoint, the band the range
 over seeds. With OUT/images (written by quartet-bench), also OUT/SCENE-equal-time.png: the
@@ -20,7 +23,10 @@ matplotlib.use("Agg")  # headless: no display is needed to write PNGs
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402  (ships with python3-matplotlib)
 
-METRICS = [("relmse", "relMSE"), ("rmse", "RMSE"), ("mape", "MAPE"), ("hard_relmse", "relMSE (hard pixels)")]
+METRICS = [("relmse", "relMSE"), ("relmse_eps1e-3", "relMSE (eps 1e-3)"), ("rmse", "RMSE"), ("mape", "MAPE"),
+           ("hard_relmse", "relMSE (hard pixels)")]
+# results.csv metric -> the external curves' column holding the same quantity
+EXTERNAL_COLUMNS = {"relmse": "relmse_eps1e-2", "relmse_eps1e-3": "relmse_eps1e-3"}
 
 
 def read_rows(path):
@@ -32,7 +38,7 @@ def curves(rows, scene, metric):
     """method -> sorted list of (median seconds, median, min, max) per checkpoint."""
     by_checkpoint = defaultdict(lambda: defaultdict(list))
     for r in rows:
-        if r["scene"] != scene or r[metric] == "":
+        if r["scene"] != scene or r.get(metric, "") == "":
             continue
         by_checkpoint[r["method"]][int(r["checkpoint"])].append((float(r["seconds"]), float(r[metric])))
     result = {}
@@ -46,15 +52,26 @@ def curves(rows, scene, metric):
     return result
 
 
-def plot(rows, scene, metric, label, out_dir):
+def plot(rows, scene, metric, label, out_dir, external=None):
     data = curves(rows, scene, metric)
     if not data:
         return None
     fig, ax = plt.subplots(figsize=(6, 4.5), dpi=120)
+    colours = {}
     for method, points in data.items():
         t = [p[0] for p in points]
         line = ax.plot(t, [p[1] for p in points], marker="o", markersize=3, label=method)[0]
+        colours[method] = line.get_color()
         ax.fill_between(t, [p[2] for p in points], [p[3] for p in points], color=line.get_color(), alpha=0.2)
+    column = EXTERNAL_COLUMNS.get(metric)
+    if external and column:
+        by_method = defaultdict(list)
+        for r in external:
+            by_method[r["method"]].append((float(r["wall_seconds"]), float(r[column])))
+        for method, points in by_method.items():
+            points.sort()
+            ax.plot([p[0] for p in points], [p[1] for p in points], linestyle="--", marker="x", markersize=3,
+                    color=colours.get(method), label=f"seed code: {method}")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("render time (s)")
@@ -124,22 +141,36 @@ def equal_time_figure(rows, scene, out_dir):
 
 
 def main(argv):
-    if len(argv) != 3:
-        print("usage: bench_plots.py RESULTS.csv OUT_DIR", file=sys.stderr)
+    args, external_specs = [], []
+    i = 1
+    while i < len(argv):
+        if argv[i] == "--external" and i + 1 < len(argv):
+            external_specs.append(argv[i + 1])
+            i += 2
+        else:
+            args.append(argv[i])
+            i += 1
+    if len(args) != 2 or any("=" not in e for e in external_specs):
+        print("usage: bench_plots.py RESULTS.csv OUT_DIR [--external SCENE=CURVES.csv ...]", file=sys.stderr)
         return 2
     try:
-        rows = read_rows(argv[1])
+        rows = read_rows(args[0])
+        external = {}
+        for spec in external_specs:
+            scene, path = spec.split("=", 1)
+            external[scene] = read_rows(path)
     except (OSError, csv.Error, KeyError) as e:
-        print(f"bench_plots: {argv[1]}: {e}", file=sys.stderr)
+        print(f"bench_plots: {e}", file=sys.stderr)
         return 2
-    os.makedirs(argv[2], exist_ok=True)
+    out_dir = args[1]
+    os.makedirs(out_dir, exist_ok=True)
     scenes = list(dict.fromkeys(r["scene"] for r in rows))
     for scene in scenes:
         for metric, label in METRICS:
-            path = plot(rows, scene, metric, label, argv[2])
+            path = plot(rows, scene, metric, label, out_dir, external.get(scene))
             if path:
                 print(f"wrote {path}")
-        path = equal_time_figure(rows, scene, argv[2])
+        path = equal_time_figure(rows, scene, out_dir)
         if path:
             print(f"wrote {path}")
     return 0

@@ -120,39 +120,55 @@ void writeEqualTimeImage(const Options& o, const std::string& name, const Image&
            o.overwrite ? Overwrite::Yes : Overwrite::No);
 }
 
-// Times only the rendering steps: evaluating the metrics at a checkpoint is not charged to the
-// method.
-void benchmark(const Options& o, const std::string& sceneName, const Scene& scene,
-               const EmbreeBvh& bvh, const Camera& camera, const BenchReference& ref,
-               const std::string& method, uint64_t seed, const std::vector<double>& schedule,
-               std::vector<BenchRow>& rows) {
-  ProgressiveRun run(scene, bvh, camera, runSettings(o, method, seed));
+// One method's run inside an interleaved benchmark: its renderer, the time charged to it and
+// the checkpoints it has recorded.
+struct InterleavedRun {
+  std::string method;
+  std::unique_ptr<ProgressiveRun> run;
   double seconds = 0.0, cpu = 0.0;
   std::size_t recorded = 0;
-  while (recorded < schedule.size()) {
+};
+
+// Every method of one scene and seed, interleaved in time slices of one iteration: the method
+// with the least wall time charged so far steps next, so a change in the machine's load (other
+// processes on 2 shared cores) falls on every method alike instead of on whichever ran at that
+// moment. Each method is charged the wall and CPU time of its own steps only; evaluating the
+// metrics at a checkpoint is not charged.
+void benchmarkInterleaved(const Options& o, const std::string& sceneName, const Scene& scene, const EmbreeBvh& bvh,
+                          const Camera& camera, const BenchReference& ref, uint64_t seed,
+                          const std::vector<double>& schedule, std::vector<BenchRow>& rows) {
+  std::vector<InterleavedRun> runs;
+  for (const std::string& method : o.methods)
+    runs.push_back({method, std::make_unique<ProgressiveRun>(scene, bvh, camera, runSettings(o, method, seed))});
+  for (;;) {
+    InterleavedRun* next = nullptr;
+    for (InterleavedRun& r : runs)
+      if (r.recorded < schedule.size() && (!next || r.seconds < next->seconds)) next = &r;
+    if (!next) break;
+    InterleavedRun& r = *next;
     const double start = wallSeconds();
     const double cpuStart = cpuSeconds();
-    run.step();
-    seconds += wallSeconds() - start;
-    cpu += cpuSeconds() - cpuStart;
-    const std::size_t due = checkpointsDue(schedule, seconds);
-    if (due <= recorded) continue;
-    const std::vector<float> image = run.image();
-    BenchRow row{sceneName, method, seed, 0, seconds, cpu, run.iterations(), run.paths(), {}, {}};
+    r.run->step();
+    r.seconds += wallSeconds() - start;
+    r.cpu += cpuSeconds() - cpuStart;
+    const std::size_t due = checkpointsDue(schedule, r.seconds);
+    if (due <= r.recorded) continue;
+    const std::vector<float> image = r.run->image();
+    BenchRow row{sceneName, r.method, seed, 0, r.seconds, r.cpu, r.run->iterations(), r.run->paths(), {}, {}};
     row.whole = computeErrorMetrics(image, ref.image.rgb);
     if (!ref.mask.empty()) row.hard = computeErrorMetrics(image, ref.image.rgb, ref.mask);
     // One iteration can pass several checkpoints; each gets the image at that boundary.
-    for (; recorded < due; ++recorded) {
-      row.checkpoint = static_cast<int>(recorded);
+    for (; r.recorded < due; ++r.recorded) {
+      row.checkpoint = static_cast<int>(r.recorded);
       rows.push_back(row);
     }
     // The image at equal time, for tools/bench_plots.py's side-by-side crops.
-    if (seed == 1 && recorded == schedule.size())
-      writeEqualTimeImage(o, sceneName + "-" + method, Image{o.width, o.height, image});
+    if (seed == 1 && r.recorded == schedule.size())
+      writeEqualTimeImage(o, sceneName + "-" + r.method, Image{o.width, o.height, image});
     if (!o.quiet)
-      std::fprintf(stderr, "%s %s seed %llu: %.2fs, %llu iterations, relMSE %.4g\n",
-                   sceneName.c_str(), method.c_str(), static_cast<unsigned long long>(seed),
-                   seconds, static_cast<unsigned long long>(row.iterations), row.whole.relMse);
+      std::fprintf(stderr, "%s %s seed %llu: %.2fs, %llu iterations, relMSE %.4g (eps 1e-3: %.4g)\n",
+                   sceneName.c_str(), r.method.c_str(), static_cast<unsigned long long>(seed), r.seconds,
+                   static_cast<unsigned long long>(row.iterations), row.whole.relMse, row.whole.relMseFine);
   }
 }
 
@@ -274,10 +290,9 @@ int main(int argc, char** argv) {
       for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
       const EmbreeBvh bvh(scene);
       writeEqualTimeImage(o, name + "-reference", references[s].image);
-      for (const std::string& method : o.methods)
-        for (int seed = 1; seed <= o.seeds; ++seed)
-          benchmark(o, name, scene, bvh, camera, references[s], method, static_cast<uint64_t>(seed),
-                    schedule, rows);
+      for (int seed = 1; seed <= o.seeds; ++seed)
+        benchmarkInterleaved(o, name, scene, bvh, camera, references[s], static_cast<uint64_t>(seed), schedule,
+                             rows);
     }
     fs::create_directories(out);
     writeFileAtomically(csvPath, formatResultsCsv(rows), overwrite);

@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
       return 2;
     }
     const quartet::ErrorMetrics m = quartet::computeErrorMetrics(image.rgb, reference.rgb);
-    std::printf("relMSE %.6g  RMSE %.6g  MAPE %.6g  mean %.6g  reference mean %.6g  (%zu pixels)\n", m.relMse, m.rmse,
-                m.mape, m.meanImage, m.meanReference, m.pixels);
+    std::printf("relMSE %.6g  RMSE %.6g  MAPE %.6g  mean %.6g  reference mean %.6g  (%zu pixels)  relMSE(eps 1e-3) %.6g\n",
+                m.relMse, m.rmse, m.mape, m.meanImage, m.meanReference, m.pixels, m.relMseFine);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "quartet-compare: %s\n", e.what());
     return 2;

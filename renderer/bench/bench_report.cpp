@@ -1,5 +1,7 @@
 #include "bench/bench_report.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -21,16 +23,40 @@ std::optional<double> timeToReachError(const std::vector<double>& seconds,
 
 namespace {
 
-// Per scene and method, the mean over seeds of each checkpoint: one averaged curve.
+// Per scene and method, each checkpoint's values over the seeds; curves are their medians.
+struct Samples {
+  std::vector<double> seconds, relMse, relMseFine, rmse, mape;
+  std::array<std::vector<double>, 5> quintile;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 struct Curve {
-  std::vector<double> seconds, relMse, rmse, mape;
-  std::vector<int> runs;
+  std::vector<Samples> at;  // by checkpoint
+  std::vector<double> medianOf(std::vector<double> Samples::*field) const {
+    std::vector<double> out;
+    for (const Samples& s : at) out.push_back(median(s.*field));
+    return out;
+  }
 };
 
 std::string format(const char* pattern, double v) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, pattern, v);
   return buffer;
+}
+
+// "median [min–max]" over the seeds.
+std::string spread(const std::vector<double>& v) {
+  if (v.empty()) return "–";
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  if (v.size() == 1) return format("%.4g", v[0]);
+  return format("%.4g", median(v)) + " [" + format("%.3g", *lo) + "–" + format("%.3g", *hi) + "]";
 }
 
 }  // namespace
@@ -45,64 +71,65 @@ std::string formatBenchReport(const std::vector<BenchRow>& rows, const std::stri
     if (!known) methodOrder.push_back(r.method);
     Curve& c = curves[r.scene][r.method];
     const std::size_t k = static_cast<std::size_t>(r.checkpoint);
-    if (c.seconds.size() <= k) {
-      for (auto* v : {&c.seconds, &c.relMse, &c.rmse, &c.mape}) v->resize(k + 1, 0.0);
-      c.runs.resize(k + 1, 0);
-    }
-    c.seconds[k] += r.seconds;
-    c.relMse[k] += r.whole.relMse;
-    c.rmse[k] += r.whole.rmse;
-    c.mape[k] += r.whole.mape;
-    ++c.runs[k];
+    if (c.at.size() <= k) c.at.resize(k + 1);
+    Samples& s = c.at[k];
+    s.seconds.push_back(r.seconds);
+    s.relMse.push_back(r.whole.relMse);
+    s.relMseFine.push_back(r.whole.relMseFine);
+    s.rmse.push_back(r.whole.rmse);
+    s.mape.push_back(r.whole.mape);
+    for (std::size_t q = 0; q < 5; ++q) s.quintile[q].push_back(r.whole.relMseByQuintile[q]);
   }
-  for (auto& [scene, methods] : curves)
-    for (auto& [method, c] : methods)
-      for (std::size_t k = 0; k < c.runs.size(); ++k)
-        if (c.runs[k] > 0)
-          for (auto* v : {&c.seconds, &c.relMse, &c.rmse, &c.mape}) (*v)[k] /= c.runs[k];
 
   std::string md =
-      "# quartet-bench report\n\nErrors are means over seeds at the last checkpoint (equal time). "
-      "Speed-up over " +
+      "# quartet-bench report\n\nThe methods of a scene and seed run interleaved, one iteration at a "
+      "time, the least-charged method next; each is charged the wall time of its own steps. Errors "
+      "are the median over seeds at the last checkpoint (equal time), with the range over seeds in "
+      "brackets; relMSE with ε = 1e-2 and 1e-3 (Σ (x−r)²/(r²+ε)), and relMSE (ε = 1e-2) over the "
+      "fifths of the pixels by reference luminance, darkest first (q1…q5). Speed-up over " +
       baseline + ": the time " + baseline +
-      " needs to reach the method's final relMSE (log–log interpolation of its mean curve) over "
-      "the "
-      "method's time; \">\" when " +
+      " needs to reach the method's final relMSE (log–log interpolation of its median curve) over "
+      "the method's time; \">\" when " +
       baseline +
       " never got there within its budget.\n\n"
       "The plots and the equal-time images (the last checkpoint of seed 1, whole and a zoomed "
       "crop where the methods differ most) come from a second step, `python3 tools/bench_plots.py "
       "OUT/results.csv OUT` (python3-matplotlib).\n";
   for (const std::string& scene : sceneOrder) {
-    md += "\n## " + scene + "\n\n![" + scene + ": relMSE versus time](" + scene +
-          "-relmse.png)\n\n![" + scene + ": the images at equal time](" + scene +
-          "-equal-time.png)\n\n" + "| method | seconds | relMSE | RMSE | MAPE | speed-up over " +
-          baseline + " | seconds to " + baseline + "'s final relMSE |\n|---|---|---|---|---|---|---|\n";
+    md += "\n## " + scene + "\n\n![" + scene + ": relMSE versus time](" + scene + "-relmse.png)\n\n![" + scene +
+          ": the images at equal time](" + scene + "-equal-time.png)\n\n" +
+          "| method | seconds | relMSE | relMSE ε=1e-3 | MAPE | q1 | q2 | q3 | q4 | q5 | speed-up over " + baseline +
+          " | seconds to " + baseline + "'s final relMSE |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     const auto& methods = curves[scene];
     const auto base = methods.find(baseline);
-    // The target error: the baseline's at its budget; "–" when a method never reached it.
-    auto reachTarget = [&](const Curve& c) -> std::string {
-      if (base == methods.end() || base->second.relMse.empty()) return "–";
-      const auto t = timeToReachError(c.seconds, c.relMse, base->second.relMse.back());
-      return t ? format("%.3g", *t) : std::string("–");
-    };
+    std::vector<double> baseSeconds, baseRel;
+    if (base != methods.end()) {
+      baseSeconds = base->second.medianOf(&Samples::seconds);
+      baseRel = base->second.medianOf(&Samples::relMse);
+    }
     for (const std::string& method : methodOrder) {
       const auto it = methods.find(method);
-      if (it == methods.end() || it->second.seconds.empty()) continue;
+      if (it == methods.end() || it->second.at.empty()) continue;
       const Curve& c = it->second;
-      const double t = c.seconds.back(), e = c.relMse.back();
+      const std::vector<double> seconds = c.medianOf(&Samples::seconds), rel = c.medianOf(&Samples::relMse);
+      const double t = seconds.back(), e = rel.back();
       std::string speedUp = "–";
       if (method == baseline) {
         speedUp = "1× (baseline)";
-      } else if (base != methods.end() && !base->second.seconds.empty() && t > 0.0) {
-        if (const auto reach = timeToReachError(base->second.seconds, base->second.relMse, e))
+      } else if (!baseSeconds.empty() && t > 0.0) {
+        if (const auto reach = timeToReachError(baseSeconds, baseRel, e))
           speedUp = format("%.3g×", *reach / t);
         else
-          speedUp = format(">%.3g×", base->second.seconds.back() / t);
+          speedUp = format(">%.3g×", baseSeconds.back() / t);
       }
-      md += "| " + method + " | " + format("%.3g", t) + " | " + format("%.4g", e) + " | " +
-            format("%.4g", c.rmse.back()) + " | " + format("%.4g", c.mape.back()) + " | " +
-            speedUp + " | " + reachTarget(c) + " |\n";
+      std::string reach = "–";
+      if (!baseRel.empty())
+        if (const auto r = timeToReachError(seconds, rel, baseRel.back())) reach = format("%.3g", *r);
+      const Samples& last = c.at.back();
+      md += "| " + method + " | " + format("%.3g", t) + " | " + spread(last.relMse) + " | " +
+            spread(last.relMseFine) + " | " + format("%.4g", median(last.mape)) + " | ";
+      for (const auto& q : last.quintile) md += format("%.3g", median(q)) + " | ";
+      md += speedUp + " | " + reach + " |\n";
     }
   }
   return md;

@@ -6,7 +6,8 @@ namespace quartet {
 
 const char* const kResultsCsvHeader =
     "scene,method,seed,checkpoint,seconds,cpu_seconds,iterations,light_paths,relmse,rmse,mape,"
-    "hard_relmse,hard_rmse,hard_mape,hard_pixels";
+    "hard_relmse,hard_rmse,hard_mape,hard_pixels,relmse_eps1e-3,relmse_q1,relmse_q2,relmse_q3,relmse_q4,"
+    "relmse_q5";
 
 std::string csvEscape(std::string_view field) {
   if (field.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(field);
@@ -41,6 +42,8 @@ std::string formatResultsCsv(const std::vector<BenchRow>& rows) {
              ',' + std::to_string(r.hard->pixels);
     else
       csv += ",,,";
+    csv += ',' + number(r.whole.relMseFine);
+    for (double q : r.whole.relMseByQuintile) csv += ',' + number(q);
     csv += '\n';
   }
   return csv;

@@ -19,7 +19,23 @@ TEST(BenchMetrics, RelMseRmseMapeByHand) {
   EXPECT_NEAR(m.relMse, (3.0 / 1.01 + 3.0 * d1 * d1 / 0.01) / 6.0, 1e-7);
   EXPECT_NEAR(m.rmse, std::sqrt((3.0 + 3.0 * d1 * d1) / 6.0), 1e-7);
   EXPECT_NEAR(m.mape, (3.0 / 1.01 + 3.0 * d1 / 0.01) / 6.0, 1e-6);
+  EXPECT_NEAR(m.relMseFine, (3.0 / 1.001 + 3.0 * d1 * d1 / 0.001) / 6.0, 1e-6);
   EXPECT_EQ(m.pixels, 2u);
+}
+
+TEST(BenchMetrics, QuintilesOrderPixelsByReferenceLuminance) {
+  // Ten grey pixels, reference luminance 0.1..1.0 (shuffled); only the two darkest are wrong,
+  // by 0.1 each: the darkest fifth holds all the error, the others none.
+  std::vector<float> ref, img;
+  const int order[10] = {7, 2, 9, 0, 5, 1, 8, 3, 6, 4};
+  for (int k : order) {
+    const float r = 0.1f * float(k + 1);
+    for (int c = 0; c < 3; ++c) ref.push_back(r), img.push_back(k < 2 ? r + 0.1f : r);
+  }
+  const ErrorMetrics m = computeErrorMetrics(img, ref);
+  const double r1 = double(0.1f), r2 = double(0.2f), d = double(0.1f);
+  EXPECT_NEAR(m.relMseByQuintile[0], (d * d / (r1 * r1 + 0.01) + d * d / (r2 * r2 + 0.01)) / 2.0, 1e-5);
+  for (int q = 1; q < 5; ++q) EXPECT_EQ(m.relMseByQuintile[q], 0.0) << q;
 }
 
 TEST(BenchMetrics, MaskSelectsHardPixels) {
@@ -54,9 +70,24 @@ TEST(BenchReport, SpeedUpOverSppm) {
   const std::string md = formatBenchReport(rows);
   EXPECT_NE(md.find("| fast | 2 | 0.125 |"), std::string::npos) << md;
   EXPECT_NE(md.find("4×"), std::string::npos) << md;
-  EXPECT_NE(md.find("| sppm | 8 | 0.125 | 0 | 0 | 1× (baseline) | 8 |"), std::string::npos) << md;
+  // Columns: seconds, relMSE, relMSE ε=1e-3, MAPE, the five quintiles, speed-up, time to reach.
+  EXPECT_NE(md.find("| sppm | 8 | 0.125 | 0 | 0 | 0 | 0 | 0 | 0 | 0 | 1× (baseline) | 8 |"), std::string::npos) << md;
   // Time to reach sppm's final error (0.125): fast is there at its only checkpoint, 2 s.
-  EXPECT_NE(md.find("| fast | 2 | 0.125 | 0 | 0 | 4× | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| fast | 2 | 0.125 | 0 | 0 | 0 | 0 | 0 | 0 | 0 | 4× | 2 |"), std::string::npos) << md;
+}
+
+TEST(BenchReport, MedianAndRangeOverSeeds) {
+  // Three seeds at one checkpoint: relMSE 0.1, 0.5, 0.2 → median 0.2, range 0.1–0.5 (a mean,
+  // 0.267, would follow the outlier).
+  std::vector<BenchRow> rows;
+  const double errors[3] = {0.1, 0.5, 0.2};
+  for (int seed = 1; seed <= 3; ++seed) {
+    BenchRow r{"s", "sppm", uint64_t(seed), 0, 1.0, 0.0, 0, 0, {}, {}};
+    r.whole.relMse = errors[seed - 1];
+    rows.push_back(r);
+  }
+  const std::string md = formatBenchReport(rows);
+  EXPECT_NE(md.find("| sppm | 1 | 0.2 [0.1–0.5] |"), std::string::npos) << md;
 }
 
 }  // namespace
