@@ -24,7 +24,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402  (ships with python3-matplotlib)
 
 METRICS = [("relmse", "relMSE"), ("relmse_eps1e-3", "relMSE (eps 1e-3)"), ("rmse", "RMSE"), ("mape", "MAPE"),
-           ("hard_relmse", "relMSE (hard pixels)")]
+           ("hard_relmse", "relMSE (hard pixels)"), ("indirect_relmse", "relMSE (photon term vs indirect reference)")]
 # results.csv metric -> the external curves' column holding the same quantity
 EXTERNAL_COLUMNS = {"relmse": "relmse_eps1e-2", "relmse_eps1e-3": "relmse_eps1e-3"}
 

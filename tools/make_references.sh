@@ -32,6 +32,13 @@ for s in "${scenes[@]}"; do
   [[ -n ${budget[$s]:-} ]] || { echo "make_references: no budget for scene '$s'"; exit 1; }
   # shellcheck disable=SC2086
   "$tool" "assets/scenes/$s.gltf" ${budget[$s]} --width 128 --height 128 --out "$out" --overwrite
+  # NAME.direct.exr: emission and single-scattering direct light only (--max-depth 1), which the
+  # bench subtracts to judge the photon term alone (the indirect light under next-event direct
+  # light). Its provenance JSON stays in the temporary folder: the table lists the full images.
+  direct=$(mktemp -d)
+  "$tool" "assets/scenes/$s.gltf" --method pt --spp 2048 --max-depth 1 --width 128 --height 128 --out "$direct" --overwrite
+  mv "$direct/$s.exr" "$out/$s.direct.exr"
+  rm -rf "$direct"
 done
 
 python3 - "$out" <<'PY'

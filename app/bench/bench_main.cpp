@@ -154,9 +154,11 @@ void benchmarkInterleaved(const Options& o, const std::string& sceneName, const 
     const std::size_t due = checkpointsDue(schedule, r.seconds);
     if (due <= r.recorded) continue;
     const std::vector<float> image = r.run->image();
-    BenchRow row{sceneName, r.method, seed, 0, r.seconds, r.cpu, r.run->iterations(), r.run->paths(), {}, {}};
+    BenchRow row{sceneName, r.method, seed, 0, r.seconds, r.cpu, r.run->iterations(), r.run->paths(), {}, {}, {}};
     row.whole = computeErrorMetrics(image, ref.image.rgb);
     if (!ref.mask.empty()) row.hard = computeErrorMetrics(image, ref.image.rgb, ref.mask);
+    if (!ref.indirect.empty() && !r.run->isPathTracer())
+      row.indirect = computeErrorMetrics(r.run->photonImage(), ref.indirect);
     // One iteration can pass several checkpoints; each gets the image at that boundary.
     for (; r.recorded < due; ++r.recorded) {
       row.checkpoint = static_cast<int>(r.recorded);

@@ -25,7 +25,7 @@ namespace {
 
 // Per scene and method, each checkpoint's values over the seeds; curves are their medians.
 struct Samples {
-  std::vector<double> seconds, relMse, relMseFine, rmse, mape;
+  std::vector<double> seconds, relMse, relMseFine, rmse, mape, indirect;
   std::array<std::vector<double>, 5> quintile;
 };
 
@@ -79,6 +79,7 @@ std::string formatBenchReport(const std::vector<BenchRow>& rows, const std::stri
     s.rmse.push_back(r.whole.rmse);
     s.mape.push_back(r.whole.mape);
     for (std::size_t q = 0; q < 5; ++q) s.quintile[q].push_back(r.whole.relMseByQuintile[q]);
+    if (r.indirect) s.indirect.push_back(r.indirect->relMse);
   }
 
   std::string md =
@@ -86,7 +87,9 @@ std::string formatBenchReport(const std::vector<BenchRow>& rows, const std::stri
       "time, the least-charged method next; each is charged the wall time of its own steps. Errors "
       "are the median over seeds at the last checkpoint (equal time), with the range over seeds in "
       "brackets; relMSE with ε = 1e-2 and 1e-3 (Σ (x−r)²/(r²+ε)), and relMSE (ε = 1e-2) over the "
-      "fifths of the pixels by reference luminance, darkest first (q1…q5). Speed-up over " +
+      "fifths of the pixels by reference luminance, darkest first (q1…q5); the indirect relMSE is the "
+      "photon term alone against the reference minus its direct light (NAME.direct.exr), where the "
+      "references have one. Speed-up over " +
       baseline + ": the time " + baseline +
       " needs to reach the method's final relMSE (log–log interpolation of its median curve) over "
       "the method's time; \">\" when " +
@@ -99,7 +102,7 @@ std::string formatBenchReport(const std::vector<BenchRow>& rows, const std::stri
     md += "\n## " + scene + "\n\n![" + scene + ": relMSE versus time](" + scene + "-relmse.png)\n\n![" + scene +
           ": the images at equal time](" + scene + "-equal-time.png)\n\n" +
           "| method | seconds | relMSE | relMSE ε=1e-3 | MAPE | q1 | q2 | q3 | q4 | q5 | speed-up over " + baseline +
-          " | seconds to " + baseline + "'s final relMSE |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          " | seconds to " + baseline + "'s final relMSE | indirect relMSE |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     const auto& methods = curves[scene];
     const auto base = methods.find(baseline);
     std::vector<double> baseSeconds, baseRel;
@@ -129,7 +132,7 @@ std::string formatBenchReport(const std::vector<BenchRow>& rows, const std::stri
       md += "| " + method + " | " + format("%.3g", t) + " | " + spread(last.relMse) + " | " +
             spread(last.relMseFine) + " | " + format("%.4g", median(last.mape)) + " | ";
       for (const auto& q : last.quintile) md += format("%.3g", median(q)) + " | ";
-      md += speedUp + " | " + reach + " |\n";
+      md += speedUp + " | " + reach + " | " + spread(last.indirect) + " |\n";
     }
   }
   return md;

@@ -7,7 +7,7 @@ namespace quartet {
 const char* const kResultsCsvHeader =
     "scene,method,seed,checkpoint,seconds,cpu_seconds,iterations,light_paths,relmse,rmse,mape,"
     "hard_relmse,hard_rmse,hard_mape,hard_pixels,relmse_eps1e-3,relmse_q1,relmse_q2,relmse_q3,relmse_q4,"
-    "relmse_q5";
+    "relmse_q5,indirect_relmse,indirect_relmse_eps1e-3";
 
 std::string csvEscape(std::string_view field) {
   if (field.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(field);
@@ -44,6 +44,7 @@ std::string formatResultsCsv(const std::vector<BenchRow>& rows) {
       csv += ",,,";
     csv += ',' + number(r.whole.relMseFine);
     for (double q : r.whole.relMseByQuintile) csv += ',' + number(q);
+    csv += r.indirect ? ',' + number(r.indirect->relMse) + ',' + number(r.indirect->relMseFine) : std::string(",,");
     csv += '\n';
   }
   return csv;

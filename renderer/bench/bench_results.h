@@ -23,6 +23,8 @@ struct BenchRow {
   uint64_t lightPaths = 0;
   ErrorMetrics whole;
   std::optional<ErrorMetrics> hard;  // over the scene's hard-pixel mask, when it has one
+  // The photon term against the reference's indirect part (bench_reference.h), when both exist.
+  std::optional<ErrorMetrics> indirect;
 };
 
 std::string csvEscape(std::string_view field);

@@ -39,6 +39,10 @@ uint64_t ProgressiveRun::paths() const {
   return tracer_ ? tracer_->stats().samples : photons_->stats().lightPaths;
 }
 
+std::vector<float> ProgressiveRun::photonImage() const {
+  return tracer_ ? std::vector<float>{} : photons_->film().photonRadiance();
+}
+
 std::vector<float> ProgressiveRun::image() const {
   return tracer_ ? tracer_->film().meanRgb() : photons_->radiance();
 }

@@ -34,6 +34,9 @@ class ProgressiveRun {
   // Light sub-paths of a photon method, camera paths (samples) of the path tracer.
   uint64_t paths() const;
   std::vector<float> image() const;
+  // A photon method's photon term alone (with next-event direct light: the indirect light);
+  // empty for the path tracer.
+  std::vector<float> photonImage() const;
 
  private:
   std::unique_ptr<PathTracer> tracer_;

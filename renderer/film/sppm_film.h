@@ -92,6 +92,18 @@ class SppmFilm {
     return out;
   }
 
+  // The photon term τ/(π r² N_e) alone (no direct term), as interleaved float RGB.
+  std::vector<float> photonRadiance() const {
+    std::vector<float> out(pixels_.size() * 3, 0.f);
+    if (iterations_ == 0 || !(emitted_ > 0.0)) return out;
+    for (size_t j = 0; j < pixels_.size(); ++j) {
+      const double area = 3.141592653589793 * pixels_[j].radius * pixels_[j].radius;
+      if (!(area > 0.0)) continue;
+      for (int c = 0; c < 3; ++c) out[3 * j + c] = static_cast<float>(pixels_[j].tau[c] / (area * emitted_));
+    }
+    return out;
+  }
+
   // L = τ/(π r² N_e) + mean direct term, as interleaved float RGB.
   std::vector<float> radiance() const {
     std::vector<float> out(pixels_.size() * 3, 0.f);

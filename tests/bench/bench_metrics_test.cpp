@@ -60,11 +60,11 @@ TEST(BenchReport, SpeedUpOverSppm) {
   // sppm: relMSE 1/t over 1..8 s. fast reaches 0.125 at 2 s, which sppm reaches at 8 s: 4×.
   std::vector<BenchRow> rows;
   for (int k = 0; k < 4; ++k) {
-    BenchRow r{"s", "sppm", 1, k, std::exp2(k), 0.0, 0, 0, {}, {}};
+    BenchRow r{"s", "sppm", 1, k, std::exp2(k), 0.0, 0, 0, {}, {}, {}};
     r.whole.relMse = 1.0 / r.seconds;
     rows.push_back(r);
   }
-  BenchRow fast{"s", "fast", 1, 0, 2.0, 0.0, 0, 0, {}, {}};
+  BenchRow fast{"s", "fast", 1, 0, 2.0, 0.0, 0, 0, {}, {}, {}};
   fast.whole.relMse = 0.125;
   rows.push_back(fast);
   const std::string md = formatBenchReport(rows);
@@ -82,7 +82,7 @@ TEST(BenchReport, MedianAndRangeOverSeeds) {
   std::vector<BenchRow> rows;
   const double errors[3] = {0.1, 0.5, 0.2};
   for (int seed = 1; seed <= 3; ++seed) {
-    BenchRow r{"s", "sppm", uint64_t(seed), 0, 1.0, 0.0, 0, 0, {}, {}};
+    BenchRow r{"s", "sppm", uint64_t(seed), 0, 1.0, 0.0, 0, 0, {}, {}, {}};
     r.whole.relMse = errors[seed - 1];
     rows.push_back(r);
   }

@@ -23,7 +23,7 @@ TEST(BenchCsv, EscapesOnlyWhatNeedsIt) {
 }
 
 TEST(BenchCsv, HeaderAndOneLinePerRow) {
-  BenchRow a{"cornell-box", "sppm", 1, 0, 0.5, 0.75, 10, 1000, {}, {}};
+  BenchRow a{"cornell-box", "sppm", 1, 0, 0.5, 0.75, 10, 1000, {}, {}, {}};
   a.whole.relMse = 0.25;
   a.whole.rmse = 0.5;
   a.whole.mape = 0.125;
@@ -42,9 +42,9 @@ TEST(BenchCsv, HeaderAndOneLinePerRow) {
       l[0],
       "scene,method,seed,checkpoint,seconds,cpu_seconds,iterations,light_paths,relmse,rmse,mape,"
       "hard_relmse,hard_rmse,hard_mape,hard_pixels,relmse_eps1e-3,relmse_q1,relmse_q2,relmse_q3,"
-      "relmse_q4,relmse_q5");
-  EXPECT_EQ(l[1], "cornell-box,sppm,1,0,0.5,0.75,10,1000,0.25,0.5,0.125,,,,,1.5,1,2,3,4,5");
-  EXPECT_EQ(l[2], "\"odd,name\",sppm,1,1,0.5,0.75,10,1000,0.25,0.5,0.125,2,0,0,7,1.5,1,2,3,4,5");
+      "relmse_q4,relmse_q5,indirect_relmse,indirect_relmse_eps1e-3");
+  EXPECT_EQ(l[1], "cornell-box,sppm,1,0,0.5,0.75,10,1000,0.25,0.5,0.125,,,,,1.5,1,2,3,4,5,,");
+  EXPECT_EQ(l[2], "\"odd,name\",sppm,1,1,0.5,0.75,10,1000,0.25,0.5,0.125,2,0,0,7,1.5,1,2,3,4,5,,");
 }
 
 TEST(BenchCsv, EmptyResultsAreJustTheHeader) {

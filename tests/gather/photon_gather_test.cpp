@@ -1,6 +1,8 @@
 // The hit-set test's individual conditions (method.md §1) and a photon's contribution.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "gather/photon_gather.h"
 #include "material/bsdf.h"
 
@@ -52,6 +54,24 @@ TEST(HitSet, SameSideOfOneSurfacePassesOppositeSidesOfAThinWallFail) {
   MeasurementPoint glass = front;
   glass.transmits = true;
   EXPECT_TRUE(inHitSet(glass, 0.1f, vec3(0.f, 0.f, -1e-3f), -up, 1, 5));
+}
+
+// The kernel is a disc (hit_key.h kDiscThickness): a photon off the point's tangent plane by
+// more than r/2 is rejected even inside the ball (the inner floor of a box standing beside the
+// point), while a photon on a sphere of radius R ≥ r through the point is kept.
+TEST(HitSet, KernelIsADiscAroundTheTangentPlane) {
+  const MeasurementPoint m = lambertPoint();
+  const vec3 up(0.f, 0.f, 1.f);
+  EXPECT_TRUE(inHitSet(m, 0.1f, vec3(0.01f, 0.f, 0.049f), up, 1, 5));
+  EXPECT_FALSE(inHitSet(m, 0.1f, vec3(0.01f, 0.f, 0.051f), up, 1, 5));
+  EXPECT_FALSE(inHitSet(m, 0.1f, vec3(0.01f, 0.f, -0.06f), up, 1, 5));
+  // Sphere of radius R = r tangent at the origin (centre (0, 0, −R)): a point of it at chord
+  // distance c from the origin lies exactly c²/(2R) below the plane, under r/2 for c < r ≤ R.
+  const float r = 0.1f, R = 0.1f, c = 0.95f * r;
+  const float depth = c * c / (2.f * R), x = std::sqrt(c * c - depth * depth);
+  const vec3 onSphere(x, 0.f, -depth);
+  EXPECT_LT(glm::length(onSphere), r);
+  EXPECT_TRUE(inHitSet(m, r, onSphere, glm::normalize(onSphere - vec3(0.f, 0.f, -R)), 1, 5));
 }
 
 TEST(HitSet, DepthBudgetCountsCameraDeltaBounces) {
