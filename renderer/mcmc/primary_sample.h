@@ -92,28 +92,18 @@ class PrimarySample {
   // n steps of the mutation. Only the sum of the steps modulo 1 matters, and past kExactSteps it
   // is drawn as a wrapped normal whose first circular moment E[cos 2πS] = E[cos 2πΔ]^n equals
   // the exact one, so a coordinate unread for a million steps costs O(1), not a million
-  // mutations. The raw variance n·E[Δ²] would be wrong here: Δ = ξ^(1/d+1) is heavy-tailed and
+  // mutations. kExactSteps is small: deep bounce coordinates go unread for many steps (Russian
+  // roulette ends most paths early), and with 256 exact steps the pending mutations' pow() calls
+  // were 18% of a fourchain render's time (perf, door-ajar, issue 10 item 6). The raw variance n·E[Δ²] would be wrong here: Δ = ξ^(1/d+1) is heavy-tailed and
   // steps near 1 barely move a point on the circle. Any symmetric kernel keeps Metropolis–
   // Hastings exact, so the approximation changes the proposal, never the target.
   float applyMutations(float v, uint64_t n, Rng& rng) const {
-    constexpr uint64_t kExactSteps = 256;
+    constexpr uint64_t kExactSteps = 8;
     if (n <= kExactSteps) {
       for (uint64_t k = 0; k < n; ++k) v = mutateCoordinate(v, exponent_, rng);
       return v;
     }
-    // 1 − E[cos 2πΔ] with ξ = e^(−y/p): (1/p) ∫₀^∞ (1 − cos 2πe^(−y)) e^(−y/p) dy. The integrand
-    // is smooth and decays like e^(−2y), so a midpoint rule on [0, 20] is accurate for any d,
-    // where one in ξ would miss the steep part near ξ = 1 for small d.
-    constexpr int kQuadrature = 200;
-    constexpr double kTwoPi = 6.283185307179586, kRange = 20.0, kH = kRange / kQuadrature;
-    const double p = 1.0 / size_ + 1.0;
-    double oneMinusC1 = 0.0;
-    for (int i = 0; i < kQuadrature; ++i) {
-      const double y = (i + 0.5) * kH;
-      oneMinusC1 += (1.0 - std::cos(kTwoPi * std::exp(-y))) * std::exp(-y / p);
-    }
-    oneMinusC1 *= kH / p;
-    const double logMoment = static_cast<double>(n) * std::log1p(-std::min(oneMinusC1, 1.0 - 1e-300));
+    const double logMoment = static_cast<double>(n) * logFirstMoment();
     if (logMoment < -30.0) return rng.uniform();  // indistinguishable from uniform on the circle
     const double sigma = std::sqrt(-logMoment) / (kTwoPi / std::sqrt(2.0));  // e^(−2π²σ²) = E[cos 2πΔ]^n
     const double u1 = 1.0 - rng.uniformDouble(), u2 = rng.uniformDouble();  // Box–Muller
@@ -121,6 +111,30 @@ class PrimarySample {
     double out = v + sigma * z;
     out -= std::floor(out);
     return out < 1.0 ? static_cast<float>(out) : 0x1.fffffep-1f;
+  }
+
+  static constexpr double kTwoPi = 6.283185307179586;
+
+  // log E[cos 2πΔ] for the current mutation size, recomputed only when the size has moved by
+  // more than 2% since (the adaptive size drifts by tiny steps, and the moment only shapes the
+  // proposal of long-unread coordinates, never the target).
+  double logFirstMoment() const {
+    if (std::fabs(size_ - momentSize_) <= 0.02f * momentSize_) return logMoment_;
+    // 1 − E[cos 2πΔ] with ξ = e^(−y/p): (1/p) ∫₀^∞ (1 − cos 2πe^(−y)) e^(−y/p) dy. The integrand
+    // is smooth and decays like e^(−2y), so a midpoint rule on [0, 20] is accurate for any d,
+    // where one in ξ would miss the steep part near ξ = 1 for small d.
+    constexpr int kQuadrature = 200;
+    constexpr double kRange = 20.0, kH = kRange / kQuadrature;
+    const double p = 1.0 / size_ + 1.0;
+    double oneMinusC1 = 0.0;
+    for (int i = 0; i < kQuadrature; ++i) {
+      const double y = (i + 0.5) * kH;
+      oneMinusC1 += (1.0 - std::cos(kTwoPi * std::exp(-y))) * std::exp(-y / p);
+    }
+    oneMinusC1 *= kH / p;
+    momentSize_ = size_;
+    logMoment_ = std::log1p(-std::min(oneMinusC1, 1.0 - 1e-300));
+    return logMoment_;
   }
 
   struct Coord {
@@ -135,6 +149,8 @@ class PrimarySample {
   float size_ = 0.1f;
   float exponent_ = mutationExponent(0.1f);
   bool proposing_ = false;
+  mutable float momentSize_ = -1.f;  // the size logMoment_ was computed for
+  mutable double logMoment_ = 0.0;
 };
 
 }  // namespace quartet

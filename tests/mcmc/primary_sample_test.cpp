@@ -37,8 +37,9 @@ TEST(PrimarySample, ValuesStayInTheUnitInterval) {
 // A coordinate unread for n accepted steps must move like n + 1 eager mutations (n pending plus
 // the proposal's own). On the circle [0,1) the displacement S of m steps has circular moments
 // E[cos 2πkS] = E[cos 2πkΔ]^m exactly (the steps are i.i.d.), with E[cos 2πkΔ] computed here
-// by a fine midpoint rule. The exact branch (n = 50) must match k = 1 and 2; the wrapped-normal
-// branch (n = 1000) matches k = 1 by construction and must be symmetric (E[sin 2πS] = 0).
+// by a fine midpoint rule. The exact branch (n = 6, up to 8 pending steps) must match k = 1 and
+// 2; the wrapped-normal branch (n = 50 and 1000) matches k = 1 by construction and must be
+// symmetric (E[sin 2πS] = 0).
 // Tolerance: 4σ, with σ ≤ √(1/K) for the mean of K independent values bounded by 1.
 TEST(PrimarySample, PendingMutationsMatchTheEagerProcess) {
   struct Case {
@@ -46,7 +47,7 @@ TEST(PrimarySample, PendingMutationsMatchTheEagerProcess) {
     float d;
     bool exact;
   };
-  for (Case c : {Case{50, 0.01f, true}, Case{1000, 1e-3f, false}}) {
+  for (Case c : {Case{6, 0.01f, true}, Case{50, 0.01f, false}, Case{1000, 1e-3f, false}}) {
     const int K = 40000;
     const double m = c.n + 1, p = 1.0 / c.d + 1.0;
     double moment[3] = {0, 0, 0};
