@@ -59,6 +59,8 @@ void drawChainsPanel(UiState& ui) {
   }
   ImGui::Text("visible fraction %.4g   mean radius %.3g   deposits %.3g", st.visibleFraction,
               st.meanRadius, double(st.deposits));
+  ImGui::Text("initial radius %.3g x footprint (%s)   NEE samples per point %d", st.radiusScale,
+              st.radiusScaleAutomatic ? "probe" : "set", st.directSamples);
   const StatsHistory& h = f->stats.history;
   for (int c = 0; c < kChainCount; ++c) {
     if (!st.chains[c].enabled) continue;

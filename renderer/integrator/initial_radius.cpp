@@ -120,11 +120,11 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   const double s =
       out.medianPhotons > 0.0 ? std::sqrt(photonsPerPoint / out.medianPhotons) : kMaxRadiusScale;
   out.scale = static_cast<float>(std::clamp(s, double(kMinRadiusScale), double(kMaxRadiusScale)));
-  const std::vector<float> finalClearance = tangentClearance(bvh, points, out.scale, arena);
+  // The probe's clearance reached kProbeScale ≥ s0 footprints, so it caps the final discs too.
   out.radius.assign(pixels, 0.f);
   for (size_t j = 0; j < pixels; ++j)
-    if (finalClearance[j] > 0.f)
-      out.radius[j] = cappedRadius(points.points[j].footprint, out.scale, finalClearance[j]);
+    if (clearance[j] > 0.f)
+      out.radius[j] = cappedRadius(points.points[j].footprint, out.scale, clearance[j]);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -45,6 +45,8 @@ inline constexpr float kMaxRadiusScale = 3.f;
 inline constexpr int kClearanceRays = 8;
 inline constexpr float kClearanceLift = 0.25f;
 inline constexpr float kMinClearanceScale = 0.5f;
+static_assert(kProbeScale >= kMaxRadiusScale,
+              "the probe's clearance must reach as far as any chosen disc");
 // Target photons per point per iteration at the median point, from equal-time runs on
 // door-ajar, cornell-spheres and caustic-glass (docs/radius.md).
 inline constexpr double kDefaultPhotonsPerPoint = 3.0;

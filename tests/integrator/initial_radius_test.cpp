@@ -27,7 +27,8 @@ struct Fixture {
     traceCameraPass(scene, bvh, camera, cs, 0, arena, &points);
   }
   InitialRadiusProbe probe(uint64_t paths) {
-    return probeInitialRadius(scene, bvh, points, paths, 2, kDefaultMaxDepth, kDefaultPhotonsPerPoint, 1, arena);
+    return probeInitialRadius(scene, bvh, points, paths, 2, kDefaultMaxDepth,
+                              kDefaultPhotonsPerPoint, 1, arena);
   }
 };
 
