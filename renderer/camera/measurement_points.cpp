@@ -51,7 +51,8 @@ struct CameraTracer {
       if (!isBlack(f)) {
         ++counters.shadowRays;
         if (!bvh.occluded(spawnRayTo(hit, ls.pLight))) {
-          const float w = ls.delta ? 1.f : powerHeuristic(ls.pdf, bsdfPdfWorld(bsdf, hit, wo, ls.wi));
+          const float w =
+              ls.delta ? 1.f : powerHeuristic(ls.pdf, bsdfPdfWorld(bsdf, hit, wo, ls.wi));
           L += f * ls.Li * (w / ls.pdf);
         }
       }
@@ -59,7 +60,8 @@ struct CameraTracer {
     const float uLobe = rng.uniform();
     const vec2 uDir{rng.uniform(), rng.uniform()};
     BsdfWorldSample bs;
-    if (bsdfSampleWorld(bsdf, hit, wo, uLobe, uDir, TransportMode::Radiance, &bs) && !isBlack(bs.weight)) {
+    if (bsdfSampleWorld(bsdf, hit, wo, uLobe, uDir, TransportMode::Radiance, &bs) &&
+        !isBlack(bs.weight)) {
       ++counters.shadowRays;
       RayHit rh;
       const Ray ray = spawnRay(hit, bs.wi);
@@ -68,9 +70,10 @@ struct CameraTracer {
         if (lightHit.light >= 0) {
           const vec3 le = areaLightLe(scene, lightHit, -bs.wi);
           if (!isBlack(le)) {
-            const float w = bs.isDelta() ? 1.f
-                                         : powerHeuristic(bs.pdf, areaLightLiPdf(scene, lightHit.light, hit.p,
-                                                                                 lightHit.p, lightHit.ng));
+            const float w =
+                bs.isDelta() ? 1.f
+                             : powerHeuristic(bs.pdf, areaLightLiPdf(scene, lightHit.light, hit.p,
+                                                                     lightHit.p, lightHit.ng));
             L += bs.weight * le * w;
           }
         }
@@ -124,6 +127,7 @@ struct CameraTracer {
         mp->bsdf = bsdf;
         mp->weight = beta;
         mp->footprint = footprintRadius(rd);
+        mp->curvature = triangleCurvature(scene, hit.triangle);
         mp->deltaDepth = static_cast<uint16_t>(depth);
         mp->transmits = (bsdfLobes(bsdf) & kLobeTransmission) != 0;
         mp->valid = true;

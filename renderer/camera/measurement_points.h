@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "camera/surface_curvature.h"
 #include "integrator/path_depth.h"
 #include "material/bsdf.h"
 #include "math/vec.h"
@@ -33,7 +34,8 @@ struct CameraPassSettings {
   int width = 256;
   int height = 256;
   uint64_t seed = 1;
-  int maxDepth = kDefaultMaxDepth;  // scattering events between camera and light, as PathTracerSettings
+  int maxDepth =
+      kDefaultMaxDepth;  // scattering events between camera and light, as PathTracerSettings
   DirectLight directLight = DirectLight::NextEvent;
   // Light samples per measurement point for next-event estimation, averaged: more than one
   // lets direct light get its share of the effort whatever an iteration's light pass costs
@@ -44,14 +46,15 @@ struct CameraPassSettings {
 // One pixel's measurement point. Everything a gather needs is here, flat, so that a photon
 // evaluates f_j without touching the scene's materials.
 struct MeasurementPoint {
-  SurfaceHit hit;           // x_j: the first non-delta vertex of the camera path
-  vec3 wo{0.f};             // unit, from x_j back along the camera path
-  BsdfParams bsdf;          // resolved at x_j (textures looked up)
-  vec3 weight{0.f};         // W_j: product of the delta bounces' weights (box filter: 1 direct)
-  float footprint = 0.f;    // pixel footprint radius at x_j (ray differentials), for r_0
-  uint16_t deltaDepth = 0;  // d_j: delta bounces before x_j
-  bool valid = false;       // x_j exists, W_j > 0 and finite, and d_j + 1 ≤ maxDepth
-  bool transmits = false;   // bsdf has a transmission lobe (photon_gather.h's side test)
+  SurfaceHit hit;              // x_j: the first non-delta vertex of the camera path
+  vec3 wo{0.f};                // unit, from x_j back along the camera path
+  BsdfParams bsdf;             // resolved at x_j (textures looked up)
+  vec3 weight{0.f};            // W_j: product of the delta bounces' weights (box filter: 1 direct)
+  float footprint = 0.f;       // pixel footprint radius at x_j (ray differentials), for r_0
+  SurfaceCurvature curvature;  // of x_j's triangle, for the disc kernel's thickness
+  uint16_t deltaDepth = 0;     // d_j: delta bounces before x_j
+  bool valid = false;          // x_j exists, W_j > 0 and finite, and d_j + 1 ≤ maxDepth
+  bool transmits = false;      // bsdf has a transmission lobe (photon_gather.h's side test)
 };
 
 struct CameraPassCounters {

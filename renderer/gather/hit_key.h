@@ -13,6 +13,7 @@
 // measurement point whose BSDF transmits (rough glass) does receive light from its back side,
 // so there the test accepts the opposite orientation too (|product| > 0.1); the BSDF then
 // evaluates that photon as transmission.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -24,12 +25,26 @@ namespace quartet {
 // Lower bound on the product of the facing normals (method.md §1).
 inline constexpr float kMinNormalAgreement = 0.1f;
 
-// A photon must lie within this fraction of r_j of x_j's tangent plane (a disc, not a ball):
-// photons on another surface with the same orientation — the inner floor of a box standing on
-// the floor, the far wall of a thin room — are rejected however large the radius, while on a
-// surface whose radius of curvature R ≥ r_j every photon of the ball lies within r_j²/(2R) ≤
-// r_j/2 of the plane and is kept.
-inline constexpr float kDiscThickness = 0.5f;
+// The kernel is a disc, not a ball: a photon must lie within h_j of x_j's tangent plane, so that
+// photons on another surface with the same orientation a wall's thickness away — the inner floor
+// of a box standing on the floor, the far face of a thin wall — are rejected (issue 11: a box
+// with 2 cm walls leaked a halo onto the floor round its base with h_j = r_j/2). On a flat
+// surface the photons of x_j's own plane lie on it to rounding, so h_j = kFlatDiscThickness·r_j
+// would do; a curved surface bends away from the plane of x_j's triangle by up to κ(t + e)²/2 at
+// distance t (κ and e from camera/surface_curvature.h: the sphere's sag t²/(2R) plus the tilt of a
+// chord plane up to e away from the tangent point), so h_j adds that at t = r_j with a margin,
+// and never exceeds kMaxDiscThickness·r_j (what the kernel was before).
+inline constexpr float kFlatDiscThickness = 0.05f;
+inline constexpr float kMaxDiscThickness = 0.5f;
+inline constexpr float kCurvatureMargin = 1.5f;
+
+// h_j / r_j for a point of curvature c and radius r.
+inline float discThicknessFraction(float r, const SurfaceCurvature& c) {
+  if (!(r > 0.f)) return kMaxDiscThickness;
+  const float reach = r + c.edge;
+  const float bend = kCurvatureMargin * 0.5f * c.curvature * reach * reach / r;
+  return std::min(kMaxDiscThickness, kFlatDiscThickness + bend);
+}
 
 // ng turned to the side direction w (pointing away from the surface) lies on.
 inline vec3 facingNormal(vec3 ng, vec3 w) {
@@ -42,29 +57,44 @@ inline vec3 facingNormal(const MeasurementPoint& m) {
   return m.hit.frontFace ? m.hit.ng : -m.hit.ng;
 }
 
-// 32-byte aligned so a key never straddles two cache lines.
+// 32-byte aligned so a key never straddles two cache lines. h_j is stored as a 16-bit fraction
+// of kMaxDiscThickness·r_j (resolution 8e-6 r_j), which keeps the key at 32 bytes.
 struct alignas(32) HitKey {
   vec3 p{0.f};
   float radius = 0.f;
   vec3 facingNormal{0.f};
-  uint16_t deltaDepth = 0;
-  bool valid = false;
-  bool transmits = false;
+  uint16_t deltaDepth : 14 = 0;
+  uint16_t valid : 1 = 0;
+  uint16_t transmits : 1 = 0;
+  uint16_t thickness = 0;  // h_j = radius · thickness · kThicknessUnit
+
+  static constexpr float kThicknessUnit = kMaxDiscThickness / 65535.f;
 };
 static_assert(sizeof(HitKey) == 32);
+static_assert(kMaxDepthLimit < (1 << 14), "HitKey::deltaDepth holds any d_j ≤ maxDepth");
 
 inline HitKey hitKeyOf(const MeasurementPoint& m, float radius) {
-  return {m.hit.p, radius, facingNormal(m), m.deltaDepth, m.valid, m.transmits};
+  HitKey k;
+  k.p = m.hit.p;
+  k.radius = radius;
+  k.facingNormal = facingNormal(m);
+  k.deltaDepth = m.deltaDepth;
+  k.valid = m.valid;
+  k.transmits = m.transmits;
+  k.thickness = static_cast<uint16_t>(
+      std::ceil(discThicknessFraction(radius, m.curvature) / HitKey::kThicknessUnit));
+  return k;
 }
 
 // (k, j) ∈ G(X) for a photon at photonPos with facing normal photonNg at depth k:
-// |y_k − x_j| < r_j, within kDiscThickness·r_j of x_j's tangent plane, facing normals agree
+// |y_k − x_j| < r_j, within h_j of x_j's tangent plane (above), facing normals agree
 // (see above), k + d_j ≤ maxDepth.
 inline bool keyInHitSet(const HitKey& key, vec3 photonPos, vec3 photonNg, int k, int maxDepth) {
   if (!key.valid || k + static_cast<int>(key.deltaDepth) > maxDepth) return false;
   const vec3 d = photonPos - key.p;
   if (!(glm::dot(d, d) < key.radius * key.radius)) return false;
-  if (!(std::fabs(glm::dot(d, key.facingNormal)) < kDiscThickness * key.radius)) return false;
+  const float h = key.radius * (static_cast<float>(key.thickness) * HitKey::kThicknessUnit);
+  if (!(std::fabs(glm::dot(d, key.facingNormal)) < h)) return false;
   const float agreement = glm::dot(photonNg, key.facingNormal);
   return agreement > kMinNormalAgreement || (key.transmits && agreement < -kMinNormalAgreement);
 }

@@ -8,5 +8,7 @@
 namespace quartet {
 
 inline constexpr int kDefaultMaxDepth = 100;
+// The largest bound a session accepts (render_session.cpp validates it).
+inline constexpr int kMaxDepthLimit = 1024;
 
 }  // namespace quartet

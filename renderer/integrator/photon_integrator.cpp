@@ -45,7 +45,8 @@ std::string validatePhotonSettings(const PhotonSettings& s) {
     return "radius scale must be a positive number (or 0: chosen automatically)";
   if (!(s.photonsPerPoint > 0.0) || !std::isfinite(s.photonsPerPoint))
     return "photons per point must be a positive number";
-  if (s.maxDepth < 1) return "max depth must be at least 1 for photon methods";
+  if (s.maxDepth < 1 || s.maxDepth > kMaxDepthLimit)
+    return "max depth must be in 1.." + std::to_string(kMaxDepthLimit) + " for photon methods";
   if (!(s.targetAcceptance > 0.f && s.targetAcceptance < 1.f)) return "target acceptance must be in (0, 1)";
   if (!(s.minMutation > 0.f && s.minMutation <= s.maxMutation && s.maxMutation <= 1.f))
     return "mutation bounds must satisfy 0 < min <= max <= 1";

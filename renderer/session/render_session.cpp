@@ -66,7 +66,8 @@ std::string validateSessionSettings(const SessionSettings& s) {
   if (p.width < 1 || p.height < 1 || p.width > 16384 || p.height > 16384)
     return "image size " + std::to_string(p.width) + "x" + std::to_string(p.height) +
            " is outside 1..16384";
-  if (p.maxDepth < 1 || p.maxDepth > 1024) return "max depth must be in 1..1024";
+  if (p.maxDepth < 1 || p.maxDepth > kMaxDepthLimit)
+    return "max depth must be in 1.." + std::to_string(kMaxDepthLimit);
   if (p.threads < 0 || p.threads > 1024) return "threads must be in 0..1024 (0 = all cores)";
   // Refused before the render thread allocates it (issue 6, "Faults").
   if (std::string problem = checkRenderMemory({s.pathTracer(), p.width, p.height, p.threads, true},

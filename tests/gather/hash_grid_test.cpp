@@ -23,7 +23,7 @@ struct RandomPoints {
 };
 
 // n points in [offset, offset + extent]³ with a radius mixture: 10% zero, 5% tiny, 5% huge, the
-// rest typical; 10% invalid.
+// rest typical; 10% invalid; half of them curved (hit_key.h's disc thickness).
 RandomPoints randomPoints(size_t n, uint64_t seed, vec3 offset, float extent) {
   Rng rng(seed);
   RandomPoints r;
@@ -37,6 +37,8 @@ RandomPoints randomPoints(size_t n, uint64_t seed, vec3 offset, float extent) {
     m.deltaDepth = static_cast<uint16_t>(rng.uniform() < 0.7f ? 0 : 1 + rng.nextU32() % 3);
     m.transmits = rng.uniform() < 0.2f;
     m.valid = rng.uniform() >= 0.1f;
+    // Half flat (the thinnest disc), half curved (discs up to the r/2 cap).
+    if (rng.uniform() < 0.5f) m.curvature = {rng.uniform() * 20.f / extent, 0.01f * extent};
     const float u = rng.uniform();
     const float typical = 0.02f * extent * (0.5f + rng.uniform());
     r.radius[j] = u < 0.1f    ? 0.f
@@ -52,7 +54,8 @@ bool inSphere(const MeasurementPoint& m, float r, vec3 q) {
   return m.valid && glm::dot(d, d) < r * r;
 }
 
-// Queries: uniform in the box, and points on or just inside and outside random spheres.
+// Queries: uniform in the box, and points on or just inside and outside random spheres (half of
+// them in the sphere's tangent plane).
 std::vector<vec3> queries(const RandomPoints& r, size_t count, uint64_t seed, vec3 offset,
                           float extent) {
   Rng rng(seed);
@@ -63,7 +66,11 @@ std::vector<vec3> queries(const RandomPoints& r, size_t count, uint64_t seed, ve
       continue;
     }
     const size_t j = rng.nextU32() % r.points.size();
-    const vec3 dir = sampleUniformSphere(vec2{rng.uniform(), rng.uniform()});
+    vec3 dir = sampleUniformSphere(vec2{rng.uniform(), rng.uniform()});
+    // Half of these in the point's tangent plane, where its disc is (hit_key.h).
+    const vec3 ng = r.points.points[j].hit.ng;
+    if (rng.uniform() < 0.5f && glm::length(dir - glm::dot(dir, ng) * ng) > 1e-3f)
+      dir = glm::normalize(dir - glm::dot(dir, ng) * ng);
     const float scale = std::array<float, 4>{0.5f, 0.999999f, 1.f, 1.000001f}[rng.nextU32() % 4];
     q.push_back(r.points.points[j].hit.p + dir * (r.radius[j] * scale));
   }
@@ -103,7 +110,7 @@ void checkAgainstBruteForce(const RandomPoints& r, const std::vector<vec3>& qs, 
     ASSERT_EQ(found, expected);
     hits += expected.size();
   }
-  EXPECT_GT(hits, qs.size() / 10);  // the queries do test something
+  EXPECT_GT(hits, qs.size() / 20);  // the queries do test something (thin discs hit rarely)
   // Candidates stay a small multiple of the true sphere count: the cells are not degenerate.
   size_t inside = 0;
   for (const vec3& q : qs)

@@ -56,22 +56,50 @@ TEST(HitSet, SameSideOfOneSurfacePassesOppositeSidesOfAThinWallFail) {
   EXPECT_TRUE(inHitSet(glass, 0.1f, vec3(0.f, 0.f, -1e-3f), -up, 1, 5));
 }
 
-// The kernel is a disc (hit_key.h kDiscThickness): a photon off the point's tangent plane by
-// more than r/2 is rejected even inside the ball (the inner floor of a box standing beside the
-// point), while a photon on a sphere of radius R ≥ r through the point is kept.
+// The kernel is a disc (hit_key.h): on a flat point (κ = 0) a photon off the tangent plane by
+// more than r/20 is rejected even inside the ball — a photon on the inner floor of a box with
+// 2 cm walls, seen from the floor beside it with r = 0.2 m (10× the wall) — while on a sphere
+// of radius R ≥ r through the point every photon of the ball is kept, up to the r/2 cap.
 TEST(HitSet, KernelIsADiscAroundTheTangentPlane) {
   const MeasurementPoint m = lambertPoint();
+  ASSERT_EQ(m.curvature.curvature, 0.f);
   const vec3 up(0.f, 0.f, 1.f);
-  EXPECT_TRUE(inHitSet(m, 0.1f, vec3(0.01f, 0.f, 0.049f), up, 1, 5));
-  EXPECT_FALSE(inHitSet(m, 0.1f, vec3(0.01f, 0.f, 0.051f), up, 1, 5));
-  EXPECT_FALSE(inHitSet(m, 0.1f, vec3(0.01f, 0.f, -0.06f), up, 1, 5));
-  // Sphere of radius R = r tangent at the origin (centre (0, 0, −R)): a point of it at chord
-  // distance c from the origin lies exactly c²/(2R) below the plane, under r/2 for c < r ≤ R.
-  const float r = 0.1f, R = 0.1f, c = 0.95f * r;
-  const float depth = c * c / (2.f * R), x = std::sqrt(c * c - depth * depth);
-  const vec3 onSphere(x, 0.f, -depth);
-  EXPECT_LT(glm::length(onSphere), r);
-  EXPECT_TRUE(inHitSet(m, r, onSphere, glm::normalize(onSphere - vec3(0.f, 0.f, -R)), 1, 5));
+  EXPECT_TRUE(inHitSet(m, 0.1f, vec3(0.01f, 0.f, 0.0049f), up, 1, 5));
+  EXPECT_FALSE(inHitSet(m, 0.1f, vec3(0.01f, 0.f, 0.0051f), up, 1, 5));
+  EXPECT_FALSE(inHitSet(m, 0.1f, vec3(0.01f, 0.f, -0.006f), up, 1, 5));
+  EXPECT_FALSE(inHitSet(m, 0.2f, vec3(0.05f, 0.f, 0.02f), up, 1, 5));
+  // Photons lie on the tessellation (edge e) of a sphere of radius R tangent at the origin
+  // (centre (0, 0, −R)); one at chord distance c from the origin is c²/(2R) below the plane.
+  for (const float R : {0.1f, 0.3f, 1.f, 10.f}) {
+    MeasurementPoint curved = m;
+    curved.curvature = {1.f / R, 0.1f * R};
+    const float r = 0.1f, c = 0.99f * r;
+    const float depth = c * c / (2.f * R), x = std::sqrt(std::max(0.f, c * c - depth * depth));
+    const vec3 onSphere(x, 0.f, -depth);
+    ASSERT_LT(glm::length(onSphere), r);
+    EXPECT_TRUE(inHitSet(curved, r, onSphere, glm::normalize(onSphere - vec3(0.f, 0.f, -R)), 1, 5))
+        << "R " << R;
+    // ... and its own thickness still rejects a parallel surface farther than the bend.
+    const float h = r * discThicknessFraction(r, curved.curvature);
+    EXPECT_FALSE(inHitSet(curved, r, vec3(0.f, 0.f, 1.01f * h), up, 1, 5)) << "R " << R;
+  }
+}
+
+// A UV sphere's vertex normals are the sphere's, so the chord ratio gives κ = 1/R; a box's flat
+// faces give 0.
+TEST(SurfaceCurvature, IsTheInverseRadiusOnASphereAndZeroOnPlanes) {
+  Scene s;
+  const float R = 0.25f;
+  const vec3 n0 = glm::normalize(vec3(1.f, 0.f, 0.f)), n1 = glm::normalize(vec3(1.f, 0.2f, 0.f)),
+             n2 = glm::normalize(vec3(1.f, 0.f, 0.2f));
+  s.positions = {R * n0, R * n1, R * n2, vec3(0.f), vec3(1.f, 0.f, 0.f), vec3(0.f, 1.f, 0.f)};
+  s.normals = {n0, n1, n2, vec3(0.f, 0.f, 1.f), vec3(0.f, 0.f, 1.f), vec3(0.f, 0.f, 1.f)};
+  s.triangles = {uvec3(0, 1, 2), uvec3(3, 4, 5)};
+  const SurfaceCurvature sphere = triangleCurvature(s, 0), plane = triangleCurvature(s, 1);
+  EXPECT_NEAR(sphere.curvature, 1.f / R, 1e-3f / R);
+  EXPECT_NEAR(sphere.edge, glm::length(R * n1 - R * n2), 1e-6f);
+  EXPECT_EQ(plane.curvature, 0.f);
+  EXPECT_NEAR(plane.edge, std::sqrt(2.f), 1e-6f);
 }
 
 TEST(HitSet, DepthBudgetCountsCameraDeltaBounces) {

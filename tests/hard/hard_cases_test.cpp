@@ -31,19 +31,14 @@ PhotonSettings small(const std::string& method) {
   return s;
 }
 
-// No light path can leave the sealed box: the image is exactly 0 (not merely small), the
-// camera does see surfaces, and the statistics say that no visible path was found, so b_c of
-// every chain after L0 is still unknown (0). At 16² the largest SPPM radius is 0.23 m, below
-// the 0.33 m a kernel would need to reach a photon through the box's walls (scene comment).
-TEST(SealedLight, EveryMethodRendersExactlyBlackAndReportsNoVisiblePath) {
-  const test::HardScene& hs = hardScene("sealed-light");
+// Renders `hs` with every photon method and the path tracer and expects an exactly black image
+// (not merely small) of surfaces the camera does see, with statistics saying no visible path was
+// found, so b_c of every chain after L0 is still unknown (0).
+void expectExactlyBlack(const test::HardScene& hs, PhotonSettings base, float minMeanRadius) {
   for (const PhotonMethod& m : kPhotonMethods) {
     SCOPED_TRACE(std::string(m.name));
-    // The footprint radius (s0 = 1), as the comment above says: the automatic s0 = 3 at 16²
-    // reaches photons on the box's inner floor from the room's floor below it, a leak the disc
-    // test (hit_key.h) narrows (901 → 18 deposits) but does not close; issue 11 keeps it open.
-    PhotonSettings s = small(std::string(m.name));
-    s.radiusScale = 1.f;
+    PhotonSettings s = base;
+    s.method = std::string(m.name);
     PhotonIntegrator integrator(hs.scene, *hs.bvh, hs.camera, s);
     for (int i = 0; i < 3; ++i) integrator.runIteration();
     EXPECT_TRUE(test::allZero(integrator.radiance()));
@@ -52,7 +47,9 @@ TEST(SealedLight, EveryMethodRendersExactlyBlackAndReportsNoVisiblePath) {
     EXPECT_EQ(st.uniformVisible, 0u);
     EXPECT_EQ(st.visibleFraction, 0.0);
     EXPECT_EQ(st.deposits, 0u);
-    EXPECT_EQ(st.validPoints, 16u * 16u);
+    EXPECT_EQ(st.validPoints, static_cast<uint64_t>(s.width) * s.height);
+    // The radius the kernel had to reach through the walls with (else the test proves nothing).
+    EXPECT_GE(st.meanRadius, minMeanRadius);
     for (int c = 1; c < kChainCount; ++c)
       if (st.chains[c].enabled) {
         EXPECT_EQ(st.chains[c].normalization, 0.0) << "chain " << c;
@@ -60,10 +57,31 @@ TEST(SealedLight, EveryMethodRendersExactlyBlackAndReportsNoVisiblePath) {
       }
   }
   PathTracerSettings s;
-  s.width = s.height = 16;
+  s.width = base.width;
+  s.height = base.height;
   PathTracer pt(hs.scene, *hs.bvh, hs.camera, s);
   for (int i = 0; i < 16; ++i) pt.renderPass();
   EXPECT_TRUE(test::allZero(pt.film().meanRgb()));
+}
+
+// No light path can leave the sealed box (20 cm walls), at the automatic radius of 16² pixels.
+TEST(SealedLight, EveryMethodRendersExactlyBlackAndReportsNoVisiblePath) {
+  expectExactlyBlack(hardScene("sealed-light"), small("sppm"), 0.f);
+}
+
+// The box with 2 cm walls on the floor (tools/assetgen scene comment): at 24² and 32² the mean
+// radius after 3 iterations is 5–10× the wall (0.1–0.2 m), so photons on the box's inner floor,
+// 2 cm above the room's floor and facing the same way, lie inside the ball of floor points round
+// the base; only the disc test (gather/hit_key.h) keeps them out. With the old r/2 disc, sppm
+// deposited 8673 photons there in 30 iterations at 32².
+TEST(ThinWalledBox, EveryMethodRendersExactlyBlackAtARadiusOfSeveralWallThicknesses) {
+  const test::HardScene& hs = hardScene("thin-walled-box");
+  for (const int size : {24, 32}) {
+    SCOPED_TRACE(size);
+    PhotonSettings s = small("sppm");
+    s.width = s.height = size;
+    expectExactlyBlack(hs, s, 5 * 0.02f);
+  }
 }
 
 // The loader drops the two zero-area triangles, repairs the 7 zero/NaN/inf vertex normals with

@@ -21,6 +21,7 @@ inline constexpr const char* kHardScenes[] = {
     "door-nearly-closed",
     "keyhole",
     "sealed-light",
+    "thin-walled-box",
     "tiny-bright-light",
     "sds",
     "light-in-glass-sphere",
@@ -29,6 +30,7 @@ inline constexpr const char* kHardScenes[] = {
     "scale-1e-3",
     "scale-1e5",
     "ior-one",
+    "furnace-spheres",
     "tir-trap",
 };
 

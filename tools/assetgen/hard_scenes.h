@@ -8,12 +8,14 @@ namespace quartet::assetgen {
 GltfDocument doorNearlyClosed();
 GltfDocument keyhole();
 GltfDocument sealedLight();
+GltfDocument thinWalledBox();
 GltfDocument tinyBrightLight();
 GltfDocument lightInGlassSphere();
 GltfDocument tirTrap();
 GltfDocument specularDiffuseSpecular();
 GltfDocument cameraInsideObject();
 GltfDocument iorOneFurnace();
+GltfDocument furnaceSpheres();
 GltfDocument degenerateGeometry();
 // The same small room at `scale` times its size (every position and the camera's znear).
 GltfDocument scaledRoom(double scale);

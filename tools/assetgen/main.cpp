@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
       {"door-nearly-closed", ag::doorNearlyClosed},
       {"keyhole", ag::keyhole},
       {"sealed-light", ag::sealedLight},
+      {"thin-walled-box", ag::thinWalledBox},
       {"tiny-bright-light", ag::tinyBrightLight},
       {"sds", ag::specularDiffuseSpecular},
       {"light-in-glass-sphere", ag::lightInGlassSphere},
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
       {"scale-1e-3", [] { return ag::scaledRoom(1e-3); }},
       {"scale-1e5", [] { return ag::scaledRoom(1e5); }},
       {"ior-one", ag::iorOneFurnace},
+      {"furnace-spheres", ag::furnaceSpheres},
       {"tir-trap", ag::tirTrap},
   };
   const std::map<std::string, const std::vector<SceneEntry>*> sets = {{"scenes", &shipped},

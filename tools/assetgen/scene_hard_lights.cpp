@@ -58,6 +58,34 @@ GltfDocument sealedLight() {
   return doc;
 }
 
+// Stresses: a kernel that reaches through a thin wall (issue 11). A box with 2 cm walls (an
+// outward shell and, 2 cm inside it, an inward one) stands on the room's floor with a light
+// inside; the camera outside sees the box and the floor round its base. The exact image is
+// black. Photons land on the box's inner floor 2 cm above the room's floor, facing the same way,
+// so a ball kernel (or a disc as thick as r/2) whose radius exceeds a few centimetres paints a
+// halo round the base; at the resolutions the tests use the radius is 5–10× the wall. The
+// outer shell has no bottom face: the floor closes it (two coincident faces would z-fight).
+GltfDocument thinWalledBox() {
+  GltfDocument doc(
+      "Thin-walled box: a light inside a closed box with 2 cm walls standing on the floor of a "
+      "dark room; the camera outside sees no light, so the exact image is black.");
+  addRoom(doc, {0.6, 0.6, 0.6}, {0.5, 0.5, 0.5});
+  const int box = doc.addMaterial(diffuseMaterial("thin-box", {0.7, 0.7, 0.7}));
+  constexpr double kWall = 0.02;
+  MeshBuilder shell;
+  shell.addBox(Box::fromMinMax({-0.3, 0.0, -0.3}, {0.3, 0.5, 0.3}), Facing::Outward,
+               kAllFaces & ~kFaceNegY);
+  shell.addBox(
+      Box::fromMinMax({-0.3 + kWall, kWall, -0.3 + kWall}, {0.3 - kWall, 0.5 - kWall, 0.3 - kWall}),
+      Facing::Inward);
+  doc.addMesh("thin-box", shell, box);
+  addBulb(doc, {0.0, 0.25, 0.0}, 0.02, 1000.0);
+
+  doc.setCamera({.position = {1.1, 0.9, 1.2}, .target = {0.0, 0.1, 0.0}, .yfov = 0.9});
+  doc.setExtra("wallThickness", kWall);
+  return doc;
+}
+
 // Stresses: dynamic range. A 2 mm square light of radiance 2e8 (seen directly by the camera)
 // lights walls whose radiance is ~30, a range of ~6e6; a glass ball below it focuses it into a
 // floor caustic brighter still. Light sampling divides by an area of 4e-6 m², photon fluxes

@@ -77,6 +77,26 @@ GltfDocument cameraInsideObject() {
   return doc;
 }
 
+namespace {
+
+// The furnace box of the hard furnaces: a closed inward 2 m cube whose walls have albedo 0.5 and
+// emit 1, so every surface of the same material has radiance exactly 2; returns that material.
+int addFurnaceBox(GltfDocument& doc) {
+  MaterialSpec wall = diffuseMaterial("furnace-wall", glm::dvec3(0.5));
+  wall.emissiveFactor = glm::dvec3(1.0);
+  wall.emissiveStrength = 1.0;
+  const int material = doc.addMaterial(wall);
+  MeshBuilder box;
+  box.addBox(Box::fromMinMax({-1.0, -1.0, -1.0}, {1.0, 1.0, 1.0}), Facing::Inward);
+  doc.addMesh("furnace-box", box, material);
+  doc.setExtra("albedo", 0.5);
+  doc.setExtra("emission", 1.0);
+  doc.setExtra("expectedRadiance", 2.0);
+  return material;
+}
+
+}  // namespace
+
 // Stresses: glass with IOR 1.0 (η_rel = 1: Fresnel reflectance 0, no bending, 1/η² = 1) inside
 // a furnace. The closed box's walls all have albedo 0.5 and emit 1, so the radiance is exactly
 // Le/(1 − ρ) = 2 everywhere, and an IOR-1 cube is invisible: any energy it gains or loses, or any
@@ -89,28 +109,32 @@ GltfDocument iorOneFurnace() {
   GltfDocument doc(
       "IOR-one glass in a furnace: a glass cube of IOR 1.0 inside a closed box whose walls have "
       "albedo 0.5 and emit 1; the exact radiance is 2 everywhere and the cube is invisible.");
-  MaterialSpec wall = diffuseMaterial("furnace-wall", glm::dvec3(0.5));
-  wall.emissiveFactor = glm::dvec3(1.0);
-  wall.emissiveStrength = 1.0;
-  const int walls = doc.addMaterial(wall);
+  addFurnaceBox(doc);
   const int glass = doc.addMaterial(glassMaterial("ior-one-glass", 1.0));
-  MeshBuilder box, cube;
-  box.addBox(Box::fromMinMax({-1.0, -1.0, -1.0}, {1.0, 1.0, 1.0}), Facing::Inward);
+  MeshBuilder cube;
   const dvec3 centre(0.0, -0.25, -0.3);
   cube.addBox(Box::fromMinMax(centre - 0.3, centre + 0.3)
                   .yawedAbout(centre, 30.0 * std::numbers::pi / 180.0),
               Facing::Outward);
-  doc.addMesh("furnace-box", box, walls);
   doc.addMesh("ior-one-cube", cube, glass);
+  doc.setCamera({.position = {0.0, 0.0, 0.8}, .target = {0.0, -0.1, -1.0}, .yfov = 1.0});
+  return doc;
+}
 
-  CameraSpec camera;
-  camera.position = {0.0, 0.0, 0.8};
-  camera.target = {0.0, -0.1, -1.0};
-  camera.yfov = 1.0;
-  doc.setCamera(camera);
-  doc.setExtra("albedo", 0.5);
-  doc.setExtra("emission", 1.0);
-  doc.setExtra("expectedRadiance", 2.0);
+// Stresses: a kernel that keeps photons on flat and on curved surfaces alike (issue 11). The
+// furnace box (albedo 0.5, Le = 1) holds two smooth-shaded diffuse spheres with the same
+// material, one large (R = 0.35 m) and one small (R = 0.08 m, below the SPPM radius at small
+// image sizes); the exact radiance is 2 on every surface, flat, convex or concave corner.
+GltfDocument furnaceSpheres() {
+  GltfDocument doc(
+      "Furnace with spheres: a closed box whose walls and two smooth diffuse spheres all have "
+      "albedo 0.5 and emit 1; the exact radiance is 2 everywhere.");
+  const int material = addFurnaceBox(doc);
+  MeshBuilder spheres;
+  spheres.addUvSphere({-0.2, -0.4, -0.35}, 0.35, 48, 24, Facing::Outward);
+  spheres.addUvSphere({0.45, -0.1, -0.2}, 0.08, 24, 12, Facing::Outward);
+  doc.addMesh("furnace-spheres", spheres, material);
+  doc.setCamera({.position = {0.0, 0.1, 0.9}, .target = {0.05, -0.3, -0.5}, .yfov = 1.0});
   return doc;
 }
 
