@@ -188,6 +188,7 @@ int main(int argc, char** argv) {
     j["scene"] = o.scene;
     j["camera"] = camera.name;
     j["effects"] = scene.effects.names();
+    j["lightUnits"] = kLightUnitsNote;
     j["ignoredExtensions"] = scene.effects.ignoredExtensions;
     j["warnings"] = warnings;
     j["settings"] = {{"method", o.method}, {"width", o.width}, {"height", o.height}, {"spp", o.spp},

@@ -59,11 +59,10 @@ void addPunctualLights(Context& ctx, const std::vector<PunctualLightNode>& nodes
     const tinygltf::Light& gl = ctx.model.lights[n.light];
     const std::string what =
         describeObject("light", n.light, gl.name) + " (node " + std::to_string(n.node) + ")";
-    // KHR_lights_punctual intensities are candela (point, spot) and lux (directional); Quartet
-    // reads them as radiometric W/sr and W/m² with no photometric conversion, so a scene's
-    // relative light levels are kept and its absolute scale is the exposure's business.
+    // KHR_lights_punctual intensities are candela (point, spot) and lux (directional): W/sr and
+    // W/m² at kLumensPerWatt (scene/light.h), as Blender reads and writes them.
     Light l;
-    l.intensity = lightColor(ctx, gl, what) * static_cast<float>(gl.intensity);
+    l.intensity = lightColor(ctx, gl, what) * static_cast<float>(gl.intensity / kLumensPerWatt);
     if (!isFinite(l.intensity)) ctx.fail(what + ": intensity is not finite");
     if (l.intensity.x < 0.f || l.intensity.y < 0.f || l.intensity.z < 0.f) {
       ctx.warn(what + ": negative intensity clamped to 0");

@@ -579,6 +579,7 @@ void RenderSession::writeSnapshot(SnapshotKind kind) {
                  {"up", {v.up.x, v.up.y, v.up.z}},
                  {"yfovRadians", v.yfov}};
     j["effects"] = s.effects;
+    j["lightUnits"] = kLightUnitsNote;
     j["warnings"] = sceneWarnings_;
     j["settings"] = settingsJson(s.settings);
     j["stats"] = statsJson(s);

@@ -11,10 +11,12 @@ function(quartet_cli_test name code regex)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endfunction()
 
-# A render writes all three outputs; a second one to the same prefix is refused before rendering.
+# A render writes all three outputs (the JSON says its light units); a second one to the same prefix is refused before rendering.
 add_test(NAME cli.render_pt COMMAND ${CMAKE_COMMAND}
          "-DCOMMAND=${render};${scenes}/cornell-box.gltf;--spp;2;--width;16;--height;16;--out;${out}/pt;--overwrite;--quiet"
-         -DEXPECT_CODE=0 "-DFILES=${out}/pt.exr;${out}/pt.png;${out}/pt.json" -P ${expect})
+         -DEXPECT_CODE=0 "-DFILES=${out}/pt.exr;${out}/pt.png;${out}/pt.json"
+         -DFILE_TO_MATCH=${out}/pt.json "-DFILE_MATCHES=\"lightUnits\": \"KHR_lights_punctual intensity: candela"
+         -P ${expect})
 add_test(NAME cli.render_fourchain COMMAND ${CMAKE_COMMAND}
          "-DCOMMAND=${render};${scenes}/cornell-box.gltf;--method;fourchain;--iterations;2;--photons;2000;--seed-candidates;1000;--width;16;--height;16;--out;${out}/fc;--overwrite;--quiet"
          -DEXPECT_CODE=0 "-DFILES=${out}/fc.exr;${out}/fc.png;${out}/fc.json" -P ${expect})

@@ -71,11 +71,13 @@ TEST(GltfLights, PunctualLightValues) {
   Scene s = test::load(b, "punctual");
   ASSERT_EQ(s.lights.size(), 3u);
 
+  // Candela and lux become W/sr and W/m² at 683 lm/W (scene/light.h).
+  const float k = 1.f / 683.f;
   const Light& point = s.lights[0];
   EXPECT_EQ(point.kind, LightKind::Point);
   expectVecNear(point.position, {1, 2, 3});
-  expectVecNear(point.intensity, {10, 5, 0});
-  EXPECT_NEAR(point.power, 4.f * kPi * luminance(vec3(10, 5, 0)), 1e-3f);
+  expectVecNear(point.intensity, vec3(10, 5, 0) * k);
+  EXPECT_NEAR(point.power, 4.f * kPi * luminance(vec3(10, 5, 0) * k), 1e-6f);
 
   const Light& spot = s.lights[1];
   EXPECT_EQ(spot.kind, LightKind::Spot);
@@ -84,15 +86,15 @@ TEST(GltfLights, PunctualLightValues) {
   EXPECT_NEAR(spot.cosInner, std::cos(0.2f), 1e-6f);
   EXPECT_NEAR(spot.cosOuter, std::cos(0.6f), 1e-6f);
   const float spotPower =
-      2.f * kPi * luminance(vec3(2.f)) * (1.f - 0.5f * (std::cos(0.2f) + std::cos(0.6f)));
-  EXPECT_NEAR(spot.power, spotPower, 1e-5f);
+      2.f * kPi * luminance(vec3(2.f) * k) * (1.f - 0.5f * (std::cos(0.2f) + std::cos(0.6f)));
+  EXPECT_NEAR(spot.power, spotPower, 1e-8f);
 
   const Light& sun = s.lights[2];
   EXPECT_EQ(sun.kind, LightKind::Directional);
   expectVecNear(sun.direction, {0, 0, -1});
-  expectVecNear(sun.intensity, vec3(1.5f));
+  expectVecNear(sun.intensity, vec3(1.5f) * k);
   // Bounding sphere of the 2×2 quad: R = √2.
-  EXPECT_NEAR(sun.power, kPi * 2.f * 1.5f, 1e-4f);
+  EXPECT_NEAR(sun.power, kPi * 2.f * 1.5f * k, 1e-6f);
 
   const double total = point.power + spot.power + sun.power;
   EXPECT_NEAR(s.lightPower.pmf(0), point.power / total, 1e-6);
@@ -103,6 +105,29 @@ TEST(GltfLights, PunctualLightValues) {
   EXPECT_FALSE(s.effects.has(Effect::AreaLights));
 }
 
+// What Blender 3.4's glTF exporter writes (io_scene_gltf2, lighting mode "Standard"): a point
+// or spot light of P watts as P·683/(4π) cd, a sun of S W/m² as S·683 lux. Read back, the point
+// light emits P watts in all (Cycles' point lamp: intensity P/(4π) W/sr) and the sun S W/m².
+TEST(GltfLights, BlenderWattsRoundTrip) {
+  test::GltfBuilder b;
+  b.addNode({{"mesh", b.addQuadMesh()}});
+  const double watts = 200.0, sun = 3.0;
+  b.addPunctualLight({{"type", "point"}, {"intensity", watts * 683.0 / (4.0 * M_PI)}},
+                     json::object());
+  b.addPunctualLight({{"type", "spot"},
+                      {"intensity", watts * 683.0 / (4.0 * M_PI)},
+                      {"spot", {{"outerConeAngle", 0.5}}}},
+                     json::object());
+  b.addPunctualLight({{"type", "directional"}, {"intensity", sun * 683.0}}, json::object());
+  test::rootsAll(b);
+  Scene s = test::load(b, "blender-watts");
+  ASSERT_EQ(s.lights.size(), 3u);
+  EXPECT_NEAR(s.lights[0].power, watts, 1e-3 * watts);
+  expectVecNear(s.lights[0].intensity, vec3(float(watts / (4.0 * M_PI))));
+  expectVecNear(s.lights[1].intensity, vec3(float(watts / (4.0 * M_PI))));
+  expectVecNear(s.lights[2].intensity, vec3(float(sun)));
+}
+
 TEST(GltfLights, DefaultsAndRangeWarning) {
   test::GltfBuilder b;
   b.addNode({{"mesh", b.addQuadMesh()}});
@@ -110,8 +135,8 @@ TEST(GltfLights, DefaultsAndRangeWarning) {
   test::rootsAll(b);
   Scene s = test::load(b, "light-defaults");
   ASSERT_EQ(s.lights.size(), 1u);
-  // KHR_lights_punctual defaults: colour white, intensity 1, inner 0, outer π/4.
-  expectVecNear(s.lights[0].intensity, vec3(1.f));
+  // KHR_lights_punctual defaults: colour white, intensity 1 cd, inner 0, outer π/4.
+  expectVecNear(s.lights[0].intensity, vec3(1.f / 683.f));
   EXPECT_FLOAT_EQ(s.lights[0].cosInner, 1.f);
   EXPECT_NEAR(s.lights[0].cosOuter, std::cos(kPi / 4.f), 1e-6f);
   EXPECT_TRUE(test::hasWarningContaining(s, "range is ignored"));
