@@ -19,7 +19,9 @@ add_test(NAME cli.render_pt COMMAND ${CMAKE_COMMAND}
          -P ${expect})
 add_test(NAME cli.render_fourchain COMMAND ${CMAKE_COMMAND}
          "-DCOMMAND=${render};${scenes}/cornell-box.gltf;--method;fourchain;--iterations;2;--photons;2000;--seed-candidates;1000;--width;16;--height;16;--out;${out}/fc;--overwrite;--quiet"
-         -DEXPECT_CODE=0 "-DFILES=${out}/fc.exr;${out}/fc.png;${out}/fc.json" -P ${expect})
+         -DEXPECT_CODE=0 "-DFILES=${out}/fc.exr;${out}/fc.png;${out}/fc.json"
+         -DFILE_TO_MATCH=${out}/fc.json "-DFILE_MATCHES=\"maxDepth\": 100,"
+         -P ${expect})
 quartet_cli_test(refuses_overwrite 2 "already exists"
                  ${render} ${scenes}/cornell-box.gltf --spp 1 --width 8 --height 8 --out ${out}/pt)
 set_tests_properties(cli.refuses_overwrite PROPERTIES DEPENDS cli.render_pt)
