@@ -1,0 +1,181 @@
+// Scenes made in Blender 3.4 and exported by its own glTF exporter (assets/blender, made by
+// tools/blender/make_scenes.py with their Cycles references) render as Cycles renders them:
+// image mean within 5% (issue 12's criterion) and the mean over the pixels of every object
+// within 10%, for the path tracer and the photon methods. The script makes the two renderers'
+// models agree (its header says how: Lambert for specular-0 surfaces, one-sided emitters as closed
+// boxes, delta lights, glTF's absorption coefficient in Cycles' terms); what differs is listed
+// in assets/blender/README.md.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "integrator/path_tracer.h"
+#include "integrator/photon_integrator.h"
+#include "io/exr_io.h"
+#include "scene/camera_select.h"
+#include "scene/embree_bvh.h"
+#include "scene/gltf_loader.h"
+
+namespace quartet {
+namespace {
+
+constexpr int kWidth = 160, kHeight = 90;  // the Cycles references' size (16:9)
+
+struct BlenderScene {
+  Scene scene;
+  std::unique_ptr<EmbreeBvh> bvh;
+  Camera camera;
+  Image cycles;
+  explicit BlenderScene(const std::string& name)
+      : scene(loadGltfScene(std::string(QUARTET_ASSETS_DIR) + "/blender/" + name + ".glb")),
+        bvh(std::make_unique<EmbreeBvh>(scene)),
+        camera(selectCamera(scene, "", nullptr)),
+        cycles(readExr(std::string(QUARTET_ASSETS_DIR) + "/blender/" + name + ".cycles.exr")) {}
+};
+
+const BlenderScene& blenderScene(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<BlenderScene>> loaded;
+  auto& slot = loaded[name];
+  if (!slot) slot = std::make_unique<BlenderScene>(name);
+  return *slot;
+}
+
+// Mean of the three channels over the pixels where mask[p] is true.
+double maskedMean(const std::vector<float>& rgb, const std::vector<int>& label, int which) {
+  double sum = 0;
+  size_t n = 0;
+  for (size_t p = 0; p < label.size(); ++p)
+    if (which < 0 || label[p] == which) {
+      sum += rgb[3 * p] + rgb[3 * p + 1] + rgb[3 * p + 2];
+      ++n;
+    }
+  return n ? sum / (3.0 * n) : 0.0;
+}
+
+// The material each pixel's centre ray hits first (−1: nothing): an object-by-object view of
+// the image in which a wrong absorption, light or texture shows undiluted by the rest.
+std::vector<int> firstHitMaterials(const BlenderScene& bs) {
+  std::vector<int> label(size_t(kWidth) * kHeight, -1);
+  const float aspect = float(kWidth) / float(kHeight);
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const Ray ray = bs.camera.generateRay({(x + 0.5f) / kWidth, (y + 0.5f) / kHeight}, aspect);
+      RayHit hit;
+      if (bs.bvh->intersect(ray, &hit))
+        label[size_t(y) * kWidth + x] = int(bs.scene.triMaterial[hit.triangle]);
+    }
+  return label;
+}
+
+// Tolerances: the model differences the script could not remove are below 1% of the mean
+// (measured: every method within 0.4% on both scenes), the Cycles references' own noise at
+// 4096 samples is below 0.1%; per object, measured, pt lies within 2.3% of Cycles at 64 spp and
+// the photon methods within 4.7% after 20 iterations × 2·10⁴ paths (their early radii blur light
+// across an object's silhouette: the glass spheres, the cubes). 5% for the image and 10% per object
+// (≥ 100 pixels) therefore fail on a model or unit error (a light 683× too bright, absorption
+// ignored — the tinted sphere then reads 1.5–1.6× Cycles — a mirrored camera) and on nothing else.
+void expectMatchesCycles(const BlenderScene& bs, const std::vector<float>& rgb,
+                         const std::string& what) {
+  ASSERT_EQ(bs.cycles.width, kWidth);
+  ASSERT_EQ(bs.cycles.height, kHeight);
+  ASSERT_EQ(rgb.size(), bs.cycles.rgb.size());
+  for (float v : rgb) ASSERT_TRUE(std::isfinite(v) && v >= 0.f) << what;
+  const std::vector<int> label = firstHitMaterials(bs);
+  const double mean = maskedMean(rgb, label, -1), ref = maskedMean(bs.cycles.rgb, label, -1);
+  EXPECT_NEAR(mean / ref, 1.0, 0.05) << what << ": image mean " << mean << ", Cycles " << ref;
+  for (size_t m = 0; m < bs.scene.materials.size(); ++m) {
+    if (std::count(label.begin(), label.end(), int(m)) < 100) continue;
+    const double q = maskedMean(rgb, label, int(m)), r = maskedMean(bs.cycles.rgb, label, int(m));
+    EXPECT_NEAR(q / r, 1.0, 0.10) << what << ": pixels of '" << bs.scene.materials[m].name << "' "
+                                  << q << ", Cycles " << r;
+  }
+}
+
+std::vector<float> renderPt(const BlenderScene& bs) {
+  PathTracerSettings s;
+  s.width = kWidth;
+  s.height = kHeight;
+  s.seed = 11;
+  PathTracer pt(bs.scene, *bs.bvh, bs.camera, s);
+  for (int i = 0; i < 64; ++i) pt.renderPass();
+  return pt.film().meanRgb();
+}
+
+std::vector<float> renderPhotons(const BlenderScene& bs, const std::string& method) {
+  PhotonSettings s;
+  s.method = method;
+  s.width = kWidth;
+  s.height = kHeight;
+  s.photonsPerIteration = 20000;
+  s.seedCandidates = 2000;
+  s.seed = 12;
+  s.threads = 2;
+  PhotonIntegrator integrator(bs.scene, *bs.bvh, bs.camera, s);
+  for (int i = 0; i < 20; ++i) integrator.runIteration();
+  return integrator.radiance();
+}
+
+class BlenderScenes : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BlenderScenes, PathTracerMatchesCycles) {
+  const BlenderScene& bs = blenderScene(GetParam());
+  expectMatchesCycles(bs, renderPt(bs), "pt");
+}
+
+TEST_P(BlenderScenes, PhotonMethodsMatchCycles) {
+  const BlenderScene& bs = blenderScene(GetParam());
+  for (const char* method : {"sppm", "fourchain"})
+    expectMatchesCycles(bs, renderPhotons(bs, method), method);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, BlenderScenes,
+                         ::testing::Values("blender-lights", "blender-glass"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+// What the exporter wrote reaches Quartet as each feature: the three punctual light kinds in
+// watts (Blender's 200 W point light: 200·683/(4π) cd in the file, 200 W read back), the
+// emitting box, the checker texture, one mesh drawn by three nodes under a rotated and scaled
+// parent, the smooth sphere's interpolated normals, the 16:9 camera, glass with and without
+// KHR_materials_volume.
+TEST(BlenderLights, EveryExportedFeatureIsRead) {
+  const Scene& s = blenderScene("blender-lights").scene;
+  EXPECT_TRUE(s.effects.has(Effect::PointLights));
+  EXPECT_TRUE(s.effects.has(Effect::SpotLights));
+  EXPECT_TRUE(s.effects.has(Effect::DirectionalLights));
+  EXPECT_TRUE(s.effects.has(Effect::AreaLights));
+  EXPECT_TRUE(s.effects.has(Effect::Textures));
+  EXPECT_TRUE(s.effects.ignoredExtensions.empty());
+  float pointPower = 0.f;
+  for (const Light& l : s.lights)
+    if (l.kind == LightKind::Point) pointPower = l.power;
+  EXPECT_NEAR(pointPower, 200.f, 0.5f);
+  // Floor and wall (2 + 2), the 48 × 24 UV sphere (48·22·2 + 2·48), the emitting box (12) and
+  // the one cube mesh (12) under each of its three nodes.
+  EXPECT_EQ(s.triangles.size(), 4u + 2208u + 12u + 3u * 12u);
+  ASSERT_EQ(s.cameras.size(), 1u);
+  EXPECT_NEAR(s.cameras[0].aspectRatio, 16.f / 9.f, 1e-4f);
+}
+
+TEST(BlenderGlass, TransmissionWithAndWithoutVolumeIsRead) {
+  const Scene& s = blenderScene("blender-glass").scene;
+  EXPECT_TRUE(s.effects.has(Effect::DeltaRefraction));
+  EXPECT_TRUE(s.effects.has(Effect::Absorption));
+  int absorbing = 0, clear = 0;
+  for (const Material& m : s.materials)
+    if (m.transmission > 0.f) (m.absorbs() ? absorbing : clear)++;
+  EXPECT_EQ(absorbing, 1);
+  EXPECT_EQ(clear, 1);
+}
+
+}  // namespace
+}  // namespace quartet

@@ -1,0 +1,326 @@
+# Builds Quartet's Blender test scenes, exports each with Blender's own glTF exporter and renders
+# its Cycles reference (issue 12). Blender is needed only to regenerate them; the .glb files and
+# references in assets/blender/ are committed and the tests read those.
+#
+#   blender -b --factory-startup --python tools/blender/make_scenes.py -- assets/blender [SAMPLES]
+#
+# (Debian's blender 3.4.1; about 2 minutes on two cores at the default 4096 samples.)
+#
+# Where Cycles and Quartet agree, and how the script makes them agree:
+# - Surfaces are built with the Principled BSDF, which is what the exporter understands. For the
+#   Cycles render each Principled node is then replaced by the closure the glTF material means:
+#   a Diffuse BSDF for specular-0 dielectrics (Principled's diffuse is Burley's, not Lambert's),
+#   a Glass BSDF for transmission 1, roughness 0. Emission (colour × strength) is kept as is.
+# - Emitting meshes are closed boxes with a black base colour: a Blender emitter emits from both
+#   faces, glTF's from the front only; the inner faces then light only the box's own black
+#   inside.
+# - Point and spot lights have radius 0 and the sun angle 0 (delta lights, as in glTF); the
+#   world is black; the light-path clamps are off, the bounce limits 64, the pixel filter a box.
+# - Absorption: glTF's KHR_materials_volume attenuates by exp(−ln(1/C)·d/D) (C the attenuation
+#   colour, D its distance), Cycles' Volume Absorption by exp(−density·(1 − C)·d); the exporter
+#   writes C and D = 1/density unchanged, so for the render C becomes 1 + ln C (C > 1/e), which
+#   makes the two coefficients equal.
+# - Light reaching the camera only through glass from a delta light (a caustic of a point light)
+#   cannot be found by a path tracer, Cycles included: the glass scene is lit by an emitter.
+import json
+import math
+import os
+import sys
+
+import bpy
+from mathutils import Euler, Vector
+
+argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+OUT = os.path.abspath(argv[0] if argv else "assets/blender")
+SAMPLES = int(argv[1]) if len(argv) > 1 else 4096
+WIDTH, HEIGHT = 160, 90  # a non-square camera (16:9)
+
+
+def reset():
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    scene = bpy.context.scene
+    world = bpy.data.worlds.new("black")
+    world.color = (0.0, 0.0, 0.0)
+    world.use_nodes = True
+    world.node_tree.nodes["Background"].inputs["Strength"].default_value = 0.0
+    scene.world = world
+    return scene
+
+
+def principled(name, base=(0.8, 0.8, 0.8), emission=None, strength=1.0, transmission=0.0,
+               ior=1.5, roughness=0.5, metallic=0.0, texture=None):
+    m = bpy.data.materials.new(name)
+    m.use_nodes = True
+    p = m.node_tree.nodes["Principled BSDF"]
+    p.inputs["Base Color"].default_value = (*base, 1.0)
+    p.inputs["Specular"].default_value = 0.0
+    p.inputs["Roughness"].default_value = roughness
+    p.inputs["Metallic"].default_value = metallic
+    p.inputs["Transmission"].default_value = transmission
+    p.inputs["IOR"].default_value = ior
+    if emission is not None:
+        p.inputs["Emission"].default_value = (*emission, 1.0)
+        p.inputs["Emission Strength"].default_value = strength
+    if texture is not None:
+        t = m.node_tree.nodes.new("ShaderNodeTexImage")
+        t.image = texture
+        t.interpolation = "Closest"
+        m.node_tree.links.new(t.outputs["Color"], p.inputs["Base Color"])
+    return m
+
+
+def add_volume(material, color, density, thickness=1.0):
+    """Absorption inside a transmissive material as Blender's exporter reads it into
+    KHR_materials_volume: a Volume Absorption node (colour → attenuationColor, 1/density →
+    attenuationDistance) and the thickness socket of a "glTF Material Output" node group."""
+    nodes, links = material.node_tree.nodes, material.node_tree.links
+    absorb = nodes.new("ShaderNodeVolumeAbsorption")
+    absorb.inputs["Color"].default_value = (*color, 1.0)
+    absorb.inputs["Density"].default_value = density
+    links.new(absorb.outputs["Volume"], nodes["Material Output"].inputs["Volume"])
+    group = bpy.data.node_groups.get("glTF Material Output")
+    if group is None:
+        group = bpy.data.node_groups.new("glTF Material Output", "ShaderNodeTree")
+        group.inputs.new("NodeSocketFloat", "Thickness")
+    settings = nodes.new("ShaderNodeGroup")
+    settings.node_tree = group
+    settings.inputs["Thickness"].default_value = thickness
+
+
+def checker_image(name, n=8, size=64, a=(0.9, 0.9, 0.9), b=(0.1, 0.1, 0.1)):
+    img = bpy.data.images.new(name, size, size, alpha=False)
+    px = []
+    cell = size // n
+    for y in range(size):
+        for x in range(size):
+            c = a if ((x // cell) + (y // cell)) % 2 == 0 else b
+            px += [*c, 1.0]
+    img.pixels = px
+    img.file_format = "PNG"
+    img.pack()
+    return img
+
+
+def mesh_object(name, material, maker, location=(0, 0, 0), rotation=(0, 0, 0), scale=(1, 1, 1),
+                smooth=False):
+    maker()
+    obj = bpy.context.active_object
+    obj.name = name
+    obj.location = location
+    obj.rotation_euler = Euler(rotation)
+    obj.scale = scale
+    obj.data.materials.append(material)
+    if smooth:
+        bpy.ops.object.shade_smooth()
+    return obj
+
+
+def emitter_box(name, location, size, strength, color=(1.0, 0.95, 0.85)):
+    m = principled(name, base=(0.0, 0.0, 0.0), emission=color, strength=strength, roughness=1.0)
+    return mesh_object(name, m, lambda: bpy.ops.mesh.primitive_cube_add(size=1.0),
+                       location=location, scale=size)
+
+
+def camera(location, target, lens=28.0):
+    bpy.ops.object.camera_add(location=location)
+    cam = bpy.context.active_object
+    direction = Vector(target) - Vector(location)
+    cam.rotation_euler = direction.to_track_quat("-Z", "Y").to_euler()
+    cam.data.lens = lens
+    cam.data.sensor_fit = "AUTO"
+    bpy.context.scene.camera = cam
+    return cam
+
+
+def point_light(name, location, watts, color=(1.0, 1.0, 1.0)):
+    data = bpy.data.lights.new(name, "POINT")
+    data.energy = watts
+    data.color = color
+    data.shadow_soft_size = 0.0
+    obj = bpy.data.objects.new(name, data)
+    obj.location = location
+    bpy.context.collection.objects.link(obj)
+    return obj
+
+
+def spot_light(name, location, target, watts, cone_degrees):
+    data = bpy.data.lights.new(name, "SPOT")
+    data.energy = watts
+    data.shadow_soft_size = 0.0
+    data.spot_size = math.radians(cone_degrees)
+    data.spot_blend = 0.0
+    obj = bpy.data.objects.new(name, data)
+    obj.location = location
+    obj.rotation_euler = (Vector(target) - Vector(location)).to_track_quat("-Z", "Y").to_euler()
+    bpy.context.collection.objects.link(obj)
+    return obj
+
+
+def sun_light(name, direction_euler, strength):
+    data = bpy.data.lights.new(name, "SUN")
+    data.energy = strength
+    data.angle = 0.0
+    obj = bpy.data.objects.new(name, data)
+    obj.rotation_euler = Euler(direction_euler)
+    bpy.context.collection.objects.link(obj)
+    return obj
+
+
+def export(name):
+    path = os.path.join(OUT, name + ".glb")
+    bpy.ops.export_scene.gltf(filepath=path, export_format="GLB", export_lights=True,
+                              export_cameras=True, export_apply=True, export_yup=True)
+    return path
+
+
+def cycles_closures_for_render():
+    """Replaces each Principled BSDF by the closure its glTF material means (see the top)."""
+    for m in bpy.data.materials:
+        if not m.use_nodes:
+            continue
+        nodes, links = m.node_tree.nodes, m.node_tree.links
+        p = nodes.get("Principled BSDF")
+        if p is None:
+            continue
+        out = nodes["Material Output"]
+        base_link = p.inputs["Base Color"].links[0].from_socket if p.inputs["Base Color"].links else None
+        base = tuple(p.inputs["Base Color"].default_value)
+        if p.inputs["Transmission"].default_value >= 1.0:
+            bsdf = nodes.new("ShaderNodeBsdfGlass")
+            bsdf.distribution = "SHARP"
+            bsdf.inputs["IOR"].default_value = p.inputs["IOR"].default_value
+        else:
+            bsdf = nodes.new("ShaderNodeBsdfDiffuse")
+            bsdf.inputs["Roughness"].default_value = 0.0
+        bsdf.inputs["Color"].default_value = base
+        if base_link is not None:
+            links.new(base_link, bsdf.inputs["Color"])
+        strength = p.inputs["Emission Strength"].default_value
+        emission = tuple(p.inputs["Emission"].default_value)
+        shader = bsdf.outputs["BSDF"]
+        if strength > 0.0 and max(emission[:3]) > 0.0:
+            e = nodes.new("ShaderNodeEmission")
+            e.inputs["Color"].default_value = emission
+            e.inputs["Strength"].default_value = strength
+            add = nodes.new("ShaderNodeAddShader")
+            links.new(bsdf.outputs["BSDF"], add.inputs[0])
+            links.new(e.outputs["Emission"], add.inputs[1])
+            shader = add.outputs["Shader"]
+        links.new(shader, out.inputs["Surface"])
+        nodes.remove(p)
+        for absorb in [n for n in nodes if n.bl_idname == "ShaderNodeVolumeAbsorption"]:
+            c = absorb.inputs["Color"].default_value
+            absorb.inputs["Color"].default_value = (*[1.0 + math.log(v) for v in c[:3]], 1.0)
+
+
+def render(name):
+    scene = bpy.context.scene
+    scene.render.engine = "CYCLES"
+    scene.cycles.device = "CPU"
+    scene.cycles.samples = SAMPLES
+    scene.cycles.use_adaptive_sampling = False
+    scene.cycles.use_denoising = False
+    scene.cycles.seed = 7
+    scene.cycles.max_bounces = 64
+    scene.cycles.diffuse_bounces = 64
+    scene.cycles.glossy_bounces = 64
+    scene.cycles.transmission_bounces = 64
+    scene.cycles.transparent_max_bounces = 64
+    scene.cycles.sample_clamp_direct = 0.0
+    scene.cycles.sample_clamp_indirect = 0.0
+    scene.cycles.caustics_reflective = True
+    scene.cycles.caustics_refractive = True
+    scene.cycles.blur_glossy = 0.0
+    scene.cycles.filter_type = "BOX"
+    scene.cycles.filter_width = 1.0
+    scene.render.resolution_x = WIDTH
+    scene.render.resolution_y = HEIGHT
+    scene.render.resolution_percentage = 100
+    scene.render.film_transparent = False
+    scene.view_settings.view_transform = "Standard"
+    scene.render.image_settings.file_format = "OPEN_EXR"
+    scene.render.image_settings.color_depth = "32"
+    scene.render.image_settings.exr_codec = "ZIP"
+    scene.render.image_settings.color_mode = "RGB"
+    scene.render.filepath = os.path.join(OUT, name + ".cycles.exr")
+    bpy.ops.render.render(write_still=True)
+    # A preview for people (sRGB, "Standard" view transform); the tests read the EXR.
+    scene.render.image_settings.file_format = "PNG"
+    scene.render.image_settings.color_depth = "8"
+    bpy.data.images["Render Result"].save_render(filepath=os.path.join(OUT, name + ".cycles.png"))
+
+
+# --- the scenes -------------------------------------------------------------------------------
+
+def floor_and_wall(texture=None):
+    floor = principled("floor", base=(0.8, 0.8, 0.8), roughness=1.0, texture=texture)
+    mesh_object("floor", floor, lambda: bpy.ops.mesh.primitive_plane_add(size=8.0))
+    wall = principled("wall", base=(0.6, 0.55, 0.5), roughness=1.0)
+    mesh_object("wall", wall, lambda: bpy.ops.mesh.primitive_plane_add(size=8.0),
+                location=(0, 3.0, 2.0), rotation=(math.radians(90), 0, 0))
+
+
+def lights_scene():
+    """Point, spot and sun lights, an emitting box, a textured floor, a smooth sphere and three
+    instanced cubes under a rotated and scaled parent, seen by a 16:9 camera."""
+    reset()
+    floor_and_wall(texture=checker_image("checker"))
+    sphere = principled("sphere", base=(0.2, 0.5, 0.8), roughness=1.0)
+    mesh_object("sphere", sphere, lambda: bpy.ops.mesh.primitive_uv_sphere_add(
+        radius=0.6, segments=48, ring_count=24), location=(-1.0, 0.5, 0.6), smooth=True)
+    cube = principled("cube", base=(0.8, 0.3, 0.2), roughness=1.0)
+    parent = bpy.data.objects.new("instances", None)
+    bpy.context.collection.objects.link(parent)
+    parent.location = (1.2, 0.2, 0.0)
+    parent.rotation_euler = Euler((0.0, 0.0, math.radians(30)))
+    parent.scale = (0.8, 0.8, 0.8)
+    first = mesh_object("cube-0", cube, lambda: bpy.ops.mesh.primitive_cube_add(size=0.5),
+                        location=(0.0, 0.0, 0.25))
+    first.parent = parent
+    for i, offset in enumerate([(0.8, 0.0, 0.25), (0.4, 0.7, 0.25)], start=1):
+        inst = first.copy()  # linked duplicate: the same mesh data, one glTF mesh
+        inst.name = "cube-%d" % i
+        inst.location = offset
+        inst.rotation_euler = Euler((0.0, 0.0, math.radians(15 * i)))
+        bpy.context.collection.objects.link(inst)
+        inst.parent = parent
+    emitter_box("panel", location=(0.0, 1.5, 2.6), size=(0.8, 0.4, 0.05), strength=20.0)
+    point_light("point", (1.5, -0.5, 2.0), 200.0)
+    spot_light("spot", (-2.0, -1.0, 3.0), (-1.0, 0.5, 0.0), 300.0, 40.0)
+    sun_light("sun", (math.radians(50), math.radians(10), math.radians(30)), 2.0)
+    camera((0.0, -5.0, 2.2), (0.0, 0.5, 0.6))
+
+
+def glass_scene():
+    """A clear glass sphere (transmission 1, IOR 1.5, no volume), a tinted one that absorbs
+    inside (KHR_materials_volume) and a diffuse one on a diffuse floor, lit by an emitting box."""
+    reset()
+    floor_and_wall()
+    clear = principled("clear-glass", base=(1.0, 1.0, 1.0), transmission=1.0, roughness=0.0, ior=1.5)
+    mesh_object("glass-sphere", clear, lambda: bpy.ops.mesh.primitive_uv_sphere_add(
+        radius=0.45, segments=48, ring_count=24), location=(-1.0, 0.5, 0.45), smooth=True)
+    tinted = principled("tinted-glass", base=(1.0, 1.0, 1.0), transmission=1.0, roughness=0.0, ior=1.5)
+    add_volume(tinted, color=(0.9, 0.6, 0.45), density=1.5)
+    mesh_object("tinted-sphere", tinted, lambda: bpy.ops.mesh.primitive_uv_sphere_add(
+        radius=0.45, segments=48, ring_count=24), location=(0.0, 0.8, 0.45), smooth=True)
+    diffuse = principled("diffuse-sphere", base=(0.7, 0.7, 0.2), roughness=1.0)
+    mesh_object("diffuse-sphere", diffuse, lambda: bpy.ops.mesh.primitive_uv_sphere_add(
+        radius=0.45, segments=48, ring_count=24), location=(1.0, 0.5, 0.45), smooth=True)
+    emitter_box("panel", location=(0.0, 0.0, 3.0), size=(1.5, 1.5, 0.05), strength=8.0)
+    camera((0.0, -4.0, 1.8), (0.0, 0.5, 0.5), lens=30.0)
+
+
+SCENES = {"blender-lights": lights_scene, "blender-glass": glass_scene}
+
+os.makedirs(OUT, exist_ok=True)
+manifest = {}
+for name, build in SCENES.items():
+    build()
+    export(name)
+    cycles_closures_for_render()
+    render(name)
+    manifest[name] = {"cyclesSamples": SAMPLES, "width": WIDTH, "height": HEIGHT,
+                      "blender": bpy.app.version_string, "what": " ".join(build.__doc__.split())}
+with open(os.path.join(OUT, "scenes.json"), "w") as f:
+    json.dump(manifest, f, indent=2)
+    f.write("\n")
