@@ -107,7 +107,8 @@ struct CameraTracer {
       const vec3 wo = -ray.d;
       if (hit.light >= 0) L += beta * areaLightLe(scene, hit, wo);
       const Material& material = scene.materials[hit.material];
-      const BsdfParams bsdf = resolveBsdf(material, scene.textures, hit.uv0, hit.uv1);
+      const BsdfParams bsdf =
+          resolveBsdf(material, scene.textures, hit.uv0, hit.uv1, hit.vertexColor);
 
       if (!bsdfIsDeltaOnly(bsdf)) {
         if (depth + 1 > s.maxDepth) {

@@ -62,7 +62,8 @@ struct Tracer {
       if (depth >= s.maxDepth) break;
 
       const Material& material = scene.materials[hit.material];
-      const BsdfParams bsdf = resolveBsdf(material, scene.textures, hit.uv0, hit.uv1);
+      const BsdfParams bsdf =
+          resolveBsdf(material, scene.textures, hit.uv0, hit.uv1, hit.vertexColor);
       const bool deltaOnly = bsdfIsDeltaOnly(bsdf);
 
       // Next-event estimation, weighted against BSDF sampling by the power heuristic.
@@ -94,7 +95,8 @@ struct Tracer {
       lastP = hit.p;
       etaScale *= bs.etaRel * bs.etaRel;
       if constexpr (kAbsorption) {
-        if (bs.lobe & kLobeTransmission) medium = hit.frontFace && material.absorbs() ? &material : nullptr;
+        if (bs.lobe & kLobeTransmission)
+          medium = hit.frontFace && material.absorbs() ? &material : nullptr;
       }
 
       // Russian roulette on the throughput with the 1/η² radiance scaling undone, so paths
@@ -140,31 +142,33 @@ void PathTracer::renderPass() {
   Tracer tracer{scene_, bvh_, settings_};
 
   impl_->arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY), [&](const tbb::blocked_range<int>& r) {
-      enableFlushToZero();
-      TileCounters counters;
-      for (int tile = r.begin(); tile != r.end(); ++tile) {
-        const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
-        for (int y = y0; y < glm::min(y0 + kTileSize, h); ++y)
-          for (int x = x0; x < glm::min(x0 + kTileSize, w); ++x) {
-            const size_t pixel = static_cast<size_t>(y) * w + x;
-            Rng rng(hashIndices(settings_.seed, kPathTracerStream, pixel, pass));
-            const float jx = rng.uniform(), jy = rng.uniform();  // sequenced: argument order is unspecified
-            const vec2 film((x + jx) / w, (y + jy) / h);
-            const Ray ray = camera_.generateRay(film, aspect);
-            vec3 L = absorption ? tracer.radiance<true>(ray, rng, counters)
-                                : tracer.radiance<false>(ray, rng, counters);
-            if (!isFinite(L) || L.x < 0.f || L.y < 0.f || L.z < 0.f) {
-              ++counters.dropped;  // never let a NaN reach the film; counted and reported
-              continue;
-            }
-            film_.add(pixel, L);
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, tilesX * tilesY), [&](const tbb::blocked_range<int>& r) {
+          enableFlushToZero();
+          TileCounters counters;
+          for (int tile = r.begin(); tile != r.end(); ++tile) {
+            const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
+            for (int y = y0; y < glm::min(y0 + kTileSize, h); ++y)
+              for (int x = x0; x < glm::min(x0 + kTileSize, w); ++x) {
+                const size_t pixel = static_cast<size_t>(y) * w + x;
+                Rng rng(hashIndices(settings_.seed, kPathTracerStream, pixel, pass));
+                const float jx = rng.uniform(),
+                            jy = rng.uniform();  // sequenced: argument order is unspecified
+                const vec2 film((x + jx) / w, (y + jy) / h);
+                const Ray ray = camera_.generateRay(film, aspect);
+                vec3 L = absorption ? tracer.radiance<true>(ray, rng, counters)
+                                    : tracer.radiance<false>(ray, rng, counters);
+                if (!isFinite(L) || L.x < 0.f || L.y < 0.f || L.z < 0.f) {
+                  ++counters.dropped;  // never let a NaN reach the film; counted and reported
+                  continue;
+                }
+                film_.add(pixel, L);
+              }
           }
-      }
-      rays += counters.rays;
-      shadowRays += counters.shadowRays;
-      dropped += counters.dropped;
-    });
+          rays += counters.rays;
+          shadowRays += counters.shadowRays;
+          dropped += counters.dropped;
+        });
   });
   film_.addSamplesPerPixel(1);
   stats_.samples += static_cast<uint64_t>(w) * h;

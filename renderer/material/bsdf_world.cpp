@@ -29,16 +29,27 @@ vec3 projected(vec3 f, const HitCosines& c, TransportMode mode) {
 
 }  // namespace
 
-BsdfParams resolveBsdf(const Material& m, const std::vector<Texture>& textures, vec2 uv0,
-                       vec2 uv1) {
+BsdfParams resolveBsdf(const Material& m, const std::vector<Texture>& textures, vec2 uv0, vec2 uv1,
+                       vec3 vertexColor) {
+  auto lookup = [&](const TextureSlot& slot) {
+    return static_cast<size_t>(slot.texture) < textures.size()
+               ? textures[slot.texture].lookup(slot.uv(uv0, uv1))
+               : vec3(1.f);
+  };
   BsdfParams p;
   p.kind = m.kind;
-  vec3 base = m.baseColor;
-  if (m.baseColorTexture >= 0 && static_cast<size_t>(m.baseColorTexture) < textures.size())
-    base *= textures[m.baseColorTexture].lookup(m.baseColorTexCoord == 0 ? uv0 : uv1);
+  // glTF: base colour = factor × texture × COLOR_0.
+  vec3 base = m.baseColor * vertexColor;
+  if (m.baseColorTexture.present()) base *= lookup(m.baseColorTexture);
   p.baseColor = glm::clamp(base, 0.f, 1.f);
-  p.metallic = glm::clamp(m.metallic, 0.f, 1.f);
-  float roughness = glm::clamp(m.roughness, 0.f, 1.f);
+  float metallic = m.metallic, roughness = m.roughness;
+  if (m.metallicRoughnessTexture.present()) {
+    const vec3 mr = lookup(m.metallicRoughnessTexture);
+    roughness *= mr.y;  // glTF: roughness in G, metalness in B
+    metallic *= mr.z;
+  }
+  p.metallic = glm::clamp(metallic, 0.f, 1.f);
+  roughness = glm::clamp(roughness, 0.f, 1.f);
   p.alpha = roughness * roughness;
   switch (m.kind) {
     case MaterialKind::Plastic:

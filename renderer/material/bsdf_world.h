@@ -21,10 +21,13 @@
 
 namespace quartet {
 
-// Per-hit parameters: baseColor × the baseColor texture at its TEXCOORD set (when the material
-// has one), alpha = max(roughness², kDeltaAlpha) for the glossy kinds (roughness² otherwise),
-// eta = ior, the remaining factors copied and clamped to their glTF ranges.
-BsdfParams resolveBsdf(const Material& m, const std::vector<Texture>& textures, vec2 uv0, vec2 uv1);
+// Per-hit parameters: baseColor × the baseColor texture (at its TEXCOORD set, through its
+// KHR_texture_transform) × the vertex colour COLOR_0; metallic and roughness × the B and G
+// channels of the metallic-roughness texture; alpha = max(roughness², kDeltaAlpha) for the
+// glossy kinds (roughness² otherwise), eta = ior, the remaining factors copied and clamped to
+// their glTF ranges.
+BsdfParams resolveBsdf(const Material& m, const std::vector<Texture>& textures, vec2 uv0, vec2 uv1,
+                       vec3 vertexColor = vec3(1.f));
 
 // f(wo, wi) |wi·ns| for world directions (unit, pointing away from hit.p), times the Eq. 5.19
 // factor in Importance mode; 0 for delta lobes and for directions the leak rule rejects.

@@ -50,7 +50,7 @@ int traceLightSubpath(const Scene& scene, const EmbreeBvh& bvh, PrimarySample& u
     if (absorption && medium) beta *= glm::exp(-medium->sigmaA() * rh.t);  // Beer–Lambert
     const vec3 wo = -ray.d;  // towards the light: Importance mode's "wo"
     const Material& m = scene.materials[hit.material];
-    const BsdfParams bsdf = resolveBsdf(m, scene.textures, hit.uv0, hit.uv1);
+    const BsdfParams bsdf = resolveBsdf(m, scene.textures, hit.uv0, hit.uv1, hit.vertexColor);
     if (!bsdfIsDeltaOnly(bsdf)) onVertex(LightVertex{&hit, wo, beta, k});
     if (k == maxDepth) break;
 

@@ -8,6 +8,7 @@ constexpr Effect kAllEffects[] = {
     Effect::DeltaRefraction, Effect::RoughRefraction,  Effect::Absorption,
     Effect::Textures,        Effect::EmissiveTextures, Effect::AreaLights,
     Effect::PointLights,     Effect::SpotLights,       Effect::DirectionalLights,
+    Effect::VertexColors,
 };
 
 }  // namespace
@@ -38,6 +39,8 @@ const char* effectName(Effect e) {
       return "spot-lights";
     case Effect::DirectionalLights:
       return "directional-lights";
+    case Effect::VertexColors:
+      return "vertex-colors";
   }
   return "unknown";
 }

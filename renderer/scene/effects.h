@@ -21,6 +21,7 @@ enum class Effect : uint32_t {
   PointLights = 1u << 9,
   SpotLights = 1u << 10,
   DirectionalLights = 1u << 11,
+  VertexColors = 1u << 12,  // COLOR_0 on some mesh (makeSurfaceHit interpolates it)
 };
 
 struct Effects {

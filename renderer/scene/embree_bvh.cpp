@@ -63,8 +63,9 @@ EmbreeBvh::EmbreeBvh(const Scene& scene) {
                                                         RTC_FORMAT_FLOAT3, 3 * sizeof(float),
                                                         scene.positions.size() + 1));
   std::memcpy(v, scene.positions.data(), scene.positions.size() * sizeof(vec3));
-  auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
-      geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), scene.triangles.size()));
+  auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0,
+                                                             RTC_FORMAT_UINT3, 3 * sizeof(uint32_t),
+                                                             scene.triangles.size()));
   std::memcpy(idx, scene.triangles.data(), scene.triangles.size() * sizeof(uvec3));
   rtcCommitGeometry(geom);
   rtcAttachGeometryByID(scene_, geom, 0);
@@ -119,13 +120,17 @@ SurfaceHit makeSurfaceHit(const Scene& scene, const Ray& ray, const RayHit& hit)
   float len = glm::length(ng);
   ng = len > 0.f ? ng / len : -ray.d;
   h.ng = ng;
-  vec3 ns = b0 * scene.normals[tri.x] + hit.b1 * scene.normals[tri.y] + hit.b2 * scene.normals[tri.z];
+  vec3 ns =
+      b0 * scene.normals[tri.x] + hit.b1 * scene.normals[tri.y] + hit.b2 * scene.normals[tri.z];
   float nsLen = glm::length(ns);
   ns = nsLen > 0.f && std::isfinite(nsLen) ? ns / nsLen : ng;
   if (glm::dot(ns, ng) < 0.f) ns = -ns;  // keep the shading normal on the front side
   h.shading = Frame::fromNormal(ns);
   h.uv0 = b0 * scene.uv0[tri.x] + hit.b1 * scene.uv0[tri.y] + hit.b2 * scene.uv0[tri.z];
   h.uv1 = b0 * scene.uv1[tri.x] + hit.b1 * scene.uv1[tri.y] + hit.b2 * scene.uv1[tri.z];
+  if (!scene.colors.empty())
+    h.vertexColor =
+        b0 * scene.colors[tri.x] + hit.b1 * scene.colors[tri.y] + hit.b2 * scene.colors[tri.z];
   h.frontFace = glm::dot(ray.d, ng) < 0.f;
   return h;
 }

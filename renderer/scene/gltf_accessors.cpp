@@ -207,6 +207,37 @@ std::vector<vec2> readTexcoords(const Context& ctx, int accessorIndex, const std
   return out;
 }
 
+std::vector<vec3> readColors(const Context& ctx, int accessorIndex, const std::string& what) {
+  const tinygltf::Accessor& a = accessorAt(ctx, accessorIndex, what);
+  const int components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
+  if (components != 3 && components != 4)
+    ctx.fail(label(accessorIndex, what) + " must be VEC3 or VEC4, has " +
+             std::to_string(components) + " components");
+  const int t = componentTypeOf(ctx, accessorIndex);
+  const bool allowed =
+      t == TINYGLTF_COMPONENT_TYPE_FLOAT || ((t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                              t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) &&
+                                             a.normalized);
+  if (!allowed)
+    ctx.fail(label(accessorIndex, what) +
+             " must be FLOAT or normalized UNSIGNED_BYTE/UNSIGNED_SHORT, has " +
+             componentTypeName(t) + (a.normalized ? "" : " (not normalized)"));
+  const AccessorView v = viewAccessor(ctx, accessorIndex, what);
+  const size_t size = static_cast<size_t>(componentSize(t));
+  std::vector<vec3> out(v.count);
+  for (size_t i = 0; i < v.count; ++i) {
+    const uint8_t* e = v.element(i);
+    // Alpha (VEC4's fourth value) is coverage, not colour: alpha modes are not supported.
+    out[i] = vec3(readComponent(e, t, true), readComponent(e + size, t, true),
+                  readComponent(e + 2 * size, t, true));
+    if (!isFinite(out[i]))
+      ctx.fail(label(accessorIndex, what) + " has a NaN or infinite value at element " +
+               std::to_string(i));
+    out[i] = glm::clamp(out[i], 0.f, 1.f);
+  }
+  return out;
+}
+
 std::vector<uint32_t> readIndices(const Context& ctx, int accessorIndex, size_t vertexCount,
                                   const std::string& what) {
   expectShape(ctx, accessorIndex, what, 1, "SCALAR");

@@ -34,6 +34,9 @@ std::vector<vec3> readFloatVec3(const Context& ctx, int accessorIndex, const std
 std::vector<vec3> readNormals(const Context& ctx, int accessorIndex, const std::string& what);
 // TEXCOORD_n: FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT, VEC2.
 std::vector<vec2> readTexcoords(const Context& ctx, int accessorIndex, const std::string& what);
+// COLOR_0: FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT, VEC3 or VEC4 (alpha dropped);
+// linear RGB clamped to [0, 1].
+std::vector<vec3> readColors(const Context& ctx, int accessorIndex, const std::string& what);
 // Indices: SCALAR UNSIGNED_BYTE / UNSIGNED_SHORT / UNSIGNED_INT, each < vertexCount.
 std::vector<uint32_t> readIndices(const Context& ctx, int accessorIndex, size_t vertexCount,
                                   const std::string& what);

@@ -20,7 +20,7 @@ struct Context {
   Scene& scene;
   std::set<std::string> warnedOnce;
   int defaultMaterial = -1;           // Scene::materials index, once a primitive needs it
-  std::map<int, int> textureOfImage;  // glTF image → Scene::textures index
+  std::map<int, int> textureOfImage;  // 2 × glTF image + (sRGB ? 1 : 0) → Scene::textures index
 
   [[noreturn]] void fail(const std::string& problem) const { throw SceneError(path, problem); }
   void warn(const std::string& line) { scene.warnings.push_back(line); }

@@ -34,7 +34,8 @@ void addMaterialEffects(const Material& m, Effects& fx) {
   const bool dielectric =
       m.kind == MaterialKind::SmoothDielectric || m.kind == MaterialKind::RoughDielectric;
   if (dielectric && m.absorbs()) fx.add(Effect::Absorption);
-  if (m.baseColorTexture >= 0) fx.add(Effect::Textures);
+  if (m.baseColorTexture.present() || m.metallicRoughnessTexture.present())
+    fx.add(Effect::Textures);
 }
 
 }  // namespace
@@ -46,11 +47,12 @@ void collectEffects(Scene& scene) {
   for (uint32_t m : scene.triMaterial) used[m] = true;
   for (size_t i = 0; i < used.size(); ++i)
     if (used[i]) addMaterialEffects(scene.materials[i], fx);
+  if (!scene.colors.empty()) fx.add(Effect::VertexColors);
   for (const Light& l : scene.lights) {
     switch (l.kind) {
       case LightKind::Area:
         fx.add(Effect::AreaLights);
-        if (scene.materials[scene.triMaterial[l.triangle]].emissiveTexture >= 0)
+        if (scene.materials[scene.triMaterial[l.triangle]].emissiveTexture.present())
           fx.add(Effect::EmissiveTextures);
         break;
       case LightKind::Point:

@@ -101,6 +101,8 @@ void appendPrimitive(Context& ctx, const tinygltf::Primitive& prim, const std::s
       readOptional<vec2>(ctx, prim, "TEXCOORD_0", vertexCount, what, readTexcoords);
   const std::vector<vec2> uv1 =
       readOptional<vec2>(ctx, prim, "TEXCOORD_1", vertexCount, what, readTexcoords);
+  const std::vector<vec3> colors =
+      readOptional<vec3>(ctx, prim, "COLOR_0", vertexCount, what, readColors);
 
   std::vector<uint32_t> indices;
   if (prim.indices >= 0) {
@@ -161,6 +163,15 @@ void appendPrimitive(Context& ctx, const tinygltf::Primitive& prim, const std::s
     }
     // A vertex only on degenerate triangles (or on exactly opposing faces) has no direction.
     s.normals.push_back(len > 0.0 && std::isfinite(len) ? vec3(n / len) : vec3(0.f, 0.f, 1.f));
+  }
+  // COLOR_0 multiplies the base colour (glTF 2.0 §3.7.2.1); Scene::colors exists once any
+  // primitive has it, white for the vertices of the others.
+  if (!colors.empty() || !s.colors.empty()) {
+    s.colors.resize(s.uv0.size(), vec3(1.f));  // the vertices of earlier primitives
+    if (colors.empty())
+      s.colors.insert(s.colors.end(), vertexCount, vec3(1.f));
+    else
+      s.colors.insert(s.colors.end(), colors.begin(), colors.end());
   }
   for (size_t i = 0; i < vertexCount; ++i) {
     vec2 t0 = uv0.empty() ? vec2(0.f) : uv0[i];

@@ -45,7 +45,8 @@ void addAreaLights(Context& ctx) {
     l.area = triangleArea(s, s.triangles[t]);
     l.intensity = m.emission;
     // Flux of a one-sided Lambertian emitter: Φ = π·A·L (L averaged over the emissive texture).
-    vec3 average = m.emissiveTexture >= 0 ? s.textures[m.emissiveTexture].average : vec3(1.f);
+    vec3 average =
+        m.emissiveTexture.present() ? s.textures[m.emissiveTexture.texture].average : vec3(1.f);
     l.power = luminance(m.emission * average) * l.area * kPi;
     s.triLight[t] = static_cast<int32_t>(s.lights.size());
     s.lights.push_back(l);

@@ -53,6 +53,8 @@ MaterialKind chooseKind(Context& ctx, const Material& m, const std::string& what
                " is treated as fully transmissive (Quartet has no partial transmission)");
     return m.alpha() < kDeltaAlpha ? MaterialKind::SmoothDielectric : MaterialKind::RoughDielectric;
   }
+  // A metalness texture makes metallic vary over the surface: MetalMix covers every value.
+  if (m.metallicRoughnessTexture.present() && m.metallic > 0.f) return MaterialKind::MetalMix;
   if (m.metallic >= 1.f)
     return m.alpha() < kDeltaAlpha ? MaterialKind::Mirror : MaterialKind::Conductor;
   if (m.metallic > 0.f) return MaterialKind::MetalMix;
@@ -116,12 +118,10 @@ Material convertMaterial(Context& ctx, const tinygltf::Material& gm, int index) 
       !std::isfinite(m.thickness) || !isFinite(m.attenuationColor))
     ctx.fail(what + ": an extension parameter is not finite");
 
-  m.baseColorTexture = sceneTextureFor(ctx, pbr.baseColorTexture, what + " baseColorTexture");
-  m.baseColorTexCoord = texCoordSet(ctx, pbr.baseColorTexture, what);
-  m.emissiveTexture = sceneTextureFor(ctx, gm.emissiveTexture, what + " emissiveTexture");
-  m.emissiveTexCoord = texCoordSet(ctx, gm.emissiveTexture, what);
-  if (pbr.metallicRoughnessTexture.index >= 0)
-    ctx.warnOnce("metallicRoughnessTexture is ignored (factors used alone)");
+  m.baseColorTexture = textureSlotFor(ctx, pbr.baseColorTexture, what + " baseColorTexture", true);
+  m.emissiveTexture = textureSlotFor(ctx, gm.emissiveTexture, what + " emissiveTexture", true);
+  m.metallicRoughnessTexture =
+      textureSlotFor(ctx, pbr.metallicRoughnessTexture, what + " metallicRoughnessTexture", false);
   if (gm.normalTexture.index >= 0) ctx.warnOnce("normalTexture is ignored");
   if (gm.occlusionTexture.index >= 0) ctx.warnOnce("occlusionTexture is ignored");
   if (gm.alphaMode != "OPAQUE")

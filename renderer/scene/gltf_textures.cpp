@@ -1,7 +1,9 @@
 #include "scene/gltf_textures.h"
 
 #include <array>
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace quartet::gltf {
 namespace {
@@ -16,7 +18,7 @@ const std::array<float, 256>& srgb8ToLinear() {
   return table;
 }
 
-Texture decodeImage(const Context& ctx, const tinygltf::Image& image, int index) {
+Texture decodeImage(const Context& ctx, const tinygltf::Image& image, int index, bool srgb) {
   const std::string what =
       describeObject("image", index, image.name.empty() ? image.uri : image.name);
   if (image.image.empty() || image.width <= 0 || image.height <= 0)
@@ -38,10 +40,10 @@ Texture decodeImage(const Context& ctx, const tinygltf::Image& image, int index)
   const uint8_t* src = image.image.data();
   auto channel = [&](size_t pixel, int c) -> float {
     const size_t at = (pixel * channels + c) * bytesPerChannel;
-    if (bytesPerChannel == 1) return lut[src[at]];
+    if (bytesPerChannel == 1) return srgb ? lut[src[at]] : src[at] / 255.f;
     uint16_t v;
     std::memcpy(&v, src + at, 2);  // stb_image returns 16-bit samples in native byte order
-    return srgbToLinear(v / 65535.f);
+    return srgb ? srgbToLinear(v / 65535.f) : v / 65535.f;
   };
   glm::dvec3 sum(0.0);
   for (size_t p = 0; p < pixels; ++p) {
@@ -57,13 +59,12 @@ Texture decodeImage(const Context& ctx, const tinygltf::Image& image, int index)
 
 }  // namespace
 
-int sceneTextureFor(Context& ctx, const tinygltf::TextureInfo& info, const std::string& what) {
+int sceneTextureFor(Context& ctx, const tinygltf::TextureInfo& info, const std::string& what,
+                    bool srgb) {
   if (info.index < 0) return -1;
   const auto& model = ctx.model;
   if (static_cast<size_t>(info.index) >= model.textures.size())
     ctx.fail(what + " refers to texture " + std::to_string(info.index) + ", which does not exist");
-  if (info.extensions.count("KHR_texture_transform"))
-    ctx.recordIgnoredExtension("KHR_texture_transform");
   const tinygltf::Texture& texture = model.textures[info.index];
   if (texture.source < 0 || static_cast<size_t>(texture.source) >= model.images.size())
     ctx.fail(describeObject("texture", info.index, texture.name) + " has no usable image source");
@@ -73,12 +74,60 @@ int sceneTextureFor(Context& ctx, const tinygltf::TextureInfo& info, const std::
         sampler.wrapT != TINYGLTF_TEXTURE_WRAP_REPEAT)
       ctx.warnOnce("texture wrap modes other than REPEAT are treated as REPEAT");
   }
-  auto cached = ctx.textureOfImage.find(texture.source);
+  // One Scene texture per image and encoding (an image could serve as colour and as data).
+  const int key = 2 * texture.source + (srgb ? 1 : 0);
+  auto cached = ctx.textureOfImage.find(key);
   if (cached != ctx.textureOfImage.end()) return cached->second;
   const int sceneIndex = static_cast<int>(ctx.scene.textures.size());
-  ctx.scene.textures.push_back(decodeImage(ctx, model.images[texture.source], texture.source));
-  ctx.textureOfImage.emplace(texture.source, sceneIndex);
+  ctx.scene.textures.push_back(
+      decodeImage(ctx, model.images[texture.source], texture.source, srgb));
+  ctx.textureOfImage.emplace(key, sceneIndex);
   return sceneIndex;
+}
+
+namespace {
+
+double numberAt(const tinygltf::Value& v, int i) {
+  return v.IsArray() && v.ArrayLen() > static_cast<size_t>(i) && v.Get(i).IsNumber()
+             ? v.Get(i).GetNumberAsDouble()
+             : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+TextureSlot textureSlotFor(Context& ctx, const tinygltf::TextureInfo& info, const std::string& what,
+                           bool srgb) {
+  TextureSlot slot;
+  slot.texture = sceneTextureFor(ctx, info, what, srgb);
+  if (slot.texture < 0) return slot;
+  slot.texCoord = texCoordSet(ctx, info, what);
+  auto it = info.extensions.find("KHR_texture_transform");
+  if (it == info.extensions.end() || !it->second.IsObject()) return slot;
+  const tinygltf::Value& t = it->second;
+  // uv' = T·R·S·uv with R = [cos r, sin r; −sin r, cos r] (the extension's definition).
+  glm::dvec2 offset(0.0), scale(1.0);
+  double rotation = 0.0;
+  if (t.Has("offset")) offset = {numberAt(t.Get("offset"), 0), numberAt(t.Get("offset"), 1)};
+  if (t.Has("scale")) scale = {numberAt(t.Get("scale"), 0), numberAt(t.Get("scale"), 1)};
+  if (t.Has("rotation") && t.Get("rotation").IsNumber())
+    rotation = t.Get("rotation").GetNumberAsDouble();
+  if (!std::isfinite(offset.x) || !std::isfinite(offset.y) || !std::isfinite(scale.x) ||
+      !std::isfinite(scale.y) || !std::isfinite(rotation))
+    ctx.fail(what + ": KHR_texture_transform offset, rotation and scale must be finite numbers");
+  if (t.Has("texCoord") && t.Get("texCoord").IsInt()) {
+    const int set = t.Get("texCoord").GetNumberAsInt();
+    if (set == 0 || set == 1)
+      slot.texCoord = set;
+    else
+      ctx.warn(what + ": KHR_texture_transform texCoord " + std::to_string(set) +
+               " is not supported; TEXCOORD_" + std::to_string(slot.texCoord) + " used instead");
+  }
+  const double c = std::cos(rotation), s = std::sin(rotation);
+  slot.row0 = vec2(c * scale.x, s * scale.y);
+  slot.row1 = vec2(-s * scale.x, c * scale.y);
+  slot.offset = vec2(offset);
+  slot.transformed = true;
+  return slot;
 }
 
 int texCoordSet(Context& ctx, const tinygltf::TextureInfo& info, const std::string& what) {

@@ -30,12 +30,14 @@ TrianglePoint pointOnTriangle(const Scene& scene, uint32_t t, vec2 u) {
 vec3 emittedRadiance(const Scene& scene, const Light& l, vec2 uv0, vec2 uv1) {
   const Material& m = scene.materials[scene.triMaterial[l.triangle]];
   vec3 le = l.intensity;
-  if (m.emissiveTexture >= 0)
-    le *= scene.textures[m.emissiveTexture].lookup(m.emissiveTexCoord == 1 ? uv1 : uv0);
+  if (m.emissiveTexture.present())
+    le *= scene.textures[m.emissiveTexture.texture].lookup(m.emissiveTexture.uv(uv0, uv1));
   return le;
 }
 
-float sceneRadius(const Scene& scene) { return 0.5f * glm::length(scene.bounds.diagonal()); }
+float sceneRadius(const Scene& scene) {
+  return 0.5f * glm::length(scene.bounds.diagonal());
+}
 
 }  // namespace
 
@@ -84,7 +86,8 @@ bool sampleLightLi(const Scene& scene, vec3 ref, float uLight, vec2 u, LightLiSa
     }
     case LightKind::Directional: {
       out->wi = -l.direction;
-      out->pLight = ref + out->wi * (4.f * sceneRadius(scene) + glm::length(ref - scene.bounds.center()));
+      out->pLight =
+          ref + out->wi * (4.f * sceneRadius(scene) + glm::length(ref - scene.bounds.center()));
       out->Li = l.intensity;
       out->pdf = pmf;
       out->delta = true;

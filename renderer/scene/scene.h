@@ -24,6 +24,7 @@ struct Scene {
   std::vector<vec3> normals;  // unit, world space; generated when the file has none
   std::vector<vec2> uv0;      // TEXCOORD_0, (0,0) when absent
   std::vector<vec2> uv1;      // TEXCOORD_1, copies uv0 when absent
+  std::vector<vec3> colors;   // COLOR_0 (RGB, linear); empty when no primitive has one
   std::vector<uvec3> triangles;
   std::vector<uint32_t> triMaterial;
   std::vector<int32_t> triLight;  // index into lights for emissive triangles, −1 otherwise

@@ -52,8 +52,8 @@ inline DeltaChainEnd traceDeltaChain(const LoadedScene& s, vec2 film, float aspe
     RayHit rh;
     if (!s.bvh.intersect(ray, &rh)) return end;
     const SurfaceHit hit = makeSurfaceHit(s.scene, ray, rh);
-    const BsdfParams bsdf =
-        resolveBsdf(s.scene.materials[hit.material], s.scene.textures, hit.uv0, hit.uv1);
+    const BsdfParams bsdf = resolveBsdf(s.scene.materials[hit.material], s.scene.textures, hit.uv0,
+                                        hit.uv1, hit.vertexColor);
     if (!bsdfIsDeltaOnly(bsdf)) {
       end = {true, hit, depth};
       return end;

@@ -180,8 +180,8 @@ TEST(ResolveBsdf, TextureAndParameters) {
   Material m;
   m.kind = MaterialKind::Plastic;
   m.baseColor = vec3(0.8f, 0.8f, 0.5f);
-  m.baseColorTexture = 0;
-  m.baseColorTexCoord = 1;
+  m.baseColorTexture.texture = 0;
+  m.baseColorTexture.texCoord = 1;
   m.roughness = 0.01f;
   m.ior = 1.7f;
   m.specularFactor = 0.5f;
@@ -197,11 +197,11 @@ TEST(ResolveBsdf, TextureAndParameters) {
   EXPECT_EQ(p.specularFactor, 0.5f);
   EXPECT_EQ(p.specularColor, m.specularColor);
 
-  m.baseColorTexCoord = 0;
+  m.baseColorTexture.texCoord = 0;
   p = resolveBsdf(m, textures, vec2(0.75f, 0.5f), vec2(0.25f, 0.5f));
   EXPECT_NEAR(p.baseColor.x, 0.8f, 1e-6f);
 
-  m.baseColorTexture = -1;
+  m.baseColorTexture.texture = -1;
   m.kind = MaterialKind::SmoothDielectric;
   m.roughness = 0.02f;
   m.metallic = 1.5f;
@@ -210,12 +210,59 @@ TEST(ResolveBsdf, TextureAndParameters) {
   EXPECT_NEAR(p.alpha, 4e-4f, 1e-9f);  // a delta kind keeps roughness² unclamped
   EXPECT_EQ(p.metallic, 1.f);
 
-  m.baseColorTexture = 3;  // out of range: ignored rather than read out of bounds
+  m.baseColorTexture.texture = 3;  // out of range: ignored rather than read out of bounds
   m.kind = MaterialKind::Conductor;
   m.roughness = 0.5f;
   p = resolveBsdf(m, textures, vec2(0.f), vec2(0.f));
   EXPECT_EQ(p.baseColor, m.baseColor);
   EXPECT_EQ(p.alpha, 0.25f);
+}
+
+// glTF: base colour = factor × texture × COLOR_0; metallic and roughness × the B and G channels
+// of the metallic-roughness texture; KHR_texture_transform maps uv before the lookup.
+TEST(ResolveBsdf, VertexColourMetallicRoughnessTextureAndTransform) {
+  std::vector<Texture> textures(1);
+  textures[0].width = 2;
+  textures[0].height = 1;
+  // Texel 0 (u = 0.25): metallic 0.25, roughness 0.5; texel 1 (u = 0.75): metallic 1, roughness 1.
+  textures[0].texels = {vec3(0.f, 0.5f, 0.25f), vec3(0.f, 1.f, 1.f)};
+  Material m;
+  m.kind = MaterialKind::MetalMix;
+  m.baseColor = vec3(0.5f);
+  m.metallic = 1.f;
+  m.roughness = 0.8f;
+  m.metallicRoughnessTexture.texture = 0;
+  BsdfParams p = resolveBsdf(m, textures, vec2(0.25f, 0.5f), vec2(0.f), vec3(1.f, 0.5f, 0.f));
+  EXPECT_NEAR(p.baseColor.x, 0.5f, 1e-6f);
+  EXPECT_NEAR(p.baseColor.y, 0.25f, 1e-6f);
+  EXPECT_NEAR(p.baseColor.z, 0.f, 1e-6f);
+  EXPECT_NEAR(p.metallic, 0.25f, 1e-6f);
+  EXPECT_NEAR(p.alpha, 0.4f * 0.4f, 1e-6f);
+  // Offset (0.5, 0), scale 1, rotation 0 moves u = 0.25 to texel 1.
+  m.metallicRoughnessTexture.transformed = true;
+  m.metallicRoughnessTexture.offset = vec2(0.5f, 0.f);
+  p = resolveBsdf(m, textures, vec2(0.25f, 0.5f), vec2(0.f));
+  EXPECT_NEAR(p.metallic, 1.f, 1e-6f);
+  EXPECT_NEAR(p.alpha, 0.8f * 0.8f, 1e-6f);
+}
+
+// The transform as KHR_texture_transform defines it: uv' = T·R·S·uv, R = [cos r, sin r; −sin r,
+// cos r]: with scale (2, 3), R·S·(1, 0) = (2 cos r,
+// −2 sin r) and R·S·(0, 1) = (3 sin r, 3 cos r), then the offset.
+TEST(TextureSlot, AppliesOffsetRotationAndScaleInTheExtensionsOrder) {
+  TextureSlot slot;
+  const float r = 0.5f;
+  slot.row0 = vec2(std::cos(r) * 2.f, std::sin(r) * 3.f);
+  slot.row1 = vec2(-std::sin(r) * 2.f, std::cos(r) * 3.f);
+  slot.offset = vec2(0.1f, 0.2f);
+  slot.transformed = true;
+  const vec2 a = slot.uv(vec2(1.f, 0.f), vec2(9.f));
+  EXPECT_NEAR(a.x, 0.1f + 2.f * std::cos(r), 1e-6f);
+  EXPECT_NEAR(a.y, 0.2f - 2.f * std::sin(r), 1e-6f);
+  slot.texCoord = 1;
+  const vec2 b = slot.uv(vec2(9.f), vec2(0.f, 1.f));
+  EXPECT_NEAR(b.x, 0.1f + 3.f * std::sin(r), 1e-6f);
+  EXPECT_NEAR(b.y, 0.2f + 3.f * std::cos(r), 1e-6f);
 }
 
 }  // namespace

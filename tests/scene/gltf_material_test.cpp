@@ -175,8 +175,9 @@ TEST(GltfMaterial, BaseColorTextureDecodedToLinear) {
   expectVecNear(t.texel(1, 1), vec3(1.f));
   const float meanRed = (0.f + 1.f + srgbToLinear(188.f / 255.f) + 1.f) / 4.f;
   expectVecNear(t.average, {meanRed, 0.25f, 0.25f});
-  EXPECT_EQ(s.materials[0].baseColorTexture, 0);
-  EXPECT_EQ(s.materials[0].baseColorTexCoord, 1);
+  EXPECT_EQ(s.materials[0].baseColorTexture.texture, 0);
+  EXPECT_EQ(s.materials[0].baseColorTexture.texCoord, 1);
+  EXPECT_FALSE(s.materials[0].baseColorTexture.transformed);
 }
 
 TEST(GltfMaterial, SixteenBitAndRgbTextures) {
@@ -193,20 +194,62 @@ TEST(GltfMaterial, SixteenBitAndRgbTextures) {
   expectVecNear(s.textures[1].average, {0.5f, 0.f, 0.5f});
 }
 
-TEST(GltfMaterial, SharedImageDecodedOnceAndTextureTransformRecorded) {
+// One image serves as base colour (with KHR_texture_transform) and emission: decoded once as
+// sRGB; as metallic-roughness data it is decoded again, linearly. The transform reaches the
+// slot as T·R·S (the extension's order) and its texCoord overrides the texture info's.
+TEST(GltfMaterial, SharedImageDecodedOncePerEncodingAndTextureTransformRead) {
   test::GltfBuilder b = test::litBuilder();
   int tex = addPngTexture(b, test::encodePng(2, 2, 4, 8, twoByTwoRgba()));
-  json transformed = {{"index", tex},
-                      {"extensions", {{"KHR_texture_transform", {{"scale", {2, 2}}}}}}};
-  json m = {{"pbrMetallicRoughness", {{"baseColorTexture", transformed}}},
+  const double r = 0.3;
+  json transformed = {
+      {"index", tex},
+      {"extensions",
+       {{"KHR_texture_transform",
+         {{"offset", {0.25, 0.5}}, {"rotation", r}, {"scale", {2, 3}}, {"texCoord", 1}}}}}};
+  json m = {{"pbrMetallicRoughness",
+             {{"baseColorTexture", transformed},
+              {"metallicRoughnessTexture", {{"index", tex}}},
+              {"metallicFactor", 1}}},
             {"emissiveTexture", {{"index", tex}}},
             {"emissiveFactor", {1, 1, 1}}};
   Scene s = loadMaterials({m}, "shared-image", b);
-  EXPECT_EQ(s.textures.size(), 1u);
-  EXPECT_EQ(s.materials[0].baseColorTexture, 0);
-  EXPECT_EQ(s.materials[0].emissiveTexture, 0);
-  const auto& ignored = s.effects.ignoredExtensions;
-  EXPECT_NE(std::find(ignored.begin(), ignored.end(), "KHR_texture_transform"), ignored.end());
+  ASSERT_EQ(s.textures.size(), 2u);
+  const Material& mat = s.materials[0];
+  EXPECT_EQ(mat.baseColorTexture.texture, 0);
+  EXPECT_EQ(mat.emissiveTexture.texture, 0);
+  EXPECT_EQ(mat.metallicRoughnessTexture.texture, 1);
+  // Linear data: the 188 code of texel (0, 1) is 188/255, not its sRGB decoding.
+  EXPECT_NEAR(s.textures[1].texel(0, 1).r, 188.f / 255.f, 1e-6f);
+  EXPECT_EQ(mat.kind, MaterialKind::MetalMix);  // metalness varies over the surface
+  const TextureSlot& t = mat.baseColorTexture;
+  EXPECT_TRUE(t.transformed);
+  EXPECT_EQ(t.texCoord, 1);
+  const vec2 uv = t.uv(vec2(0.f), vec2(1.f, 0.f));
+  EXPECT_NEAR(uv.x, 0.25f + 2.f * std::cos(r), 1e-6f);
+  EXPECT_NEAR(uv.y, 0.5f - 2.f * std::sin(r), 1e-6f);
+  EXPECT_TRUE(s.effects.ignoredExtensions.empty());
+  EXPECT_TRUE(s.effects.has(Effect::Textures));
+}
+
+// COLOR_0 (normalized unsigned bytes, VEC4) multiplies the base colour; meshes without it read
+// white, and the effect is reported.
+TEST(GltfMaterial, VertexColoursAreReadAndReported) {
+  test::GltfBuilder b = test::litBuilder();
+  const int positions = b.addPositions({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
+  const std::vector<uint8_t> rgba = {255, 0, 0,   255, 0,   255, 0,   255,
+                                     0,   0, 255, 255, 255, 255, 255, 255};
+  const int view = b.addBufferView(rgba.data(), rgba.size());
+  const int colors = b.addAccessor(view, /*UNSIGNED_BYTE*/ 5121, 4, "VEC4", 0, /*normalized=*/true);
+  const int indices = b.addIndicesU8({0, 1, 2, 0, 2, 3});
+  b.addNode({{"mesh", b.addMesh({{"POSITION", positions}, {"COLOR_0", colors}}, indices)}});
+  b.addNode({{"mesh", b.addQuadMesh()}, {"translation", {0, 0, -1}}});  // no COLOR_0: white
+  test::rootsAll(b);
+  Scene s = test::load(b, "vertex-colours");
+  ASSERT_EQ(s.colors.size(), s.positions.size());
+  expectVecNear(s.colors[0], {1.f, 0.f, 0.f});
+  expectVecNear(s.colors[2], {0.f, 0.f, 1.f});
+  expectVecNear(s.colors.back(), {1.f, 1.f, 1.f});
+  EXPECT_TRUE(s.effects.has(Effect::VertexColors));
 }
 
 TEST(GltfMaterial, UndecodableTextureIsAnError) {
