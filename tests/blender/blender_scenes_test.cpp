@@ -96,6 +96,32 @@ void expectMatchesCycles(const BlenderScene& bs, const std::vector<float>& rgb,
   }
 }
 
+// relMSE (ε = 1e-2) of the two images after a 5 × 5 box filter (32 × 18 pixels): where things
+// are, not only how bright — a texture transform or a camera taken the wrong way round moves
+// the checker's cells and the sphere's colours to other pixels while every mean stays put.
+// Measured for pt at 64 spp: 0.011 (lights: the noisiest, small bright spot and sun patches),
+// 0.0009 (glass), 0.0005 (textures); with KHR_texture_transform ignored the textures scene
+// gives 0.70. The test asks < 0.02.
+double boxedRelMse(const std::vector<float>& a, const std::vector<float>& b) {
+  constexpr int kBox = 5, w = kWidth / kBox, h = kHeight / kBox;
+  double sum = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c) {
+        double va = 0, vb = 0;
+        for (int dy = 0; dy < kBox; ++dy)
+          for (int dx = 0; dx < kBox; ++dx) {
+            const size_t i = 3 * (size_t(y * kBox + dy) * kWidth + x * kBox + dx) + c;
+            va += a[i];
+            vb += b[i];
+          }
+        va /= kBox * kBox;
+        vb /= kBox * kBox;
+        sum += (va - vb) * (va - vb) / (vb * vb + 1e-2);
+      }
+  return sum / (3.0 * w * h);
+}
+
 std::vector<float> renderPt(const BlenderScene& bs) {
   PathTracerSettings s;
   s.width = kWidth;
@@ -124,7 +150,9 @@ class BlenderScenes : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(BlenderScenes, PathTracerMatchesCycles) {
   const BlenderScene& bs = blenderScene(GetParam());
-  expectMatchesCycles(bs, renderPt(bs), "pt");
+  const std::vector<float> rgb = renderPt(bs);
+  expectMatchesCycles(bs, rgb, "pt");
+  EXPECT_LT(boxedRelMse(rgb, bs.cycles.rgb), 0.02);
 }
 
 TEST_P(BlenderScenes, PhotonMethodsMatchCycles) {
@@ -134,7 +162,7 @@ TEST_P(BlenderScenes, PhotonMethodsMatchCycles) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, BlenderScenes,
-                         ::testing::Values("blender-lights", "blender-glass"),
+                         ::testing::Values("blender-lights", "blender-glass", "blender-textures"),
                          [](const auto& info) {
                            std::string n = info.param;
                            for (char& c : n)
@@ -175,6 +203,18 @@ TEST(BlenderGlass, TransmissionWithAndWithoutVolumeIsRead) {
     if (m.transmission > 0.f) (m.absorbs() ? absorbing : clear)++;
   EXPECT_EQ(absorbing, 1);
   EXPECT_EQ(clear, 1);
+}
+
+// The Mapping node reaches Quartet as KHR_texture_transform, the colour attribute as COLOR_0.
+TEST(BlenderTextures, TextureTransformAndVertexColoursAreRead) {
+  const Scene& s = blenderScene("blender-textures").scene;
+  EXPECT_TRUE(s.effects.has(Effect::VertexColors));
+  EXPECT_TRUE(s.effects.has(Effect::Textures));
+  EXPECT_TRUE(s.effects.ignoredExtensions.empty());
+  bool transformed = false;
+  for (const Material& m : s.materials) transformed |= m.baseColorTexture.transformed;
+  EXPECT_TRUE(transformed);
+  EXPECT_EQ(s.colors.size(), s.positions.size());
 }
 
 }  // namespace

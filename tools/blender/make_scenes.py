@@ -4,7 +4,7 @@
 #
 #   blender -b --factory-startup --python tools/blender/make_scenes.py -- assets/blender [SAMPLES]
 #
-# (Debian's blender 3.4.1; about 2 minutes on two cores at the default 4096 samples.)
+# (Debian's blender 3.4.1; about 2 minutes on two cores for the three scenes at 4096 samples.)
 #
 # Where Cycles and Quartet agree, and how the script makes them agree:
 # - Surfaces are built with the Principled BSDF, which is what the exporter understands. For the
@@ -310,7 +310,45 @@ def glass_scene():
     camera((0.0, -4.0, 1.8), (0.0, 0.5, 0.5), lens=30.0)
 
 
-SCENES = {"blender-lights": lights_scene, "blender-glass": glass_scene}
+def textures_scene():
+    """A checker floor whose texture is scaled, turned and shifted by a Mapping node
+    (KHR_texture_transform), and a smooth sphere coloured by its vertices (COLOR_0), under a
+    point light and an emitting box."""
+    reset()
+    floor = principled("floor", base=(0.8, 0.8, 0.8), roughness=1.0, texture=checker_image("checker"))
+    nodes, links = floor.node_tree.nodes, floor.node_tree.links
+    uv = nodes.new("ShaderNodeTexCoord")
+    mapping = nodes.new("ShaderNodeMapping")
+    mapping.vector_type = "POINT"
+    mapping.inputs["Location"].default_value = (0.3, 0.1, 0.0)
+    mapping.inputs["Rotation"].default_value = (0.0, 0.0, math.radians(25))
+    mapping.inputs["Scale"].default_value = (3.0, 2.0, 1.0)
+    links.new(uv.outputs["UV"], mapping.inputs["Vector"])
+    tex = [n for n in nodes if n.bl_idname == "ShaderNodeTexImage"][0]
+    links.new(mapping.outputs["Vector"], tex.inputs["Vector"])
+    mesh_object("floor", floor, lambda: bpy.ops.mesh.primitive_plane_add(size=8.0))
+    wall = principled("wall", base=(0.6, 0.55, 0.5), roughness=1.0)
+    mesh_object("wall", wall, lambda: bpy.ops.mesh.primitive_plane_add(size=8.0),
+                location=(0, 3.0, 2.0), rotation=(math.radians(90), 0, 0))
+
+    painted = principled("painted", base=(1.0, 1.0, 1.0), roughness=1.0)
+    sphere = mesh_object("painted-sphere", painted, lambda: bpy.ops.mesh.primitive_uv_sphere_add(
+        radius=0.7, segments=48, ring_count=24), location=(0.0, 0.6, 0.7), smooth=True)
+    colors = sphere.data.color_attributes.new("Col", "FLOAT_COLOR", "POINT")
+    for i, v in enumerate(sphere.data.vertices):
+        z = v.co.z / 0.7  # −1 … 1 from pole to pole: red below, blue above, green round the middle
+        colors.data[i].color = (max(0.0, -z), 1.0 - abs(z), max(0.0, z), 1.0)
+    attr = painted.node_tree.nodes.new("ShaderNodeVertexColor")
+    attr.layer_name = "Col"
+    painted.node_tree.links.new(attr.outputs["Color"],
+                                painted.node_tree.nodes["Principled BSDF"].inputs["Base Color"])
+    emitter_box("panel", location=(0.0, 1.0, 2.8), size=(1.0, 0.5, 0.05), strength=15.0)
+    point_light("point", (-1.5, -0.5, 2.0), 150.0)
+    camera((0.0, -4.5, 2.4), (0.0, 0.6, 0.4))
+
+
+SCENES = {"blender-lights": lights_scene, "blender-glass": glass_scene,
+          "blender-textures": textures_scene}
 
 os.makedirs(OUT, exist_ok=True)
 manifest = {}
