@@ -19,7 +19,7 @@ set(QUARTET_ASSET_SET_scenes_NAMES cornell-box cornell-spheres door-ajar caustic
 set(QUARTET_ASSET_SET_hard_OUT hard)
 set(QUARTET_ASSET_SET_hard_DIR ${PROJECT_SOURCE_DIR}/assets/hard)
 set(QUARTET_ASSET_SET_hard_NAMES
-    door-nearly-closed keyhole sealed-light thin-walled-box tiny-bright-light sds light-in-glass-sphere
+    door-nearly-closed keyhole sealed-light thin-walled-box glass-mirror-room tiny-bright-light sds light-in-glass-sphere
     camera-inside-object degenerate-geometry scale-1e-3 scale-1e5 ior-one furnace-spheres tir-trap)
 
 foreach(set ${QUARTET_ASSET_SETS})

@@ -22,6 +22,7 @@ inline constexpr const char* kHardScenes[] = {
     "keyhole",
     "sealed-light",
     "thin-walled-box",
+    "glass-mirror-room",
     "tiny-bright-light",
     "sds",
     "light-in-glass-sphere",

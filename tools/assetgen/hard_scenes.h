@@ -9,6 +9,7 @@ GltfDocument doorNearlyClosed();
 GltfDocument keyhole();
 GltfDocument sealedLight();
 GltfDocument thinWalledBox();
+GltfDocument glassMirrorRoom();
 GltfDocument tinyBrightLight();
 GltfDocument lightInGlassSphere();
 GltfDocument tirTrap();

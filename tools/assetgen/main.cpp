@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
       {"keyhole", ag::keyhole},
       {"sealed-light", ag::sealedLight},
       {"thin-walled-box", ag::thinWalledBox},
+      {"glass-mirror-room", ag::glassMirrorRoom},
       {"tiny-bright-light", ag::tinyBrightLight},
       {"sds", ag::specularDiffuseSpecular},
       {"light-in-glass-sphere", ag::lightInGlassSphere},

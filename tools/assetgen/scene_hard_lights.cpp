@@ -86,6 +86,31 @@ GltfDocument thinWalledBox() {
   return doc;
 }
 
+// Stresses: a gather whose cost grows with the image (issue 11). A closed room with a glass and
+// a mirror sphere (16k triangles each) and a ceiling light; the camera inside sees both, so
+// measurement points seen through them carry footprints magnified by the curved surfaces, and
+// a grid sized by the largest radius makes every photon scan many candidates at high
+// resolution. The bench's performance section measures the light pass's cost per path at 128²,
+// 512² and 1024² here.
+GltfDocument glassMirrorRoom() {
+  GltfDocument doc(
+      "Glass and mirror room: a closed diffuse room with a glass sphere and a mirror sphere seen "
+      "by a camera inside, lit by a ceiling panel.");
+  addRoom(doc, {0.7, 0.7, 0.7}, {0.6, 0.6, 0.6});
+  const int glass = doc.addMaterial(glassMaterial("glass", 1.5));
+  const int mirror = doc.addMaterial(mirrorMaterial("mirror", {0.9, 0.9, 0.9}));
+  const int light = doc.addMaterial(emitterMaterial("ceiling-light", {1.0, 0.95, 0.85}, 15.0));
+  MeshBuilder glassBall, mirrorBall, lamp;
+  glassBall.addUvSphere({-0.55, 0.5, -0.3}, 0.5, 128, 64, Facing::Outward);
+  mirrorBall.addUvSphere({0.6, 0.5, -0.5}, 0.5, 128, 64, Facing::Outward);
+  lamp.addRect({0.0, 2.49, 0.0}, {0.4, 0, 0}, {0, 0, 0.4});
+  doc.addMesh("glass-sphere", glassBall, glass);
+  doc.addMesh("mirror-sphere", mirrorBall, mirror);
+  doc.addMesh("ceiling-light", lamp, light);
+  doc.setCamera({.position = {0.0, 1.2, 1.4}, .target = {0.0, 0.5, -0.4}, .yfov = 1.0});
+  return doc;
+}
+
 // Stresses: dynamic range. A 2 mm square light of radiance 2e8 (seen directly by the camera)
 // lights walls whose radiance is ~30, a range of ~6e6; a glass ball below it focuses it into a
 // floor caustic brighter still. Light sampling divides by an area of 4e-6 m², photon fluxes
