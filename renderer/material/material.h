@@ -57,6 +57,8 @@ struct Material {
   TextureSlot baseColorTexture;          // sRGB; multiplies baseColor
   TextureSlot metallicRoughnessTexture;  // linear; B × metallic, G × roughness
   TextureSlot emissiveTexture;           // sRGB; multiplies emission
+  TextureSlot normalTexture;             // linear; tangent-space normals (scene/normal_map.h)
+  float normalScale = 1.f;               // scales the map's x and y
   bool doubleSided = false;
 
   float alpha() const { return roughness * roughness; }

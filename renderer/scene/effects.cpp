@@ -8,7 +8,7 @@ constexpr Effect kAllEffects[] = {
     Effect::DeltaRefraction, Effect::RoughRefraction,  Effect::Absorption,
     Effect::Textures,        Effect::EmissiveTextures, Effect::AreaLights,
     Effect::PointLights,     Effect::SpotLights,       Effect::DirectionalLights,
-    Effect::VertexColors,
+    Effect::VertexColors,    Effect::NormalMaps,
 };
 
 }  // namespace
@@ -41,6 +41,8 @@ const char* effectName(Effect e) {
       return "directional-lights";
     case Effect::VertexColors:
       return "vertex-colors";
+    case Effect::NormalMaps:
+      return "normal-maps";
   }
   return "unknown";
 }

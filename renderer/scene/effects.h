@@ -22,6 +22,7 @@ enum class Effect : uint32_t {
   SpotLights = 1u << 10,
   DirectionalLights = 1u << 11,
   VertexColors = 1u << 12,  // COLOR_0 on some mesh (makeSurfaceHit interpolates it)
+  NormalMaps = 1u << 13,    // a normal texture (makeSurfaceHit perturbs the shading normal)
 };
 
 struct Effects {

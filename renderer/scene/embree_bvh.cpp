@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "scene/normal_map.h"
+
 namespace quartet {
 namespace {
 
@@ -125,9 +127,11 @@ SurfaceHit makeSurfaceHit(const Scene& scene, const Ray& ray, const RayHit& hit)
   float nsLen = glm::length(ns);
   ns = nsLen > 0.f && std::isfinite(nsLen) ? ns / nsLen : ng;
   if (glm::dot(ns, ng) < 0.f) ns = -ns;  // keep the shading normal on the front side
-  h.shading = Frame::fromNormal(ns);
   h.uv0 = b0 * scene.uv0[tri.x] + hit.b1 * scene.uv0[tri.y] + hit.b2 * scene.uv0[tri.z];
   h.uv1 = b0 * scene.uv1[tri.x] + hit.b1 * scene.uv1[tri.y] + hit.b2 * scene.uv1[tri.z];
+  if (const Material& m = scene.materials[h.material]; m.normalTexture.present())
+    ns = normalMapped(scene, m, tri, ng, ns, h.uv0, h.uv1);
+  h.shading = Frame::fromNormal(ns);
   if (!scene.colors.empty())
     h.vertexColor =
         b0 * scene.colors[tri.x] + hit.b1 * scene.colors[tri.y] + hit.b2 * scene.colors[tri.z];

@@ -36,6 +36,7 @@ void addMaterialEffects(const Material& m, Effects& fx) {
   if (dielectric && m.absorbs()) fx.add(Effect::Absorption);
   if (m.baseColorTexture.present() || m.metallicRoughnessTexture.present())
     fx.add(Effect::Textures);
+  if (m.normalTexture.present()) fx.add(Effect::NormalMaps);
 }
 
 }  // namespace

@@ -122,7 +122,19 @@ Material convertMaterial(Context& ctx, const tinygltf::Material& gm, int index) 
   m.emissiveTexture = textureSlotFor(ctx, gm.emissiveTexture, what + " emissiveTexture", true);
   m.metallicRoughnessTexture =
       textureSlotFor(ctx, pbr.metallicRoughnessTexture, what + " metallicRoughnessTexture", false);
-  if (gm.normalTexture.index >= 0) ctx.warnOnce("normalTexture is ignored");
+  {
+    tinygltf::TextureInfo normal;
+    normal.index = gm.normalTexture.index;
+    normal.texCoord = gm.normalTexture.texCoord;
+    normal.extensions = gm.normalTexture.extensions;
+    m.normalTexture = textureSlotFor(ctx, normal, what + " normalTexture", false);
+    m.normalScale = static_cast<float>(gm.normalTexture.scale);
+    requireFinite(ctx, m.normalScale, what, "normalTexture.scale");
+    if (m.normalTexture.present() && m.normalTexture.transformed)
+      ctx.warnOnce(
+          "KHR_texture_transform on a normal texture moves its lookup but does not rotate its "
+          "tangent frame");
+  }
   if (gm.occlusionTexture.index >= 0) ctx.warnOnce("occlusionTexture is ignored");
   if (gm.alphaMode != "OPAQUE")
     ctx.warnOnce("alphaMode " + gm.alphaMode + " is ignored; surfaces are opaque");

@@ -100,8 +100,9 @@ void expectMatchesCycles(const BlenderScene& bs, const std::vector<float>& rgb,
 // are, not only how bright — a texture transform or a camera taken the wrong way round moves
 // the checker's cells and the sphere's colours to other pixels while every mean stays put.
 // Measured for pt at 64 spp: 0.011 (lights: the noisiest, small bright spot and sun patches),
-// 0.0009 (glass), 0.0005 (textures); with KHR_texture_transform ignored the textures scene
-// gives 0.70. The test asks < 0.02.
+// 0.0009 (glass), 0.0006 (textures); with KHR_texture_transform ignored the textures scene
+// gives 0.70, with its normal map ignored 0.0042. The test asks < 0.02 for lights and < 0.002
+// for the others.
 double boxedRelMse(const std::vector<float>& a, const std::vector<float>& b) {
   constexpr int kBox = 5, w = kWidth / kBox, h = kHeight / kBox;
   double sum = 0;
@@ -152,7 +153,9 @@ TEST_P(BlenderScenes, PathTracerMatchesCycles) {
   const BlenderScene& bs = blenderScene(GetParam());
   const std::vector<float> rgb = renderPt(bs);
   expectMatchesCycles(bs, rgb, "pt");
-  EXPECT_LT(boxedRelMse(rgb, bs.cycles.rgb), 0.02);
+  // The lights scene's small bright spot and sun patches make it the noisiest at 64 spp.
+  const double bound = std::string(GetParam()) == "blender-lights" ? 0.02 : 0.002;
+  EXPECT_LT(boxedRelMse(rgb, bs.cycles.rgb), bound);
 }
 
 TEST_P(BlenderScenes, PhotonMethodsMatchCycles) {
@@ -205,10 +208,12 @@ TEST(BlenderGlass, TransmissionWithAndWithoutVolumeIsRead) {
   EXPECT_EQ(clear, 1);
 }
 
-// The Mapping node reaches Quartet as KHR_texture_transform, the colour attribute as COLOR_0.
-TEST(BlenderTextures, TextureTransformAndVertexColoursAreRead) {
+// The Mapping node reaches Quartet as KHR_texture_transform, the colour attribute as COLOR_0,
+// the Normal Map node as a normal texture.
+TEST(BlenderTextures, TextureTransformVertexColoursAndNormalMapAreRead) {
   const Scene& s = blenderScene("blender-textures").scene;
   EXPECT_TRUE(s.effects.has(Effect::VertexColors));
+  EXPECT_TRUE(s.effects.has(Effect::NormalMaps));
   EXPECT_TRUE(s.effects.has(Effect::Textures));
   EXPECT_TRUE(s.effects.ignoredExtensions.empty());
   bool transformed = false;

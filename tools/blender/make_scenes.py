@@ -87,6 +87,24 @@ def add_volume(material, color, density, thickness=1.0):
     settings.inputs["Thickness"].default_value = thickness
 
 
+def bump_image(name, size=64, periods=4, amplitude=0.6):
+    """A tangent-space normal map of bumps varying along u and v (Non-Color data)."""
+    img = bpy.data.images.new(name, size, size, alpha=False)
+    img.colorspace_settings.name = "Non-Color"
+    px = []
+    k = 2.0 * math.pi * periods
+    for y in range(size):  # Blender's rows run bottom-up: y grows with v_Blender, "up"
+        for x in range(size):
+            u, v = (x + 0.5) / size, (y + 0.5) / size
+            n = Vector((-amplitude * math.cos(k * u), -0.5 * amplitude * math.cos(k * v), 1.0))
+            n.normalize()
+            px += [0.5 * (n.x + 1.0), 0.5 * (n.y + 1.0), 0.5 * (n.z + 1.0), 1.0]
+    img.pixels = px
+    img.file_format = "PNG"
+    img.pack()
+    return img
+
+
 def checker_image(name, n=8, size=64, a=(0.9, 0.9, 0.9), b=(0.1, 0.1, 0.1)):
     img = bpy.data.images.new(name, size, size, alpha=False)
     px = []
@@ -195,6 +213,8 @@ def cycles_closures_for_render():
         bsdf.inputs["Color"].default_value = base
         if base_link is not None:
             links.new(base_link, bsdf.inputs["Color"])
+        if p.inputs["Normal"].links:  # a Normal Map node: the same tangent-space normal
+            links.new(p.inputs["Normal"].links[0].from_socket, bsdf.inputs["Normal"])
         strength = p.inputs["Emission Strength"].default_value
         emission = tuple(p.inputs["Emission"].default_value)
         shader = bsdf.outputs["BSDF"]
@@ -312,8 +332,8 @@ def glass_scene():
 
 def textures_scene():
     """A checker floor whose texture is scaled, turned and shifted by a Mapping node
-    (KHR_texture_transform), and a smooth sphere coloured by its vertices (COLOR_0), under a
-    point light and an emitting box."""
+    (KHR_texture_transform), a wall with a tangent-space normal map of bumps, and a smooth
+    sphere coloured by its vertices (COLOR_0), under a point light and an emitting box."""
     reset()
     floor = principled("floor", base=(0.8, 0.8, 0.8), roughness=1.0, texture=checker_image("checker"))
     nodes, links = floor.node_tree.nodes, floor.node_tree.links
@@ -327,7 +347,15 @@ def textures_scene():
     tex = [n for n in nodes if n.bl_idname == "ShaderNodeTexImage"][0]
     links.new(mapping.outputs["Vector"], tex.inputs["Vector"])
     mesh_object("floor", floor, lambda: bpy.ops.mesh.primitive_plane_add(size=8.0))
-    wall = principled("wall", base=(0.6, 0.55, 0.5), roughness=1.0)
+    wall = principled("bumpy-wall", base=(0.6, 0.55, 0.5), roughness=1.0)
+    bump = wall.node_tree.nodes.new("ShaderNodeTexImage")
+    bump.image = bump_image("bumps", periods=16)
+    bump.interpolation = "Linear"
+    normal_map = wall.node_tree.nodes.new("ShaderNodeNormalMap")
+    normal_map.space = "TANGENT"
+    wall.node_tree.links.new(bump.outputs["Color"], normal_map.inputs["Color"])
+    wall.node_tree.links.new(normal_map.outputs["Normal"],
+                             wall.node_tree.nodes["Principled BSDF"].inputs["Normal"])
     mesh_object("wall", wall, lambda: bpy.ops.mesh.primitive_plane_add(size=8.0),
                 location=(0, 3.0, 2.0), rotation=(math.radians(90), 0, 0))
 
