@@ -90,8 +90,8 @@ GltfDocument thinWalledBox() {
 // a mirror sphere (16k triangles each) and a ceiling light; the camera inside sees both, so
 // measurement points seen through them carry footprints magnified by the curved surfaces, and
 // a grid sized by the largest radius makes every photon scan many candidates at high
-// resolution. The bench's performance section measures the light pass's cost per path at 128²,
-// 512² and 1024² here.
+// resolution. docs/performance.md has its light-pass cost per path at 128², 512² and 1024²
+// (measured with quartet-render; the bench's performance section does not cover it yet).
 GltfDocument glassMirrorRoom() {
   GltfDocument doc(
       "Glass and mirror room: a closed diffuse room with a glass sphere and a mirror sphere seen "
