@@ -24,33 +24,47 @@ bool inserted(const MeasurementPoint& m, float r) {
   return m.valid && r > 0.f && std::isfinite(r);
 }
 
-// The kMaxLargePoints + 1 largest radii seen, in decreasing order (0-padded). The values (not
-// which points hold them) are unique, so any reduction order gives the same array.
-struct LargestRadii {
-  static constexpr int kCount = HashGrid::kMaxLargePoints + 1;
-  std::array<float, kCount> r{};
-  void add(float x) {
-    if (!(x > r[kCount - 1])) return;
-    int i = kCount - 1;
-    for (; i > 0 && r[i - 1] < x; --i) r[i] = r[i - 1];
-    r[i] = x;
-  }
-};
-
 struct PointSummary {
   uint64_t count = 0;
   double radiusSum = 0.0;
   dvec3 lo{std::numeric_limits<double>::infinity()};
   dvec3 hi{-std::numeric_limits<double>::infinity()};
-  LargestRadii largest;
   void join(const PointSummary& o) {
-    for (float x : o.largest.r) largest.add(x);
     count += o.count;
     radiusSum += o.radiusSum;
     lo = glm::min(lo, o.lo);
     hi = glm::max(hi, o.hi);
   }
 };
+
+// Per level: points, insertions and the bounds of the enlarged spheres. Integer sums and
+// min/max, so any reduction order gives the same result.
+struct LevelSummary {
+  std::array<uint64_t, HashGrid::kMaxLevels> points{}, insertions{};
+  std::array<dvec3, HashGrid::kMaxLevels> lo, hi;
+  LevelSummary() {
+    lo.fill(dvec3(std::numeric_limits<double>::infinity()));
+    hi.fill(dvec3(-std::numeric_limits<double>::infinity()));
+  }
+  void join(const LevelSummary& o) {
+    for (int k = 0; k < HashGrid::kMaxLevels; ++k) {
+      points[k] += o.points[k];
+      insertions[k] += o.insertions[k];
+      lo[k] = glm::min(lo[k], o.lo[k]);
+      hi[k] = glm::max(hi[k], o.hi[k]);
+    }
+  }
+};
+
+// The lowest level k whose cell c_0 · 2^k is at least the enlarged diameter 2·rr.
+int levelOf(double rr, double c0) {
+  const double q = 2.0 * rr / c0;
+  if (q <= 1.0) return 0;
+  int e = 0;
+  const double m = std::frexp(q, &e);  // q = m · 2^e, m in [0.5, 1)
+  const int k = m == 0.5 ? e - 1 : e;
+  return std::min(k, HashGrid::kMaxLevels - 1);
+}
 
 // Exclusive prefix sum of v[0..n): calls write(i, Σ_{i' < i} v[i']) for every i, returns the
 // total. Integer sums: the same result for any split, hence any thread count.
@@ -72,18 +86,18 @@ uint64_t exclusiveScan(const std::vector<uint32_t>& v, size_t n, Write&& write) 
 }  // namespace
 
 template <class OnCell>
-void HashGrid::forEachOverlappedCell(vec3 p, float r, OnCell&& onCell) const {
+void HashGrid::forEachOverlappedCell(const Level& level, vec3 p, float r, OnCell&& onCell) const {
   const double rr = static_cast<double>(r) * (1.0 + kRadiusMargin);
   const dvec3 pd(p);
   int64_t lo[3], hi[3];
   for (int a = 0; a < 3; ++a) {
-    lo[a] = cellCoord(pd[a] - rr, a);
-    hi[a] = cellCoord(pd[a] + rr, a);
+    lo[a] = cellCoord(level, pd[a] - rr, a);
+    hi[a] = cellCoord(level, pd[a] + rr, a);
   }
   // Squared distance from p to the cell along one axis, the cell grown by kCellSlack.
   auto axisDistance2 = [&](int a, int64_t i) {
-    const double cellLo = origin_[a] + (static_cast<double>(i) - kCellSlack) * cell_;
-    const double cellHi = origin_[a] + (static_cast<double>(i) + 1.0 + kCellSlack) * cell_;
+    const double cellLo = origin_[a] + (static_cast<double>(i) - kCellSlack) * level.cell;
+    const double cellHi = origin_[a] + (static_cast<double>(i) + 1.0 + kCellSlack) * level.cell;
     const double d = std::max({0.0, cellLo - pd[a], pd[a] - cellHi});
     return d * d;
   };
@@ -100,9 +114,9 @@ void HashGrid::forEachOverlappedCell(vec3 p, float r, OnCell&& onCell) const {
   }
 }
 
-uint64_t HashGrid::countOverlappedCells(vec3 p, float r) const {
+uint64_t HashGrid::countOverlappedCells(const Level& level, vec3 p, float r) const {
   uint64_t n = 0;
-  forEachOverlappedCell(p, r, [&](int64_t, int64_t, int64_t) { ++n; });
+  forEachOverlappedCell(level, p, r, [&](int64_t, int64_t, int64_t) { ++n; });
   return n;
 }
 
@@ -112,10 +126,8 @@ void HashGrid::build(const MeasurementPoints& mps, std::span<const float> radius
   const size_t n = pts.size();
   if (radius.size() != n) throw std::invalid_argument("HashGrid::build: one radius per point");
   stats_ = HashGridStats{};
-  large_.clear();
+  levels_.clear();
   keys_.resize(n);
-  lo_ = vec3(kInfinity);
-  hi_ = vec3(-kInfinity);
 
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kGrain),
@@ -134,7 +146,6 @@ void HashGrid::build(const MeasurementPoints& mps, std::span<const float> radius
             const dvec3 p(pts[j].hit.p);
             const double rr = static_cast<double>(rj) * (1.0 + kRadiusMargin);
             ++s.count;
-            s.largest.add(rj);
             s.radiusSum += rj;
             s.lo = glm::min(s.lo, p - rr);
             s.hi = glm::max(s.hi, p + rr);
@@ -148,55 +159,85 @@ void HashGrid::build(const MeasurementPoints& mps, std::span<const float> radius
     if (summary.count == 0) return;
     if (summary.count >= (1ull << 32)) throw std::length_error("HashGrid: too many points");
 
-    // Cell size (hash_grid.h): 2 × mean radius, grown until at most kMaxLargePoints spheres
-    // are larger than kLargeRadius cells, but never below 2^-30 of the extent.
+    // c_0 (hash_grid.h): 2 × mean radius, but never below 2^-30 of the extent, so that level
+    // 30's cell covers the extent and floor((x − origin)/cell) stays exact enough.
     origin_ = summary.lo;
     const dvec3 extent = summary.hi - summary.lo;
     const double maxExtent = std::max({extent.x, extent.y, extent.z});
-    const double firstSmall = summary.largest.r[LargestRadii::kCount - 1];
-    const double cell =
-        std::max({2.0 * summary.radiusSum / static_cast<double>(summary.count),
-                  firstSmall * (1.0 + kRadiusMargin) / kLargeRadius, maxExtent / kMaxCellsPerAxis});
-    const double largeLimit = kLargeRadius * cell;
-    cell_ = cell;
-    invCell_ = 1.0 / cell;
-    stats_.cellSize = static_cast<float>(cell);
+    const double c0 = std::max(2.0 * summary.radiusSum / static_cast<double>(summary.count),
+                               maxExtent / kMaxCellsPerAxis);
+    stats_.cellSize = static_cast<float>(c0);
     stats_.points = summary.count;
-    // Float bounds rounded outwards, for the early-out test in forEachCandidate.
-    for (int a = 0; a < 3; ++a) {
-      lo_[a] = std::nextafter(static_cast<float>(summary.lo[a]), -kInfinity);
-      hi_[a] = std::nextafter(static_cast<float>(summary.hi[a]), kInfinity);
+    std::array<Level, kMaxLevels> all;
+    for (int k = 0; k < kMaxLevels; ++k) {
+      all[k].cell = std::ldexp(c0, k);
+      all[k].invCell = 1.0 / all[k].cell;
+      all[k].index = static_cast<uint32_t>(k);
     }
 
-    // The large points: a sequential scan, so the list comes out in increasing index.
-    auto large = [&](size_t j) {
-      return static_cast<double>(radius[j]) * (1.0 + kRadiusMargin) > largeLimit;
-    };
-    for (size_t j = 0; j < n; ++j)
-      if (inserted(pts[j], radius[j]) && large(j)) large_.push_back(static_cast<uint32_t>(j));
-    stats_.largePoints = large_.size();
-    auto celled = [&](size_t j) { return inserted(pts[j], radius[j]) && !large(j); };
-
-    // Counting sort, pass 1: cells per point, prefix-summed into each point's first insertion.
+    // Counting sort, pass 1: each point's level and cell count; per level the points, the
+    // insertions and the bounds.
+    pointLevel_.resize(n);
     pointFirst_.resize(n + 1);
-    tbb::parallel_for(
-        tbb::blocked_range<size_t>(0, n, kGrain), [&](const tbb::blocked_range<size_t>& r) {
-          for (size_t j = r.begin(); j != r.end(); ++j)
-            pointFirst_[j] =
-                celled(j) ? static_cast<uint32_t>(countOverlappedCells(pts[j].hit.p, radius[j]))
-                          : 0u;
+    const LevelSummary perLevel = tbb::parallel_reduce(
+        tbb::blocked_range<size_t>(0, n, kGrain), LevelSummary{},
+        [&](const tbb::blocked_range<size_t>& r, LevelSummary s) {
+          for (size_t j = r.begin(); j != r.end(); ++j) {
+            const float rj = radius[j];
+            if (!inserted(pts[j], rj)) {
+              pointFirst_[j] = 0;
+              continue;
+            }
+            const double rr = static_cast<double>(rj) * (1.0 + kRadiusMargin);
+            const int k = levelOf(rr, c0);
+            const uint64_t cells = countOverlappedCells(all[k], pts[j].hit.p, rj);
+            pointLevel_[j] = static_cast<uint8_t>(k);
+            pointFirst_[j] = static_cast<uint32_t>(std::min<uint64_t>(cells, ~0u));
+            const dvec3 p(pts[j].hit.p);
+            ++s.points[k];
+            s.insertions[k] += cells;
+            s.lo[k] = glm::min(s.lo[k], p - rr);
+            s.hi[k] = glm::max(s.hi[k], p + rr);
+          }
+          return s;
+        },
+        [](LevelSummary a, const LevelSummary& b) {
+          a.join(b);
+          return a;
         });
     const uint64_t total =
         exclusiveScan(pointFirst_, n, [&](size_t i, uint32_t sum) { pointFirst_[i] = sum; });
-    pointFirst_[n] = static_cast<uint32_t>(std::min<uint64_t>(total, ~0u));
     if (total >= (1ull << 32) - 1) throw std::length_error("HashGrid: too many insertions");
+    pointFirst_[n] = static_cast<uint32_t>(total);
     stats_.insertions = total;
 
-    // The power of two nearest above 1.5 × the insertions: 1.5–3× of them, ~2× on average.
-    uint64_t tableSize = std::max<uint64_t>(2, std::bit_ceil(2 * total));
-    if (tableSize / 2 >= total + total / 2 && tableSize > 2) tableSize /= 2;
-    shift_ = 64 - std::countr_zero(tableSize);
+    // Each non-empty level's table: the power of two nearest above 1.5 × its insertions (1.5–3×
+    // of them, ~2× on average), laid out one after another.
+    uint64_t tableSize = 0;
+    for (int k = 0; k < kMaxLevels; ++k) {
+      if (perLevel.points[k] == 0) continue;
+      Level level = all[k];
+      const uint64_t ins = perLevel.insertions[k];
+      uint64_t size = std::max<uint64_t>(2, std::bit_ceil(2 * ins));
+      if (size / 2 >= ins + ins / 2 && size > 2) size /= 2;
+      level.shift = 64 - std::countr_zero(size);
+      level.tableBegin = tableSize;
+      tableSize += size;
+      // Float bounds rounded outwards, for the early-out test in forEachCandidate.
+      for (int a = 0; a < 3; ++a) {
+        level.lo[a] = std::nextafter(static_cast<float>(perLevel.lo[k][a]), -kInfinity);
+        level.hi[a] = std::nextafter(static_cast<float>(perLevel.hi[k][a]), kInfinity);
+      }
+      levels_.push_back(level);
+      stats_.topLevel = static_cast<uint32_t>(k);
+    }
+    if (tableSize >= (1ull << 32)) throw std::length_error("HashGrid: table too large");
+    stats_.levels = static_cast<uint32_t>(levels_.size());
     stats_.tableSize = tableSize;
+    // levelSlot[k]: position of level k in levels_.
+    std::array<int, kMaxLevels> levelSlot{};
+    for (size_t i = 0; i < levels_.size(); ++i) levelSlot[levels_[i].index] = static_cast<int>(i);
+
     buckets_.resize(tableSize);
     bucketCount_.resize(tableSize);
     entryBucket_.resize(total);
@@ -208,18 +249,21 @@ void HashGrid::build(const MeasurementPoints& mps, std::span<const float> radius
                       });
 
     // Pass 2: the bucket of every insertion, and the count per bucket.
-    tbb::parallel_for(
-        tbb::blocked_range<size_t>(0, n, kGrain), [&](const tbb::blocked_range<size_t>& r) {
-          for (size_t j = r.begin(); j != r.end(); ++j) {
-            if (!celled(j)) continue;
-            uint32_t e = pointFirst_[j];
-            forEachOverlappedCell(pts[j].hit.p, radius[j], [&](int64_t x, int64_t y, int64_t z) {
-              const uint64_t b = bucketOf(x, y, z);
-              entryBucket_[e++] = static_cast<uint32_t>(b);
-              std::atomic_ref<uint32_t>(bucketCount_[b]).fetch_add(1, std::memory_order_relaxed);
-            });
-          }
-        });
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kGrain),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                        for (size_t j = r.begin(); j != r.end(); ++j) {
+                          uint32_t e = pointFirst_[j];
+                          if (e == pointFirst_[j + 1]) continue;
+                          const Level& level = levels_[levelSlot[pointLevel_[j]]];
+                          forEachOverlappedCell(level, pts[j].hit.p, radius[j],
+                                                [&](int64_t x, int64_t y, int64_t z) {
+                                                  const uint64_t b = bucketOf(level, x, y, z);
+                                                  entryBucket_[e++] = static_cast<uint32_t>(b);
+                                                  std::atomic_ref<uint32_t>(bucketCount_[b])
+                                                      .fetch_add(1, std::memory_order_relaxed);
+                                                });
+                        }
+                      });
     // Pass 3: scatter, with each bucket's end (starting at its begin) as its cursor.
     exclusiveScan(bucketCount_, tableSize, [&](size_t b, uint32_t sum) {
       buckets_[b] = BucketRange{sum, sum};

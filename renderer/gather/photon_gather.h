@@ -20,7 +20,8 @@ inline bool inHitSet(const MeasurementPoint& m, float r, vec3 photonPos, vec3 ph
   return keyInHitSet(hitKeyOf(m, r), photonPos, photonNg, k, maxDepth);
 }
 
-// Calls f(uint32_t j) for every measurement point j with (k, j) ∈ G(X), in increasing j. The
+// Calls f(uint32_t j) for every measurement point j with (k, j) ∈ G(X), in the grid's
+// candidate order (level by level, increasing j within a level: the same for any thread count). The
 // grid must have been built from these points and radii: it tests its own copy of what the
 // test reads (HitKey), identical to inHitSet on them.
 template <class F>

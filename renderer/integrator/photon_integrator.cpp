@@ -416,6 +416,9 @@ void PhotonIntegrator::runIteration() {
     r.acceptsTotal += k.accepts;
   }
   stats_.phaseIteration = phase;
+  const HashGridStats& g = m.grid.stats();
+  stats_.grid = {g.levels, g.topLevel, g.cellSize,
+                 g.points ? double(g.insertions) / double(g.points) : 0.0, g.tableSize};
   stats_.phaseTotal.cameraPass += phase.cameraPass;
   stats_.phaseTotal.gridBuild += phase.gridBuild;
   stats_.phaseTotal.lightPass += phase.lightPass;

@@ -64,7 +64,13 @@ nlohmann::json toJson(const PhotonStats& s) {
           {"chains", chains},
           {"exchanges", exchanges},
           {"secondsPerPhaseLastIteration", phase(s.phaseIteration)},
-          {"secondsPerPhaseTotal", phase(s.phaseTotal)}};
+          {"secondsPerPhaseTotal", phase(s.phaseTotal)},
+          {"grid",
+           {{"levels", s.grid.levels},
+            {"topLevel", s.grid.topLevel},
+            {"cellSize", s.grid.cellSize},
+            {"insertionsPerPoint", s.grid.insertionsPerPoint},
+            {"tableBuckets", s.grid.tableBuckets}}}};
 }
 
 }  // namespace quartet

@@ -40,6 +40,14 @@ struct PhaseSeconds {
   double cameraPass = 0, gridBuild = 0, lightPass = 0, filmUpdate = 0;
 };
 
+// The last iteration's hash grid (gather/hash_grid.h): what a slow gather is made of.
+struct GridReport {
+  uint32_t levels = 0, topLevel = 0;
+  double cellSize = 0.0;  // the finest level's cell
+  double insertionsPerPoint = 0.0;
+  uint64_t tableBuckets = 0;
+};
+
 struct PhotonStats {
   std::string method;
   uint64_t iterations = 0;
@@ -60,6 +68,7 @@ struct PhotonStats {
   std::array<ChainReport, kChainCount> chains{};
   std::array<ExchangeReport, kChainCount - 1> exchanges{};  // L0–L1, L1–L2, L2–L3 (or next enabled)
   PhaseSeconds phaseIteration, phaseTotal;
+  GridReport grid;
 };
 
 nlohmann::json toJson(const PhotonStats& s);

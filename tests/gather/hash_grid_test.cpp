@@ -104,6 +104,7 @@ void checkAgainstBruteForce(const RandomPoints& r, const std::vector<vec3>& qs, 
     std::vector<uint32_t> found, expected;
     forEachHit(grid, r.points, r.radius, q, n, k, maxDepth,
                [&](uint32_t j) { found.push_back(j); });
+    std::sort(found.begin(), found.end());  // forEachHit goes level by level
     for (size_t j = 0; j < pts.size(); ++j)
       if (inHitSet(pts[j], r.radius[j], q, n, k, maxDepth))
         expected.push_back(static_cast<uint32_t>(j));
@@ -140,6 +141,7 @@ TEST(HashGrid, EqualRadiiAndSingleThread) {
   grid.build(r.points, r.radius, arena);
   // Cell = 2r: a sphere overlaps at most 8 cells.
   EXPECT_NEAR(grid.stats().cellSize, 0.06f, 1e-6f);
+  EXPECT_EQ(grid.stats().levels, 1u);
   EXPECT_LE(grid.stats().insertions, 8 * grid.stats().points);
   EXPECT_GE(2 * grid.stats().tableSize, 3 * grid.stats().insertions);  // ≥ 1.5×
   EXPECT_LE(grid.stats().tableSize, 3 * grid.stats().insertions);
@@ -158,9 +160,48 @@ TEST(HashGrid, OneHugeRadiusDoesNotBlowUpTheGrid) {
   tbb::task_arena arena(2);
   HashGrid grid;
   grid.build(r.points, r.radius, arena);
-  EXPECT_EQ(grid.stats().largePoints, 1u);
+  // Two levels: the typical spheres in cells of 2 × the mean radius, the huge one in the level
+  // whose cell is at least its diameter (8 cells at most, like every other sphere).
+  EXPECT_EQ(grid.stats().levels, 2u);
+  EXPECT_GE(std::ldexp(grid.stats().cellSize, static_cast<int>(grid.stats().topLevel)), 10.f);
   EXPECT_LE(grid.stats().insertions, 8 * grid.stats().points);
   EXPECT_LT(grid.stats().cellSize, 0.03f);  // sized by the typical sphere, not the huge one
+}
+
+// Issue 11's glass-mirror room: most points small, a few hundred seen through a curved mirror
+// with radii 10–100× larger, spread over the whole scene. One cell size either fills each cell
+// with small points (sized for the large) or inserts the large ones into thousands of cells;
+// the levels keep both the candidates per query and the insertions per point bounded.
+TEST(HashGrid, MagnifiedFootprintsKeepCandidatesFew) {
+  RandomPoints r = randomPoints(20000, 14, vec3(0.f), 1.f);
+  Rng rng(15);
+  for (size_t j = 0; j < r.radius.size(); ++j) {
+    r.points.points[j].valid = true;
+    r.radius[j] = j % 50 == 0 ? 0.05f + 0.25f * rng.uniform() : 0.003f + 0.002f * rng.uniform();
+  }
+  checkAgainstBruteForce(r, queries(r, 3000, 16, vec3(0.f), 1.f), 2);
+  tbb::task_arena arena(2);
+  HashGrid grid;
+  grid.build(r.points, r.radius, arena);
+  EXPECT_GE(grid.stats().levels, 4u);
+  EXPECT_LE(grid.stats().insertions, 8 * grid.stats().points);
+  // Uniform queries: a small sphere holds one with probability ~ (4/3)π(0.004)³ per point, so
+  // almost every true hit is a large sphere (~ 400 × (4/3)π 0.175³ ≈ 9 of them); a cell sized
+  // by the large ones would also hand over ~ 20000 × 0.35³ ≈ 860 small points per query.
+  Rng q(17);
+  size_t candidates = 0, inside = 0;
+  const int count = 2000;
+  for (int i = 0; i < count; ++i) {
+    const vec3 p(q.uniform(), q.uniform(), q.uniform());
+    grid.forEachCandidate(p, [&](uint32_t) { ++candidates; });
+    for (size_t j = 0; j < r.radius.size(); ++j)
+      inside += inSphere(r.points.points[j], r.radius[j], p);
+  }
+  // Within a level r ∈ (c/4, c/2]: the spheres overlapping a photon's cell have their centres in
+  // a (c + 2r)³ box, (c + 2r)³ / (4/3 π r³) = 15–52 times the spheres holding it for points
+  // filling space (fewer on surfaces, 5–11 times in 2D); this mixture measures ~10.
+  EXPECT_LT(candidates, 20 * inside + count);
+  EXPECT_LT(candidates / count, 150u);
 }
 
 TEST(HashGrid, SameCandidateOrderWhateverTheThreadCount) {
