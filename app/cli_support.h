@@ -15,7 +15,8 @@ inline int failWith(const char* program, const std::string& message) {
 }
 
 // Parses argv; returns the exit code when the program must stop now (help, usage error).
-inline std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv, const char* program) {
+inline std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv,
+                                           const char* program) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

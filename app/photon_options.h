@@ -20,18 +20,21 @@ inline void addPhotonOptions(CLI::App& app, PhotonSettings& p, PhotonWords& word
                  "M: light paths (rounds of seed Alg. 1) per iteration")
       ->capture_default_str();
   app.add_option("--alpha", p.alpha, "SPPM radius reduction alpha in (0,1)")->capture_default_str();
-  app.add_option("--radius-scale", p.radiusScale,
-                 "initial radius = scale x pixel footprint (0: chosen by a uniform probe so the median "
-                 "point expects --photons-per-point photons per iteration)")
+  app.add_option(
+         "--radius-scale", p.radiusScale,
+         "initial radius = scale x pixel footprint (0: chosen by a uniform probe so the median "
+         "point expects --photons-per-point photons per iteration)")
       ->capture_default_str();
-  app.add_option("--photons-per-point", p.photonsPerPoint,
-                 "automatic initial radius: expected uniform photons per iteration at the median point")
+  app.add_option(
+         "--photons-per-point", p.photonsPerPoint,
+         "automatic initial radius: expected uniform photons per iteration at the median point")
       ->capture_default_str();
   app.add_option("--direct", words.direct,
                  "direct light at measurement points: nee (next-event estimation) or photons")
       ->capture_default_str();
-  app.add_option("--direct-samples", p.directSamples,
-                 "NEE light samples per point per iteration (0: about a tenth of the light pass's rays)")
+  app.add_option(
+         "--direct-samples", p.directSamples,
+         "NEE light samples per point per iteration (0: about a tenth of the light pass's rays)")
       ->capture_default_str();
   app.add_option("--target-acceptance", p.targetAcceptance, "adaptive mutation target acceptance")
       ->capture_default_str();

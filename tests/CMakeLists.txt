@@ -38,3 +38,10 @@ endif()
 if(QUARTET_TSAN_TESTS)
   include(${CMAKE_CURRENT_SOURCE_DIR}/session/tsan_test.cmake)
 endif()
+# Every tracked C++ file as .clang-format says (Debian 12's clang-format 14, which tools/setup.sh
+# installs): a formatting drift fails the suite instead of piling up.
+find_program(QUARTET_CLANG_FORMAT clang-format REQUIRED)
+add_test(NAME Style.ClangFormat
+         COMMAND sh -c "git ls-files '*.cpp' '*.h' | xargs ${QUARTET_CLANG_FORMAT} --dry-run --Werror"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(Style.ClangFormat PROPERTIES LABELS style)

@@ -8,7 +8,7 @@ packages=(
   libtinygltf-dev libstb-dev libtinyexr-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev
   xvfb xauth xdotool imagemagick
-  python3 python3-matplotlib
+  python3 python3-matplotlib clang-format
 )
 missing=()
 for p in "${packages[@]}"; do

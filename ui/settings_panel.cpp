@@ -69,7 +69,8 @@ void drawSettingsPanel(RenderSession& session, UiState& ui) {
     if (released()) post(EditTier::Estimator, "alpha = " + number(p.alpha));
     tierLabel(EditTier::Estimator);
     // 0 = chosen by the uniform probe (renderer/integrator/initial_radius.h).
-    ImGui::DragFloat("initial radius scale", &p.radiusScale, 0.01f, 0.f, 100.f, p.radiusScale > 0.f ? "%.3g" : "auto");
+    ImGui::DragFloat("initial radius scale", &p.radiusScale, 0.01f, 0.f, 100.f,
+                     p.radiusScale > 0.f ? "%.3g" : "auto");
     if (released()) post(EditTier::Estimator, "radius scale = " + number(p.radiusScale));
     tierLabel(EditTier::Estimator);
     ImGui::DragFloat("initial mutation", &p.initialMutation, 1e-3f, 1e-5f, 1.f, "%.4g");

@@ -29,9 +29,9 @@ struct UiState {
   uint64_t appliedSettingsVersion = 0;        // of the session's settings last copied in
   PanelVisibility panels;
   HoverReadout hover;
-  float zoom = 1.f;                   // image pixels per framebuffer pixel × fit
-  float panX = 0.f, panY = 0.f;       // in framebuffer pixels
-  double guiFrameMilliseconds = 0.0;  // CPU time of the last GUI frame
+  float zoom = 1.f;                        // image pixels per framebuffer pixel × fit
+  float panX = 0.f, panY = 0.f;            // in framebuffer pixels
+  double guiFrameMilliseconds = 0.0;       // CPU time of the last GUI frame
   double frameIntervalMilliseconds = 0.0;  // between the last two presents
   std::string scenePathInput, referencePathInput, snapshotFolderInput;
   std::vector<LogLine> log;

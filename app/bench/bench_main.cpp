@@ -134,12 +134,14 @@ struct InterleavedRun {
 // processes on 2 shared cores) falls on every method alike instead of on whichever ran at that
 // moment. Each method is charged the wall and CPU time of its own steps only; evaluating the
 // metrics at a checkpoint is not charged.
-void benchmarkInterleaved(const Options& o, const std::string& sceneName, const Scene& scene, const EmbreeBvh& bvh,
-                          const Camera& camera, const BenchReference& ref, uint64_t seed,
-                          const std::vector<double>& schedule, std::vector<BenchRow>& rows) {
+void benchmarkInterleaved(const Options& o, const std::string& sceneName, const Scene& scene,
+                          const EmbreeBvh& bvh, const Camera& camera, const BenchReference& ref,
+                          uint64_t seed, const std::vector<double>& schedule,
+                          std::vector<BenchRow>& rows) {
   std::vector<InterleavedRun> runs;
   for (const std::string& method : o.methods)
-    runs.push_back({method, std::make_unique<ProgressiveRun>(scene, bvh, camera, runSettings(o, method, seed))});
+    runs.push_back({method, std::make_unique<ProgressiveRun>(scene, bvh, camera,
+                                                             runSettings(o, method, seed))});
   for (;;) {
     InterleavedRun* next = nullptr;
     for (InterleavedRun& r : runs)
@@ -154,7 +156,8 @@ void benchmarkInterleaved(const Options& o, const std::string& sceneName, const 
     const std::size_t due = checkpointsDue(schedule, r.seconds);
     if (due <= r.recorded) continue;
     const std::vector<float> image = r.run->image();
-    BenchRow row{sceneName, r.method, seed, 0, r.seconds, r.cpu, r.run->iterations(), r.run->paths(), {}, {}, {}};
+    BenchRow row{sceneName,           r.method,       seed, 0,  r.seconds, r.cpu,
+                 r.run->iterations(), r.run->paths(), {},   {}, {}};
     row.whole = computeErrorMetrics(image, ref.image.rgb);
     if (!ref.mask.empty()) row.hard = computeErrorMetrics(image, ref.image.rgb, ref.mask);
     if (!ref.indirect.empty() && !r.run->isPathTracer())
@@ -168,9 +171,10 @@ void benchmarkInterleaved(const Options& o, const std::string& sceneName, const 
     if (seed == 1 && r.recorded == schedule.size())
       writeEqualTimeImage(o, sceneName + "-" + r.method, Image{o.width, o.height, image});
     if (!o.quiet)
-      std::fprintf(stderr, "%s %s seed %llu: %.2fs, %llu iterations, relMSE %.4g (eps 1e-3: %.4g)\n",
-                   sceneName.c_str(), r.method.c_str(), static_cast<unsigned long long>(seed), r.seconds,
-                   static_cast<unsigned long long>(row.iterations), row.whole.relMse, row.whole.relMseFine);
+      std::fprintf(
+          stderr, "%s %s seed %llu: %.2fs, %llu iterations, relMSE %.4g (eps 1e-3: %.4g)\n",
+          sceneName.c_str(), r.method.c_str(), static_cast<unsigned long long>(seed), r.seconds,
+          static_cast<unsigned long long>(row.iterations), row.whole.relMse, row.whole.relMseFine);
   }
 }
 
@@ -293,8 +297,8 @@ int main(int argc, char** argv) {
       const EmbreeBvh bvh(scene);
       writeEqualTimeImage(o, name + "-reference", references[s].image);
       for (int seed = 1; seed <= o.seeds; ++seed)
-        benchmarkInterleaved(o, name, scene, bvh, camera, references[s], static_cast<uint64_t>(seed), schedule,
-                             rows);
+        benchmarkInterleaved(o, name, scene, bvh, camera, references[s],
+                             static_cast<uint64_t>(seed), schedule, rows);
     }
     fs::create_directories(out);
     writeFileAtomically(csvPath, formatResultsCsv(rows), overwrite);

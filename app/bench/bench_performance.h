@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "integrator/path_depth.h"
 #include "bench/performance_report.h"
 #include "bench/performance_results.h"
+#include "integrator/path_depth.h"
 
 namespace quartet {
 

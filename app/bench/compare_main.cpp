@@ -22,8 +22,8 @@ int main(int argc, char** argv) {
     quartet::Image image = quartet::readExr(imagePath);
     if (box > 1) {
       if (image.width % box || image.height % box) {
-        std::fprintf(stderr, "quartet-compare: %s is %dx%d, not a multiple of --box %d\n", imagePath.c_str(),
-                     image.width, image.height, box);
+        std::fprintf(stderr, "quartet-compare: %s is %dx%d, not a multiple of --box %d\n",
+                     imagePath.c_str(), image.width, image.height, box);
         return 2;
       }
       quartet::Image small{image.width / box, image.height / box, {}};
@@ -37,13 +37,16 @@ int main(int argc, char** argv) {
     }
     const quartet::Image reference = quartet::readExr(referencePath);
     if (image.width != reference.width || image.height != reference.height) {
-      std::fprintf(stderr, "quartet-compare: %s is %dx%d but %s is %dx%d\n", imagePath.c_str(), image.width,
-                   image.height, referencePath.c_str(), reference.width, reference.height);
+      std::fprintf(stderr, "quartet-compare: %s is %dx%d but %s is %dx%d\n", imagePath.c_str(),
+                   image.width, image.height, referencePath.c_str(), reference.width,
+                   reference.height);
       return 2;
     }
     const quartet::ErrorMetrics m = quartet::computeErrorMetrics(image.rgb, reference.rgb);
-    std::printf("relMSE %.6g  RMSE %.6g  MAPE %.6g  mean %.6g  reference mean %.6g  (%zu pixels)  relMSE(eps 1e-3) %.6g\n",
-                m.relMse, m.rmse, m.mape, m.meanImage, m.meanReference, m.pixels, m.relMseFine);
+    std::printf(
+        "relMSE %.6g  RMSE %.6g  MAPE %.6g  mean %.6g  reference mean %.6g  (%zu pixels)  "
+        "relMSE(eps 1e-3) %.6g\n",
+        m.relMse, m.rmse, m.mape, m.meanImage, m.meanReference, m.pixels, m.relMseFine);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "quartet-compare: %s\n", e.what());
     return 2;

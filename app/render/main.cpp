@@ -1,17 +1,17 @@
 // quartet-render: headless rendering. SCENE + method + budget → PREFIX.exr/.png/.json.
 #include <CLI/CLI.hpp>
 
-#include "integrator/path_depth.h"
 #include "../cli_support.h"
 #include "../photon_options.h"
+#include "integrator/path_depth.h"
 
+#include <sys/resource.h>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <nlohmann/json.hpp>
-#include <sys/resource.h>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "integrator/path_tracer.h"
@@ -30,9 +30,13 @@ using namespace quartet;
 using Clock = std::chrono::steady_clock;
 
 std::atomic<bool> gInterrupted{false};
-void onInterrupt(int) { gInterrupted = true; }
+void onInterrupt(int) {
+  gInterrupted = true;
+}
 
-double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double secondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 struct Options {
   std::string scene;
@@ -41,7 +45,7 @@ struct Options {
   int iterations = 0;
   double time = 0.0;
   PhotonSettings photon;  // photon methods' settings (sppm, rapt, fourchain, ablations)
-  PhotonWords words;  // --direct, --mis
+  PhotonWords words;      // --direct, --mis
   int width = 512, height = 512;
   uint64_t seed = 1;
   int threads = 0;
@@ -54,7 +58,9 @@ struct Options {
   bool quiet = false;
 };
 
-int fail(const std::string& message) { return quartet::failWith("quartet-render", message); }
+int fail(const std::string& message) {
+  return quartet::failWith("quartet-render", message);
+}
 
 // Settings no render can honour, checked before any work is done.
 std::string methodList() {
@@ -69,18 +75,25 @@ RenderFootprint footprintOf(const Options& o) {
 
 std::string checkSettings(Options& o) {
   const bool pt = o.method == "pt";
-  if (!pt && !findPhotonMethod(o.method)) return "unknown method '" + o.method + "' (available: " + methodList() + ")";
+  if (!pt && !findPhotonMethod(o.method))
+    return "unknown method '" + o.method + "' (available: " + methodList() + ")";
   const int budgets = (o.spp > 0) + (o.iterations > 0) + (o.time > 0.0);
-  if (budgets != 1) return pt ? "give exactly one budget: --spp N or --time S" : "give exactly one budget: --iterations N or --time S";
-  if (pt && o.iterations > 0) return "--iterations is for photon methods; the path tracer takes --spp";
+  if (budgets != 1)
+    return pt ? "give exactly one budget: --spp N or --time S"
+              : "give exactly one budget: --iterations N or --time S";
+  if (pt && o.iterations > 0)
+    return "--iterations is for photon methods; the path tracer takes --spp";
   if (!pt && o.spp > 0) return "--spp is for the path tracer; photon methods take --iterations";
-  if (o.spp < 0 || o.iterations < 0 || o.time < 0.0 || !std::isfinite(o.time)) return "budgets must be positive";
+  if (o.spp < 0 || o.iterations < 0 || o.time < 0.0 || !std::isfinite(o.time))
+    return "budgets must be positive";
   if (std::string problem = applyPhotonWords(o.words, o.photon); !problem.empty()) return problem;
   if (o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384)
-    return "image size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " is outside 1..16384";
+    return "image size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+           " is outside 1..16384";
   if (o.maxDepth < 0 || o.maxDepth > 1024) return "--max-depth must be in 0..1024";
   if (o.threads < 0 || o.threads > 1024) return "--threads must be in 0..1024 (0 = all cores)";
-  if (!std::isfinite(o.exposure) || std::fabs(o.exposure) > 64.f) return "--exposure must be a finite number of stops in -64..64";
+  if (!std::isfinite(o.exposure) || std::fabs(o.exposure) > 64.f)
+    return "--exposure must be a finite number of stops in -64..64";
   if (!parseToneCurve(o.tonemap)) return "unknown --tonemap '" + o.tonemap + "' (clamp, aces)";
   if (!pt) {
     o.photon.method = o.method;
@@ -99,11 +112,14 @@ std::string checkSettings(Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"quartet-render: renders a glTF scene headless and writes PREFIX.exr (linear float RGB),\n"
-               "PREFIX.png (tone-mapped sRGB) and PREFIX.json (scene, effects, settings, timings, statistics)."};
+  CLI::App app{
+      "quartet-render: renders a glTF scene headless and writes PREFIX.exr (linear float RGB),\n"
+      "PREFIX.png (tone-mapped sRGB) and PREFIX.json (scene, effects, settings, timings, "
+      "statistics)."};
   app.add_option("scene", o.scene, "glTF 2.0 scene (.gltf or .glb)")->required();
   app.add_option("--method", o.method,
-                 "pt (reference path tracer), sppm (uniform SPPM), rapt (L0+L1), fourchain (the seed: L0-L3 replica "
+                 "pt (reference path tracer), sppm (uniform SPPM), rapt (L0+L1), fourchain (the "
+                 "seed: L0-L3 replica "
                  "exchange), ablations l0l3, l0l1l3, fourchain-nomis")
       ->capture_default_str();
   app.add_option("--spp", o.spp, "budget: samples per pixel (pt)");
@@ -112,30 +128,37 @@ int main(int argc, char** argv) {
   addPhotonOptions(app, o.photon, o.words);
   app.add_option("--width", o.width, "image width in pixels")->capture_default_str();
   app.add_option("--height", o.height, "image height in pixels")->capture_default_str();
-  app.add_option("--seed", o.seed, "random seed; same seed and settings give the same image")->capture_default_str();
+  app.add_option("--seed", o.seed, "random seed; same seed and settings give the same image")
+      ->capture_default_str();
   app.add_option("--threads", o.threads, "worker threads, 0 = all cores")->capture_default_str();
-  app.add_option("--max-depth", o.maxDepth, "maximum scattering events per path (1 = direct light only)")->capture_default_str();
+  app.add_option("--max-depth", o.maxDepth,
+                 "maximum scattering events per path (1 = direct light only)")
+      ->capture_default_str();
   app.add_option("--camera", o.camera, "glTF camera by index or name (default: the first)");
-  app.add_option("--out", o.out, "output prefix: writes PREFIX.exr, PREFIX.png, PREFIX.json")->required();
+  app.add_option("--out", o.out, "output prefix: writes PREFIX.exr, PREFIX.png, PREFIX.json")
+      ->required();
   app.add_option("--exposure", o.exposure, "PNG exposure in stops")->capture_default_str();
   app.add_option("--tonemap", o.tonemap, "PNG tone curve: clamp or aces")->capture_default_str();
   app.add_flag("--overwrite", o.overwrite, "replace existing output files (default: refuse)");
   app.add_flag("--quiet", o.quiet, "no progress output");
-  if (std::optional<int> code = quartet::parseCommandLine(app, argc, argv, "quartet-render")) return *code;
+  if (std::optional<int> code = quartet::parseCommandLine(app, argc, argv, "quartet-render"))
+    return *code;
   if (std::string problem = checkSettings(o); !problem.empty()) return fail(problem);
   const Overwrite overwrite = o.overwrite ? Overwrite::Yes : Overwrite::No;
 
   try {
     // Refuse before rendering, not after minutes of work.
-    for (const char* ext : {".exr", ".png", ".json"}) requireWritableDestination(o.out + ext, overwrite);
+    for (const char* ext : {".exr", ".png", ".json"})
+      requireWritableDestination(o.out + ext, overwrite);
     const auto t0 = Clock::now();
     Scene scene = loadGltfScene(o.scene);
     const double loadSeconds = secondsSince(t0);
     std::vector<std::string> warnings = scene.warnings;
     const Camera camera = selectCamera(scene, o.camera, &warnings);
     for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-    if (!o.quiet) std::fprintf(stderr, "scene: %s (%zu triangles, %zu lights; effects: %s)\n", o.scene.c_str(),
-                               scene.triangles.size(), scene.lights.size(), scene.effects.describe().c_str());
+    if (!o.quiet)
+      std::fprintf(stderr, "scene: %s (%zu triangles, %zu lights; effects: %s)\n", o.scene.c_str(),
+                   scene.triangles.size(), scene.lights.size(), scene.effects.describe().c_str());
 
     const auto t1 = Clock::now();
     EmbreeBvh bvh(scene);
@@ -156,12 +179,16 @@ int main(int argc, char** argv) {
     } else {
       photons = std::make_unique<PhotonIntegrator>(scene, bvh, camera, o.photon);
     }
-    auto steps = [&]() -> uint64_t { return tracer ? tracer->film().samplesPerPixel() : photons->stats().iterations; };
-    const uint64_t stepBudget = tracer ? static_cast<uint64_t>(o.spp) : static_cast<uint64_t>(o.iterations);
+    auto steps = [&]() -> uint64_t {
+      return tracer ? tracer->film().samplesPerPixel() : photons->stats().iterations;
+    };
+    const uint64_t stepBudget =
+        tracer ? static_cast<uint64_t>(o.spp) : static_cast<uint64_t>(o.iterations);
 
     std::signal(SIGINT, onInterrupt);
     const bool byTime = o.time > 0.0;
-    ProgressReporter progress(byTime ? o.time : static_cast<double>(stepBudget), byTime, tracer ? "spp" : "iterations");
+    ProgressReporter progress(byTime ? o.time : static_cast<double>(stepBudget), byTime,
+                              tracer ? "spp" : "iterations");
     const auto t2 = Clock::now();
     while (!gInterrupted) {
       if (byTime ? secondsSince(t2) >= o.time : steps() >= stepBudget) break;
@@ -173,9 +200,11 @@ int main(int argc, char** argv) {
       const double now = secondsSince(t2);
       if (!o.quiet) {
         if (tracer)
-          progress.update(double(steps()), now, double(tracer->stats().samples) / now * 1e-6, "Msamples/s");
+          progress.update(double(steps()), now, double(tracer->stats().samples) / now * 1e-6,
+                          "Msamples/s");
         else
-          progress.update(double(steps()), now, double(photons->stats().lightPaths) / now * 1e-6, "Mpaths/s");
+          progress.update(double(steps()), now, double(photons->stats().lightPaths) / now * 1e-6,
+                          "Mpaths/s");
       }
     }
     const double renderSeconds = secondsSince(t2);
@@ -191,48 +220,68 @@ int main(int argc, char** argv) {
     j["lightUnits"] = kLightUnitsNote;
     j["ignoredExtensions"] = scene.effects.ignoredExtensions;
     j["warnings"] = warnings;
-    j["settings"] = {{"method", o.method}, {"width", o.width}, {"height", o.height}, {"spp", o.spp},
-                     {"iterations", o.iterations}, {"time", o.time}, {"seed", o.seed}, {"threads", o.threads},
-                     {"maxDepth", o.maxDepth}, {"exposure", o.exposure}, {"tonemap", o.tonemap}};
+    j["settings"] = {
+        {"method", o.method},     {"width", o.width},           {"height", o.height},
+        {"spp", o.spp},           {"iterations", o.iterations}, {"time", o.time},
+        {"seed", o.seed},         {"threads", o.threads},       {"maxDepth", o.maxDepth},
+        {"exposure", o.exposure}, {"tonemap", o.tonemap}};
     if (photons) {
       const PhotonSettings& p = o.photon;
-      j["settings"].update({{"photonsPerIteration", p.photonsPerIteration}, {"alpha", p.alpha},
-                            {"radiusScale", p.radiusScale}, {"direct", o.words.direct},
-                            {"targetAcceptance", p.targetAcceptance}, {"mutationMin", p.minMutation},
-                            {"mutationMax", p.maxMutation}, {"mutationInitial", p.initialMutation},
-                            {"mis", o.words.mis.empty() ? "method default" : o.words.mis}, {"lazySplat", p.lazySplat},
-                            {"burnIn", p.burnIn}, {"epsilonS", p.epsilonS}, {"epsilonD", p.epsilonD},
-                            {"seedCandidates", p.seedCandidates}, {"exchangeInterval", p.exchangeInterval}});
+      j["settings"].update({{"photonsPerIteration", p.photonsPerIteration},
+                            {"alpha", p.alpha},
+                            {"radiusScale", p.radiusScale},
+                            {"direct", o.words.direct},
+                            {"targetAcceptance", p.targetAcceptance},
+                            {"mutationMin", p.minMutation},
+                            {"mutationMax", p.maxMutation},
+                            {"mutationInitial", p.initialMutation},
+                            {"mis", o.words.mis.empty() ? "method default" : o.words.mis},
+                            {"lazySplat", p.lazySplat},
+                            {"burnIn", p.burnIn},
+                            {"epsilonS", p.epsilonS},
+                            {"epsilonD", p.epsilonD},
+                            {"seedCandidates", p.seedCandidates},
+                            {"exchangeInterval", p.exchangeInterval}});
     }
-    j["timings"] = {{"loadSeconds", loadSeconds}, {"bvhSeconds", bvhSeconds}, {"renderSeconds", renderSeconds}};
+    j["timings"] = {
+        {"loadSeconds", loadSeconds}, {"bvhSeconds", bvhSeconds}, {"renderSeconds", renderSeconds}};
     // The process's peak resident set so far (ru_maxrss, KiB on Linux): scene, BVH and render
     // state, before the image encoders run. quartet-bench runs one short render per size to chart
     // memory against resolution, since a process's peak never falls.
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
-    j["memory"] = {{"peakRssBytes", static_cast<uint64_t>(usage.ru_maxrss) * 1024u},
-                   {"estimatedPeakBytes", static_cast<uint64_t>(estimatePeakBytes(footprintOf(o)))}};
+    j["memory"] = {
+        {"peakRssBytes", static_cast<uint64_t>(usage.ru_maxrss) * 1024u},
+        {"estimatedPeakBytes", static_cast<uint64_t>(estimatePeakBytes(footprintOf(o)))}};
     uint64_t dropped = 0;
     if (tracer) {
       const PathTracerStats& st = tracer->stats();
       dropped = st.droppedNonFinite;
-      j["stats"] = {{"samplesPerPixel", tracer->film().samplesPerPixel()}, {"samples", st.samples},
-                    {"rays", st.rays}, {"shadowRays", st.shadowRays},
-                    {"raysPerSecond", static_cast<double>(st.rays + st.shadowRays) / std::max(st.seconds, 1e-9)},
+      j["stats"] = {{"samplesPerPixel", tracer->film().samplesPerPixel()},
+                    {"samples", st.samples},
+                    {"rays", st.rays},
+                    {"shadowRays", st.shadowRays},
+                    {"raysPerSecond",
+                     static_cast<double>(st.rays + st.shadowRays) / std::max(st.seconds, 1e-9)},
                     {"droppedNonFinite", st.droppedNonFinite}};
     } else {
       const PhotonStats& st = photons->stats();
       dropped = st.droppedNonFinite;
       j["stats"] = toJson(st);
       if (!st.visiblePathFound)
-        std::fprintf(stderr, "warning: no visible light path found: photon methods saw no light reach the camera\n");
+        std::fprintf(
+            stderr,
+            "warning: no visible light path found: photon methods saw no light reach the camera\n");
     }
     j["stats"]["interrupted"] = gInterrupted.load();
-    const OutputSet paths = writeOutputs(o.out, image, j, o.exposure, overwrite, *parseToneCurve(o.tonemap));
+    const OutputSet paths =
+        writeOutputs(o.out, image, j, o.exposure, overwrite, *parseToneCurve(o.tonemap));
     if (dropped > 0)
-      std::fprintf(stderr, "warning: %llu non-finite contributions were dropped\n", static_cast<unsigned long long>(dropped));
-    std::printf("wrote %s, %s, %s (%llu %s in %.2fs)\n", paths.exr.c_str(), paths.png.c_str(), paths.json.c_str(),
-                static_cast<unsigned long long>(steps()), tracer ? "spp" : "iterations", renderSeconds);
+      std::fprintf(stderr, "warning: %llu non-finite contributions were dropped\n",
+                   static_cast<unsigned long long>(dropped));
+    std::printf("wrote %s, %s, %s (%llu %s in %.2fs)\n", paths.exr.c_str(), paths.png.c_str(),
+                paths.json.c_str(), static_cast<unsigned long long>(steps()),
+                tracer ? "spp" : "iterations", renderSeconds);
     return gInterrupted ? 130 : 0;
   } catch (const SceneError& e) {
     return fail(e.what());

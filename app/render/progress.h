@@ -13,8 +13,12 @@ class ProgressReporter {
  public:
   // total: the budget in `unit`s (passes, iterations) or seconds when byTime.
   ProgressReporter(double total, bool byTime, std::string unit)
-      : total_(total), byTime_(byTime), unit_(std::move(unit)), tty_(isatty(STDERR_FILENO) != 0),
-        start_(std::chrono::steady_clock::now()), lastPrint_(start_) {}
+      : total_(total),
+        byTime_(byTime),
+        unit_(std::move(unit)),
+        tty_(isatty(STDERR_FILENO) != 0),
+        start_(std::chrono::steady_clock::now()),
+        lastPrint_(start_) {}
 
   void update(double done, double elapsed, double rate, const char* rateUnit) {
     const auto now = std::chrono::steady_clock::now();

@@ -15,7 +15,9 @@ namespace {
 
 using namespace quartet;
 
-int fail(const std::string& message) { return quartet::failWith("quartet", message); }
+int fail(const std::string& message) {
+  return quartet::failWith("quartet", message);
+}
 
 }  // namespace
 

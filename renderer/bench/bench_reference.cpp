@@ -58,14 +58,17 @@ BenchReference loadBenchReference(const std::filesystem::path& directory, const 
     throw std::runtime_error(ref.maskPath.string() + ": mask is " +
                              sizeText(maskWidth, maskHeight) + " but the reference is " +
                              sizeText(width, height));
-  if (const auto direct = directory / (name + ".direct.exr"); std::filesystem::is_regular_file(direct, ec)) {
+  if (const auto direct = directory / (name + ".direct.exr");
+      std::filesystem::is_regular_file(direct, ec)) {
     const Image d = readExr(direct);
     if (d.width != width || d.height != height)
-      throw std::runtime_error(direct.string() + ": direct-light image is " + sizeText(d.width, d.height) +
-                               " but the reference is " + sizeText(width, height));
+      throw std::runtime_error(direct.string() + ": direct-light image is " +
+                               sizeText(d.width, d.height) + " but the reference is " +
+                               sizeText(width, height));
     ref.directPath = direct;
     ref.indirect.resize(ref.image.rgb.size());
-    for (std::size_t i = 0; i < ref.indirect.size(); ++i) ref.indirect[i] = ref.image.rgb[i] - d.rgb[i];
+    for (std::size_t i = 0; i < ref.indirect.size(); ++i)
+      ref.indirect[i] = ref.image.rgb[i] - d.rgb[i];
   }
   return ref;
 }

@@ -14,9 +14,10 @@ struct BenchReference {
   Image image;
   std::vector<unsigned char> mask;  // one byte per pixel, empty when the scene has no mask
   std::filesystem::path maskPath;
-  // The indirect part of the reference, for the photon-only error: NAME.exr minus DIR/NAME.direct.exr
-  // (emission and single-scattering direct light, e.g. the path tracer at --max-depth 1), the part
-  // photons carry when direct light comes from next-event estimation. Empty without that file.
+  // The indirect part of the reference, for the photon-only error: NAME.exr minus
+  // DIR/NAME.direct.exr (emission and single-scattering direct light, e.g. the path tracer at
+  // --max-depth 1), the part photons carry when direct light comes from next-event estimation.
+  // Empty without that file.
   std::vector<float> indirect;
   std::filesystem::path directPath;
 };

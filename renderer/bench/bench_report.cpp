@@ -83,11 +83,13 @@ std::string formatBenchReport(const std::vector<BenchRow>& rows, const std::stri
   }
 
   std::string md =
-      "# quartet-bench report\n\nThe methods of a scene and seed run interleaved, one iteration at a "
+      "# quartet-bench report\n\nThe methods of a scene and seed run interleaved, one iteration at "
+      "a "
       "time, the least-charged method next; each is charged the wall time of its own steps. Errors "
       "are the median over seeds at the last checkpoint (equal time), with the range over seeds in "
       "brackets; relMSE with ε = 1e-2 and 1e-3 (Σ (x−r)²/(r²+ε)), and relMSE (ε = 1e-2) over the "
-      "fifths of the pixels by reference luminance, darkest first (q1…q5); the indirect relMSE is the "
+      "fifths of the pixels by reference luminance, darkest first (q1…q5); the indirect relMSE is "
+      "the "
       "photon term alone against the reference minus its direct light (NAME.direct.exr), where the "
       "references have one. Speed-up over " +
       baseline + ": the time " + baseline +
@@ -99,10 +101,14 @@ std::string formatBenchReport(const std::vector<BenchRow>& rows, const std::stri
       "crop where the methods differ most) come from a second step, `python3 tools/bench_plots.py "
       "OUT/results.csv OUT` (python3-matplotlib).\n";
   for (const std::string& scene : sceneOrder) {
-    md += "\n## " + scene + "\n\n![" + scene + ": relMSE versus time](" + scene + "-relmse.png)\n\n![" + scene +
-          ": the images at equal time](" + scene + "-equal-time.png)\n\n" +
-          "| method | seconds | relMSE | relMSE ε=1e-3 | MAPE | q1 | q2 | q3 | q4 | q5 | speed-up over " + baseline +
-          " | seconds to " + baseline + "'s final relMSE | indirect relMSE |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    md += "\n## " + scene + "\n\n![" + scene + ": relMSE versus time](" + scene +
+          "-relmse.png)\n\n![" + scene + ": the images at equal time](" + scene +
+          "-equal-time.png)\n\n" +
+          "| method | seconds | relMSE | relMSE ε=1e-3 | MAPE | q1 | q2 | q3 | q4 | q5 | speed-up "
+          "over " +
+          baseline + " | seconds to " + baseline +
+          "'s final relMSE | indirect relMSE "
+          "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     const auto& methods = curves[scene];
     const auto base = methods.find(baseline);
     std::vector<double> baseSeconds, baseRel;
@@ -114,7 +120,8 @@ std::string formatBenchReport(const std::vector<BenchRow>& rows, const std::stri
       const auto it = methods.find(method);
       if (it == methods.end() || it->second.at.empty()) continue;
       const Curve& c = it->second;
-      const std::vector<double> seconds = c.medianOf(&Samples::seconds), rel = c.medianOf(&Samples::relMse);
+      const std::vector<double> seconds = c.medianOf(&Samples::seconds),
+                                rel = c.medianOf(&Samples::relMse);
       const double t = seconds.back(), e = rel.back();
       std::string speedUp = "–";
       if (method == baseline) {
@@ -127,7 +134,8 @@ std::string formatBenchReport(const std::vector<BenchRow>& rows, const std::stri
       }
       std::string reach = "–";
       if (!baseRel.empty())
-        if (const auto r = timeToReachError(seconds, rel, baseRel.back())) reach = format("%.3g", *r);
+        if (const auto r = timeToReachError(seconds, rel, baseRel.back()))
+          reach = format("%.3g", *r);
       const Samples& last = c.at.back();
       md += "| " + method + " | " + format("%.3g", t) + " | " + spread(last.relMse) + " | " +
             spread(last.relMseFine) + " | " + format("%.4g", median(last.mape)) + " | ";

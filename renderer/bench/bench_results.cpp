@@ -6,7 +6,8 @@ namespace quartet {
 
 const char* const kResultsCsvHeader =
     "scene,method,seed,checkpoint,seconds,cpu_seconds,iterations,light_paths,relmse,rmse,mape,"
-    "hard_relmse,hard_rmse,hard_mape,hard_pixels,relmse_eps1e-3,relmse_q1,relmse_q2,relmse_q3,relmse_q4,"
+    "hard_relmse,hard_rmse,hard_mape,hard_pixels,relmse_eps1e-3,relmse_q1,relmse_q2,relmse_q3,"
+    "relmse_q4,"
     "relmse_q5,indirect_relmse,indirect_relmse_eps1e-3";
 
 std::string csvEscape(std::string_view field) {
@@ -44,7 +45,8 @@ std::string formatResultsCsv(const std::vector<BenchRow>& rows) {
       csv += ",,,";
     csv += ',' + number(r.whole.relMseFine);
     for (double q : r.whole.relMseByQuintile) csv += ',' + number(q);
-    csv += r.indirect ? ',' + number(r.indirect->relMse) + ',' + number(r.indirect->relMseFine) : std::string(",,");
+    csv += r.indirect ? ',' + number(r.indirect->relMse) + ',' + number(r.indirect->relMseFine)
+                      : std::string(",,");
     csv += '\n';
   }
   return csv;

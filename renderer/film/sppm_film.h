@@ -12,7 +12,7 @@
 namespace quartet {
 
 struct SppmPixel {
-  double n = 0.0;        // accumulated photon count N (α-reduced)
+  double n = 0.0;  // accumulated photon count N (α-reduced)
   // r, in double like τ: both are rescaled every iteration, and a float r stops shrinking once
   // the step (1/α − 1)/(2i) falls below half an ulp (i ≈ 3.6e6 at α = 0.7, 1e5 at α = 0.99)
   // while τ keeps shrinking, so the estimate τ/(π r² N_e) would drift low (issue 6).
@@ -23,7 +23,8 @@ struct SppmPixel {
 
 class SppmFilm {
  public:
-  SppmFilm(int width, int height) : width_(width), height_(height), pixels_(static_cast<size_t>(width) * height) {}
+  SppmFilm(int width, int height)
+      : width_(width), height_(height), pixels_(static_cast<size_t>(width) * height) {}
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -59,8 +60,9 @@ class SppmFilm {
   // nRef = M; direct[j]: this iteration's direct and emitted radiance. perChain (optional, one
   // span per chain, summing to phiHat) keeps each chain's share of τ under the same radius
   // schedule, for the viewer's per-chain contribution view.
-  void update(std::span<const dvec3> phiHat, std::span<const uint32_t> photons, double nRef, double alpha,
-              std::span<const vec3> direct, std::span<const std::vector<dvec3>> perChain = {}) {
+  void update(std::span<const dvec3> phiHat, std::span<const uint32_t> photons, double nRef,
+              double alpha, std::span<const vec3> direct,
+              std::span<const std::vector<dvec3>> perChain = {}) {
     if (!perChain.empty() && chainTau_.size() != perChain.size())
       chainTau_.assign(perChain.size(), std::vector<dvec3>(pixels_.size(), dvec3(0.0)));
     for (size_t j = 0; j < pixels_.size(); ++j) {
@@ -70,7 +72,8 @@ class SppmFilm {
       if (m <= 0.0) continue;
       const double nNew = p.n + alpha * m;
       const double shrink = nNew / (p.n + m);  // r'²/r²
-      for (size_t c = 0; c < perChain.size(); ++c) chainTau_[c][j] = (chainTau_[c][j] + nRef * perChain[c][j]) * shrink;
+      for (size_t c = 0; c < perChain.size(); ++c)
+        chainTau_[c][j] = (chainTau_[c][j] + nRef * perChain[c][j]) * shrink;
       p.tau = (p.tau + nRef * phiHat[j]) * shrink;
       p.radius *= std::sqrt(shrink);
       p.n = nNew;
@@ -87,7 +90,8 @@ class SppmFilm {
     for (size_t j = 0; j < pixels_.size(); ++j) {
       const double area = 3.141592653589793 * pixels_[j].radius * pixels_[j].radius;
       if (!(area > 0.0)) continue;
-      for (int k = 0; k < 3; ++k) out[3 * j + k] = static_cast<float>(chainTau_[c][j][k] / (area * emitted_));
+      for (int k = 0; k < 3; ++k)
+        out[3 * j + k] = static_cast<float>(chainTau_[c][j][k] / (area * emitted_));
     }
     return out;
   }
@@ -99,7 +103,8 @@ class SppmFilm {
     for (size_t j = 0; j < pixels_.size(); ++j) {
       const double area = 3.141592653589793 * pixels_[j].radius * pixels_[j].radius;
       if (!(area > 0.0)) continue;
-      for (int c = 0; c < 3; ++c) out[3 * j + c] = static_cast<float>(pixels_[j].tau[c] / (area * emitted_));
+      for (int c = 0; c < 3; ++c)
+        out[3 * j + c] = static_cast<float>(pixels_[j].tau[c] / (area * emitted_));
     }
     return out;
   }

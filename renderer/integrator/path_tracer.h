@@ -8,8 +8,8 @@
 #include <memory>
 #include <vector>
 
-#include "integrator/path_depth.h"
 #include "film/accumulation_film.h"
+#include "integrator/path_depth.h"
 #include "scene/camera.h"
 #include "scene/embree_bvh.h"
 #include "scene/scene.h"
@@ -19,21 +19,22 @@ namespace quartet {
 struct PathTracerSettings {
   int width = 256;
   int height = 256;
-  int maxDepth = kDefaultMaxDepth;        // scattering events between camera and light; 1 = direct light only
-  int rouletteDepth = 3;    // Russian roulette from this many bounces on
+  int maxDepth =
+      kDefaultMaxDepth;   // scattering events between camera and light; 1 = direct light only
+  int rouletteDepth = 3;  // Russian roulette from this many bounces on
   uint64_t seed = 1;
-  int threads = 0;          // 0: all hardware threads
+  int threads = 0;  // 0: all hardware threads
   // Benchmarks only: run the kernel compiled for every effect, to measure what the
   // per-scene specialization saves.
   bool genericKernel = false;
 };
 
 struct PathTracerStats {
-  uint64_t samples = 0;         // camera paths traced
-  uint64_t rays = 0;            // closest-hit queries
-  uint64_t shadowRays = 0;      // occlusion queries
-  uint64_t droppedNonFinite = 0;// NaN/inf or negative sample values kept off the film
-  double seconds = 0.0;         // wall time spent in renderPass
+  uint64_t samples = 0;           // camera paths traced
+  uint64_t rays = 0;              // closest-hit queries
+  uint64_t shadowRays = 0;        // occlusion queries
+  uint64_t droppedNonFinite = 0;  // NaN/inf or negative sample values kept off the film
+  double seconds = 0.0;           // wall time spent in renderPass
 };
 
 class PathTracer {

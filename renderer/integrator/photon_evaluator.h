@@ -10,10 +10,10 @@
 #include <span>
 #include <vector>
 
-#include "integrator/path_depth.h"
 #include "camera/measurement_points.h"
 #include "gather/hash_grid.h"
 #include "gather/photon_gather.h"
+#include "integrator/path_depth.h"
 #include "mcmc/targets.h"
 #include "photon/light_subpath.h"
 
@@ -25,9 +25,9 @@ struct PhotonPassContext {
   const EmbreeBvh* bvh = nullptr;
   const MeasurementPoints* points = nullptr;
   const HashGrid* grid = nullptr;
-  std::span<const float> radius;       // r_j
-  std::span<const float> importanceS;  // I_2(j) = σ_S(j)/mean (method.md §2.3)
-  std::span<const float> importanceSD; // I_3(j) = σ_S(j)σ_D(j)/mean
+  std::span<const float> radius;        // r_j
+  std::span<const float> importanceS;   // I_2(j) = σ_S(j)/mean (method.md §2.3)
+  std::span<const float> importanceSD;  // I_3(j) = σ_S(j)σ_D(j)/mean
   int maxDepth = kDefaultMaxDepth;
   int minDepth = 2;  // k_min (minPhotonDepth)
 };
@@ -42,17 +42,18 @@ struct PhotonRecord {
 };
 
 struct PhotonPassCounters {
-  uint64_t paths = 0;           // light sub-paths traced
-  uint64_t visiblePaths = 0;    // with G(X) ≠ ∅
-  uint64_t uniformPaths = 0;    // traced for L0 (fresh u)
+  uint64_t paths = 0;         // light sub-paths traced
+  uint64_t visiblePaths = 0;  // with G(X) ≠ ∅
+  uint64_t uniformPaths = 0;  // traced for L0 (fresh u)
   uint64_t uniformVisible = 0;
   uint64_t deposits = 0;
   uint64_t droppedNonFinite = 0;
-  uint64_t rays = 0;            // intersection rays of the traced light sub-paths
+  uint64_t rays = 0;  // intersection rays of the traced light sub-paths
   void merge(const PhotonPassCounters& o) {
     rays += o.rays;
     paths += o.paths, visiblePaths += o.visiblePaths, uniformPaths += o.uniformPaths;
-    uniformVisible += o.uniformVisible, deposits += o.deposits, droppedNonFinite += o.droppedNonFinite;
+    uniformVisible += o.uniformVisible, deposits += o.deposits,
+        droppedNonFinite += o.droppedNonFinite;
   }
 };
 
@@ -88,25 +89,26 @@ class PhotonEvaluator {
     float maxS = 0.f, maxSD = 0.f;
     bool visible = false;
     ++pathId_;
-    counters_.rays += 1 + traceLightSubpath(*c.scene, *c.bvh, u, rng, c.maxDepth, [&](const LightVertex& v) {
-      if (v.k < c.minDepth) return;
-      const vec3 ng = v.hit->frontFace ? v.hit->ng : -v.hit->ng;  // facing y_{k−1}
-      forEachHit(*c.grid, *c.points, c.radius, v.hit->p, ng, v.k, c.maxDepth, [&](uint32_t j) {
-        visible = true;  // V counts membership in G(X), whatever the BSDF value
-        maxS = glm::max(maxS, c.importanceS[j]);
-        maxSD = glm::max(maxSD, c.importanceSD[j]);
-        const vec3 f = photonContribution(c.points->points[j], v.wi, v.beta);
-        if (!isFinite(f) || f.x < 0.f || f.y < 0.f || f.z < 0.f) {
-          ++counters_.droppedNonFinite;  // method.md §7.5: counted, never splatted
-          return;
-        }
-        out->deposits.push_back({j, f});
-        if (counting_ && stamp_[j] != pathId_) {
-          stamp_[j] = pathId_;
-          ++photons_[j];
-        }
-      });
-    });
+    counters_.rays +=
+        1 + traceLightSubpath(*c.scene, *c.bvh, u, rng, c.maxDepth, [&](const LightVertex& v) {
+          if (v.k < c.minDepth) return;
+          const vec3 ng = v.hit->frontFace ? v.hit->ng : -v.hit->ng;  // facing y_{k−1}
+          forEachHit(*c.grid, *c.points, c.radius, v.hit->p, ng, v.k, c.maxDepth, [&](uint32_t j) {
+            visible = true;  // V counts membership in G(X), whatever the BSDF value
+            maxS = glm::max(maxS, c.importanceS[j]);
+            maxSD = glm::max(maxSD, c.importanceSD[j]);
+            const vec3 f = photonContribution(c.points->points[j], v.wi, v.beta);
+            if (!isFinite(f) || f.x < 0.f || f.y < 0.f || f.z < 0.f) {
+              ++counters_.droppedNonFinite;  // method.md §7.5: counted, never splatted
+              return;
+            }
+            out->deposits.push_back({j, f});
+            if (counting_ && stamp_[j] != pathId_) {
+              stamp_[j] = pathId_;
+              ++photons_[j];
+            }
+          });
+        });
     ++counters_.paths;
     counters_.visiblePaths += visible;
     if (fresh && counting_) {

@@ -16,7 +16,9 @@ namespace quartet {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 constexpr uint64_t kReplicaStream = 0x5245504c;  // "REPL"
 // Shadow rays per light-pass ray for automatic direct samples: the camera pass was ~1% of an
@@ -31,7 +33,8 @@ struct Worker {
   std::array<double, kChainCount> seedSums{};
   uint64_t seedCandidates = 0;
   uint64_t rounds = 0;  // rounds of seed Alg. 1 in this iteration's light pass
-  Worker(size_t pixels, const ChainConfig& config, uint64_t stream) : evaluator(pixels), replicas(config, stream) {}
+  Worker(size_t pixels, const ChainConfig& config, uint64_t stream)
+      : evaluator(pixels), replicas(config, stream) {}
 };
 
 }  // namespace
@@ -47,7 +50,8 @@ std::string validatePhotonSettings(const PhotonSettings& s) {
     return "photons per point must be a positive number";
   if (s.maxDepth < 1 || s.maxDepth > kMaxDepthLimit)
     return "max depth must be in 1.." + std::to_string(kMaxDepthLimit) + " for photon methods";
-  if (!(s.targetAcceptance > 0.f && s.targetAcceptance < 1.f)) return "target acceptance must be in (0, 1)";
+  if (!(s.targetAcceptance > 0.f && s.targetAcceptance < 1.f))
+    return "target acceptance must be in (0, 1)";
   if (!(s.minMutation > 0.f && s.minMutation <= s.maxMutation && s.maxMutation <= 1.f))
     return "mutation bounds must satisfy 0 < min <= max <= 1";
   if (!(s.initialMutation >= s.minMutation && s.initialMutation <= s.maxMutation))
@@ -57,7 +61,8 @@ std::string validatePhotonSettings(const PhotonSettings& s) {
   if (s.seedCandidates < 1) return "seed candidates must be at least 1";
   if (s.exchangeInterval < 1) return "exchange interval must be at least 1";
   if (s.threads < 0) return "threads must be >= 0";
-  if (s.directSamples < 0 || s.directSamples > 4096) return "direct samples must be in [0, 4096] (0: automatic)";
+  if (s.directSamples < 0 || s.directSamples > 4096)
+    return "direct samples must be in [0, 4096] (0: automatic)";
   return {};
 }
 
@@ -72,8 +77,8 @@ struct PhotonIntegrator::Impl {
   std::vector<dvec3> phiHat;
   std::vector<std::vector<dvec3>> phiChain;  // b_c/N_c Φ_c per chain, summing to phiHat
   std::vector<uint32_t> photons;
-  std::array<std::vector<double>, 2> psiHalf;  // Ψ_j (method.md §3.1), split into two halves
-  std::vector<uint32_t> splats;                // deposits splatted into Ψ
+  std::array<std::vector<double>, 2> psiHalf;      // Ψ_j (method.md §3.1), split into two halves
+  std::vector<uint32_t> splats;                    // deposits splatted into Ψ
   std::array<double, kChainCount> previousNorm{};  // b^(p); 0 where unknown
   double previousMeanS = 0.0, previousMeanSD = 0.0;
   uint64_t iteration = 0;
@@ -106,7 +111,8 @@ PhotonIntegrator::PhotonIntegrator(const Scene& scene, const EmbreeBvh& bvh, con
   config.exchangeInterval = settings.exchangeInterval;
   const int workers = impl_->arena.max_concurrency();
   for (int w = 0; w < workers; ++w)
-    impl_->workers.push_back(std::make_unique<Worker>(pixels, config, hashIndices(settings.seed, kReplicaStream, w)));
+    impl_->workers.push_back(
+        std::make_unique<Worker>(pixels, config, hashIndices(settings.seed, kReplicaStream, w)));
   stats_.method = settings.method;
   for (int c = 0; c < kChainCount; ++c) stats_.chains[c].enabled = method_->chains[c];
 }
@@ -152,9 +158,9 @@ void PhotonIntegrator::runIteration() {
       stats_.radiusScale = s0;
       film_.initializeRadii(points_.footprints(), s0);
     } else {
-      const InitialRadiusProbe probe =
-          probeInitialRadius(scene_, bvh_, points_, settings_.photonsPerIteration, minPhotonDepth(settings_.direct),
-                             settings_.maxDepth, settings_.photonsPerPoint, settings_.seed, m.arena);
+      const InitialRadiusProbe probe = probeInitialRadius(
+          scene_, bvh_, points_, settings_.photonsPerIteration, minPhotonDepth(settings_.direct),
+          settings_.maxDepth, settings_.photonsPerPoint, settings_.seed, m.arena);
       stats_.radiusScale = probe.scale;
       stats_.radiusScaleAutomatic = true;
       stats_.probeMedianPhotons = probe.medianPhotons;
@@ -201,12 +207,14 @@ void PhotonIntegrator::runIteration() {
     if (!m.clusters.built()) m.clusters.build(m.clusterKeys, m.validPoint);
     m.clusters.assign(m.clusterKeys, m.validPoint);
   }
-  const bool haveDensity = method_->chains[3] && m.clusters.densities(m.density, &dMax) && dMax > 0.f;
+  const bool haveDensity =
+      method_->chains[3] && m.clusters.densities(m.density, &dMax) && dMax > 0.f;
   double sumS = 0.0, sumSD = 0.0;
   for (size_t j = 0; j < pixels; ++j) {
     if (!(m.area[j] > 0.f)) continue;
     const float sigmaS = 1.f / (m.area[j] / areaMax + settings_.epsilonS);
-    const float sigmaD = haveDensity ? 1.f / (m.density[j] / dMax + settings_.epsilonD) : 1.f;  // iteration 1: I_3 = σ_S
+    const float sigmaD = haveDensity ? 1.f / (m.density[j] / dMax + settings_.epsilonD)
+                                     : 1.f;  // iteration 1: I_3 = σ_S
     m.importanceS[j] = sigmaS;
     m.importanceSD[j] = sigmaS * sigmaD;
     sumS += sigmaS;
@@ -237,7 +245,8 @@ void PhotonIntegrator::runIteration() {
   // 4. Re-evaluate stored states against the new points (§7.2); seed chains that have never
   // had a visible state (§7.1), estimating b from the same candidates.
   bool needSeed = false;
-  for (int c = 1; c < kChainCount; ++c) needSeed |= method_->chains[c] && !(m.previousNorm[c] > 0.0);
+  for (int c = 1; c < kChainCount; ++c)
+    needSeed |= method_->chains[c] && !(m.previousNorm[c] > 0.0);
   const int candidatesPerWorker = (settings_.seedCandidates + workerCount - 1) / workerCount;
   m.arena.execute([&] {
     tbb::parallel_for(0, workerCount, 1, [&](int w) {
@@ -263,7 +272,8 @@ void PhotonIntegrator::runIteration() {
       candidates += k->seedCandidates;
     }
     for (int c = 1; c < kChainCount; ++c)
-      if (!(m.previousNorm[c] > 0.0) && sums[c] > 0.0) m.previousNorm[c] = sums[c] / double(candidates);
+      if (!(m.previousNorm[c] > 0.0) && sums[c] > 0.0)
+        m.previousNorm[c] = sums[c] / double(candidates);
   }
   m.previousNorm[0] = 1.0;
 
@@ -281,8 +291,9 @@ void PhotonIntegrator::runIteration() {
   // N_c for the MIS weights is planned before the pass: last iteration's rounds (RAPT's
   // schedule makes a round's cost depend on the visible fraction), else the nominal count. Any
   // positive N_c keep the weights a partition of unity (seed, after Alg. 5).
-  const double R = m.lastRounds > 0 ? double(m.lastRounds)
-                                     : double(roundsPerIteration(*method_, settings_.photonsPerIteration));
+  const double R = m.lastRounds > 0
+                       ? double(m.lastRounds)
+                       : double(roundsPerIteration(*method_, settings_.photonsPerIteration));
   ChainMisContext mis;
   mis.heuristic = settings_.mis.value_or(method_->mis);
   for (int i = 0; i <= last; ++i) {
@@ -299,8 +310,9 @@ void PhotonIntegrator::runIteration() {
       enableFlushToZero();
       Worker& k = *m.workers[w];
       k.evaluator.setCountingPhotons(true);
-      const uint64_t paths = settings_.photonsPerIteration / workerCount +
-                             (static_cast<uint64_t>(w) < settings_.photonsPerIteration % workerCount ? 1 : 0);
+      const uint64_t paths =
+          settings_.photonsPerIteration / workerCount +
+          (static_cast<uint64_t>(w) < settings_.photonsPerIteration % workerCount ? 1 : 0);
       k.rounds = k.replicas.run(k.evaluator, paths, mis, densityMis, &k.counters);
     });
   });
@@ -321,7 +333,8 @@ void PhotonIntegrator::runIteration() {
   for (int i = 1; i <= last; ++i) {
     const ChainCounters& n = pooled.chain[enabled[i]];
     const double prev = b[enabled[i - 1]];
-    b[enabled[i]] = n.normSamples > 0 && prev > 0.0 ? prev * n.normAccum / double(n.normSamples) : 0.0;
+    b[enabled[i]] =
+        n.normSamples > 0 && prev > 0.0 ? prev * n.normAccum / double(n.normSamples) : 0.0;
   }
   // seed Eq. 2: each chain's buffer scaled by b_c/N_c.
   std::array<double, kChainCount> scale{};
@@ -336,27 +349,29 @@ void PhotonIntegrator::runIteration() {
   for (auto& h : m.psiHalf) h.assign(pixels, 0.0);
   m.splats.assign(pixels, 0);
   m.arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, pixels, 4096), [&](const tbb::blocked_range<size_t>& r) {
-      for (const auto& k : m.workers) {
-        const PhotonEvaluator& e = k->evaluator;
-        for (size_t j = r.begin(); j != r.end(); ++j) {
-          dvec3 phi(0.0);
-          for (int c : enabled) {
-            const dvec3 share = scale[c] * e.phi()[c][j];
-            m.phiChain[c][j] += share;
-            phi += share;
-          }
-          m.phiHat[j] += phi;
-          m.photons[j] += e.photons()[j];
-          for (int h = 0; h < 2; ++h) {
-            double psi = 0.0;
-            for (int c = 0; c < PhotonEvaluator::kDensityChains; ++c) psi += scale[c] * e.psi()[c][h][j];
-            m.psiHalf[h][j] += psi;
-          }
-          m.splats[j] += e.splats()[j];
-        }
-      }
-    });
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, pixels, 4096),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                        for (const auto& k : m.workers) {
+                          const PhotonEvaluator& e = k->evaluator;
+                          for (size_t j = r.begin(); j != r.end(); ++j) {
+                            dvec3 phi(0.0);
+                            for (int c : enabled) {
+                              const dvec3 share = scale[c] * e.phi()[c][j];
+                              m.phiChain[c][j] += share;
+                              phi += share;
+                            }
+                            m.phiHat[j] += phi;
+                            m.photons[j] += e.photons()[j];
+                            for (int h = 0; h < 2; ++h) {
+                              double psi = 0.0;
+                              for (int c = 0; c < PhotonEvaluator::kDensityChains; ++c)
+                                psi += scale[c] * e.psi()[c][h][j];
+                              m.psiHalf[h][j] += psi;
+                            }
+                            m.splats[j] += e.splats()[j];
+                          }
+                        }
+                      });
   });
 
   // 7. SPPM update (method.md §2.7) with N_ref = M; 8. the D_uni estimate for the next iteration.
@@ -381,7 +396,8 @@ void PhotonIntegrator::runIteration() {
   stats_.deposits += passCounters.deposits;
   stats_.uniformPaths += passCounters.uniformPaths;
   stats_.uniformVisible += passCounters.uniformVisible;
-  stats_.visibleFraction = stats_.uniformPaths ? double(stats_.uniformVisible) / stats_.uniformPaths : 0.0;
+  stats_.visibleFraction =
+      stats_.uniformPaths ? double(stats_.uniformVisible) / stats_.uniformPaths : 0.0;
   stats_.visiblePathFound = stats_.visiblePathFound || passCounters.visiblePaths > 0;
   stats_.validPoints = valid;
   stats_.meanRadius = valid ? radiusSum / valid : 0.0;

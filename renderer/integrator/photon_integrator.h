@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "integrator/path_depth.h"
 #include "camera/measurement_points.h"
 #include "film/sppm_film.h"
 #include "integrator/initial_radius.h"
+#include "integrator/path_depth.h"
 #include "integrator/photon_methods.h"
 #include "integrator/photon_stats.h"
 #include "mcmc/chain_mis.h"
@@ -26,11 +26,11 @@ struct PhotonSettings {
   std::string method = "fourchain";
   int width = 256, height = 256;
   uint64_t seed = 1;
-  int threads = 0;                     // 0: all cores; each thread runs its own replica set
+  int threads = 0;  // 0: all cores; each thread runs its own replica set
   // M: light paths traced per iteration, all chains and workers together (the seed paper's
   // code's pass); a round of seed Alg. 1 traces tracedPathsPerRound(method) of them.
   uint64_t photonsPerIteration = 100000;
-  double alpha = 0.7;                  // SPPM radius reduction
+  double alpha = 0.7;  // SPPM radius reduction
   // s0: r_0 = s0 × pixel footprint; 0 = chosen by the uniform probe (initial_radius.h), aiming
   // at photonsPerPoint expected photons per iteration at the median measurement point.
   float radiusScale = 0.f;
@@ -46,13 +46,13 @@ struct PhotonSettings {
   // alike on door-ajar (issue 10).
   float targetAcceptance = 0.5f;
   float minMutation = 1e-4f, maxMutation = 0.5f, initialMutation = 0.1f;
-  std::optional<MisHeuristic> mis;     // default: the method's
+  std::optional<MisHeuristic> mis;  // default: the method's
   bool lazySplat = false;
   int burnIn = 0;
-  bool independentProposals = false;   // chains as independence samplers (a test switch)
-  int exchangeInterval = 1;            // replica exchanges every this many rounds (seed: 1)
+  bool independentProposals = false;  // chains as independence samplers (a test switch)
+  int exchangeInterval = 1;           // replica exchanges every this many rounds (seed: 1)
   float epsilonS = 1e-4f, epsilonD = 1e-4f;
-  int seedCandidates = 100000;         // method.md §7.1
+  int seedCandidates = 100000;                      // method.md §7.1
   ClusterSpace clusterSpace = ClusterSpace::World;  // D_uni clusters (density_clusters.h)
 };
 
@@ -61,7 +61,8 @@ std::string validatePhotonSettings(const PhotonSettings& s);
 
 class PhotonIntegrator {
  public:
-  PhotonIntegrator(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera, const PhotonSettings& settings);
+  PhotonIntegrator(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
+                   const PhotonSettings& settings);
   ~PhotonIntegrator();
 
   void runIteration();
@@ -72,7 +73,9 @@ class PhotonIntegrator {
   std::vector<float> radiance() const { return film_.radiance(); }
   // Chain c's contribution to the photon term (seed Eq. 2 share, MIS-weighted), for the
   // viewer's per-chain view; the chains' images sum to radiance() minus the direct term.
-  std::vector<float> chainRadiance(int c) const { return film_.chainRadiance(static_cast<size_t>(c)); }
+  std::vector<float> chainRadiance(int c) const {
+    return film_.chainRadiance(static_cast<size_t>(c));
+  }
   const SppmFilm& film() const { return film_; }
   const PhotonStats& stats() const { return stats_; }
   const PhotonSettings& settings() const { return settings_; }

@@ -24,18 +24,41 @@ struct PhotonMethod {
 };
 
 inline constexpr PhotonMethod kPhotonMethods[] = {
-    {"sppm", {true, false, false, false}, {true, false, false, false}, MisHeuristic::Power, "uniform SPPM: L0 only, every light path splatted"},
+    {"sppm",
+     {true, false, false, false},
+     {true, false, false, false},
+     MisHeuristic::Power,
+     "uniform SPPM: L0 only, every light path splatted"},
     // RAPT splats only the visibility chain's state, scaled by b_1 (method.md §5–6); L0 serves
     // the normalization and the exchange.
-    {"rapt", {true, true, false, false}, {false, true, false, false}, MisHeuristic::Power,
+    {"rapt",
+     {true, true, false, false},
+     {false, true, false, false},
+     MisHeuristic::Power,
      "RAPT: L0 + visibility chain L1 (Hachisuka & Jensen 2011)"},
     // Balance heuristic by default: the seed's Alg. 5 writes the power heuristic, its authors'
     // code defaults to balance, and balance measured 15% lower relMSE on door-ajar (issue 10);
     // --mis power gives Alg. 5 as written.
-    {"fourchain", {true, true, true, true}, {true, true, true, true}, MisHeuristic::Balance, "the seed: L0-L3 replica exchange with chain MIS"},
-    {"l0l3", {true, false, false, true}, {true, false, false, true}, MisHeuristic::Balance, "ablation: L0 + L3"},
-    {"l0l1l3", {true, true, false, true}, {true, true, false, true}, MisHeuristic::Balance, "ablation: L0, L1, L3"},
-    {"fourchain-nomis", {true, true, true, true}, {true, true, true, true}, MisHeuristic::Off, "ablation: four chains, equal weights instead of MIS"},
+    {"fourchain",
+     {true, true, true, true},
+     {true, true, true, true},
+     MisHeuristic::Balance,
+     "the seed: L0-L3 replica exchange with chain MIS"},
+    {"l0l3",
+     {true, false, false, true},
+     {true, false, false, true},
+     MisHeuristic::Balance,
+     "ablation: L0 + L3"},
+    {"l0l1l3",
+     {true, true, false, true},
+     {true, true, false, true},
+     MisHeuristic::Balance,
+     "ablation: L0, L1, L3"},
+    {"fourchain-nomis",
+     {true, true, true, true},
+     {true, true, true, true},
+     MisHeuristic::Off,
+     "ablation: four chains, equal weights instead of MIS"},
 };
 
 // Light paths one round of seed Alg. 1 traces: L0's fresh path, then one middle chain's
@@ -58,8 +81,8 @@ inline const PhotonMethod* findPhotonMethod(std::string_view name) {
   return nullptr;
 }
 
-inline constexpr const char* kChainNames[kChainCount] = {"L0 uniform", "L1 visibility", "L2 inverse kernel size",
-                                                          "L3 spatial target"};
+inline constexpr const char* kChainNames[kChainCount] = {
+    "L0 uniform", "L1 visibility", "L2 inverse kernel size", "L3 spatial target"};
 inline constexpr const char* kChainTargets[kChainCount] = {"1", "V", "V*S", "V*S*D"};
 
 }  // namespace quartet

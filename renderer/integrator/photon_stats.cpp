@@ -43,7 +43,9 @@ nlohmann::json toJson(const PhotonStats& s) {
                          {"acceptsTotal", r.acceptsTotal}});
   }
   auto phase = [](const PhaseSeconds& p) {
-    return json{{"cameraPass", p.cameraPass}, {"gridBuild", p.gridBuild}, {"lightPass", p.lightPass},
+    return json{{"cameraPass", p.cameraPass},
+                {"gridBuild", p.gridBuild},
+                {"lightPass", p.lightPass},
                 {"filmUpdate", p.filmUpdate}};
   };
   return {{"method", s.method},

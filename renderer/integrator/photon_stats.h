@@ -20,10 +20,10 @@ struct ChainReport {
   uint64_t proposalsIteration = 0, acceptsIteration = 0;
   uint64_t proposalsTotal = 0, acceptsTotal = 0;
   uint64_t staleSteps = 0;
-  double mutationSize = 0.0;      // mean over workers
-  double normalization = 0.0;     // b_c this iteration (0: unknown)
+  double mutationSize = 0.0;   // mean over workers
+  double normalization = 0.0;  // b_c this iteration (0: unknown)
   std::vector<double> normalizationHistory;
-  double splatWeight = 0.0;       // expected-value weight splatted, all iterations
+  double splatWeight = 0.0;  // expected-value weight splatted, all iterations
   // Chain MIS weights applied, all iterations (min > max: none yet), and how many were outside
   // [0, 1] or NaN (must stay 0).
   double misWeightMin = std::numeric_limits<double>::infinity();
@@ -56,7 +56,7 @@ struct PhotonStats {
   uint64_t uniformPaths = 0, uniformVisible = 0;
   double visibleFraction = 0.0;  // of uniform paths, all iterations
   bool visiblePathFound = false;
-  uint64_t validPoints = 0;      // this iteration
+  uint64_t validPoints = 0;  // this iteration
   double meanRadius = 0.0;
   // The initial radius (initial_radius.h): s0 used, whether the probe chose it, and the probe's
   // expected photons per iteration at the median point for s0 = 1.

@@ -34,10 +34,10 @@ struct BsdfParams {
 
 struct BsdfSample {
   vec3 wi{0.f};
-  vec3 f{0.f};        // BSDF value (not multiplied by cos); for delta lobes, f/pdf is the weight
-  float pdf = 0.f;    // solid-angle density; for delta lobes the discrete lobe probability
-  uint8_t lobe = 0;   // BsdfLobe bits of the sampled lobe
-  float etaRel = 1.f; // relative IOR crossed (1 for reflection), for Russian roulette scaling
+  vec3 f{0.f};         // BSDF value (not multiplied by cos); for delta lobes, f/pdf is the weight
+  float pdf = 0.f;     // solid-angle density; for delta lobes the discrete lobe probability
+  uint8_t lobe = 0;    // BsdfLobe bits of the sampled lobe
+  float etaRel = 1.f;  // relative IOR crossed (1 for reflection), for Russian roulette scaling
   bool isDelta() const { return (lobe & kLobeSpecular) != 0; }
 };
 

@@ -18,8 +18,9 @@ struct AdaptiveSize {
     ++proposals;
     accepts += accepted;
     const double running = static_cast<double>(accepts) / static_cast<double>(proposals);
-    size = std::clamp(static_cast<float>(size + (running - target) / static_cast<double>(proposals)),
-                      minSize, maxSize);
+    size =
+        std::clamp(static_cast<float>(size + (running - target) / static_cast<double>(proposals)),
+                   minSize, maxSize);
   }
   double acceptance() const { return proposals ? static_cast<double>(accepts) / proposals : 0.0; }
 };

@@ -12,8 +12,8 @@ namespace quartet {
 enum class MisHeuristic : uint8_t { Power, Balance, Off };
 
 struct ChainMisContext {
-  std::array<double, kChainCount> samples{};          // N_c planned this iteration (0: chain off)
-  std::array<double, kChainCount> previousNorm{};     // b_c^(p); ≤ 0 means unknown → chain left out
+  std::array<double, kChainCount> samples{};       // N_c planned this iteration (0: chain off)
+  std::array<double, kChainCount> previousNorm{};  // b_c^(p); ≤ 0 means unknown → chain left out
   MisHeuristic heuristic = MisHeuristic::Power;
 };
 

@@ -13,11 +13,11 @@ namespace quartet {
 struct ChainCounters {
   uint64_t proposals = 0;
   uint64_t accepts = 0;
-  uint64_t samples = 0;       // updates made from a valid state (count towards N_c)
-  uint64_t staleSteps = 0;    // updates from a state with T_c = 0 (method.md §7.2): no sample
-  double splatWeight = 0.0;   // expected-value weight splatted (Σ a + Σ (1 − a))
-  double normAccum = 0.0;     // Σ T_c(X_{c−1}) / T_{c−1}(X_{c−1}) (seed Alg. 4), for c ≥ 1
-  uint64_t normSamples = 0;   // number of terms in normAccum
+  uint64_t samples = 0;      // updates made from a valid state (count towards N_c)
+  uint64_t staleSteps = 0;   // updates from a state with T_c = 0 (method.md §7.2): no sample
+  double splatWeight = 0.0;  // expected-value weight splatted (Σ a + Σ (1 − a))
+  double normAccum = 0.0;    // Σ T_c(X_{c−1}) / T_{c−1}(X_{c−1}) (seed Alg. 4), for c ≥ 1
+  uint64_t normSamples = 0;  // number of terms in normAccum
   // Range of the chain MIS weights applied to splats (seed Alg. 5), and how many fell outside
   // [0, 1] or were NaN: a partition of unity can do neither (issue 6 stability checks).
   double misWeightMin = std::numeric_limits<double>::infinity();
@@ -47,9 +47,11 @@ struct ExchangeCounters {
 
 struct ReplicaCounters {
   std::array<ChainCounters, kChainCount> chain{};
-  std::array<ExchangeCounters, kChainCount> exchange{};  // exchange[c]: between c and the next enabled chain
+  std::array<ExchangeCounters, kChainCount>
+      exchange{};  // exchange[c]: between c and the next enabled chain
   void merge(const ReplicaCounters& o) {
-    for (int c = 0; c < kChainCount; ++c) chain[c].merge(o.chain[c]), exchange[c].merge(o.exchange[c]);
+    for (int c = 0; c < kChainCount; ++c)
+      chain[c].merge(o.chain[c]), exchange[c].merge(o.exchange[c]);
   }
 };
 

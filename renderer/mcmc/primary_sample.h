@@ -20,7 +20,9 @@ namespace quartet {
 // wrapped into [0,1). Larger d gives larger steps; d is a chain's adaptive mutation size.
 // `exponent` = 1/d + 1, computed once per proposal. One 32-bit draw gives both the sign (top
 // bit) and ξ (the next 24 bits): the mutation is the hot inner step of every chain update.
-inline float mutationExponent(float d) { return 1.f / d + 1.f; }
+inline float mutationExponent(float d) {
+  return 1.f / d + 1.f;
+}
 inline float mutateCoordinate(float v, float exponent, Rng& rng) {
   const uint32_t bits = rng.nextU32();
   const float xi = static_cast<float>((bits & 0x7fffffffu) >> 7) * 0x1p-24f;
@@ -94,9 +96,10 @@ class PrimarySample {
   // the exact one, so a coordinate unread for a million steps costs O(1), not a million
   // mutations. kExactSteps is small: deep bounce coordinates go unread for many steps (Russian
   // roulette ends most paths early), and with 256 exact steps the pending mutations' pow() calls
-  // were 18% of a fourchain render's time (perf, door-ajar, issue 10 item 6). The raw variance n·E[Δ²] would be wrong here: Δ = ξ^(1/d+1) is heavy-tailed and
-  // steps near 1 barely move a point on the circle. Any symmetric kernel keeps Metropolis–
-  // Hastings exact, so the approximation changes the proposal, never the target.
+  // were 18% of a fourchain render's time (perf, door-ajar, issue 10 item 6). The raw variance
+  // n·E[Δ²] would be wrong here: Δ = ξ^(1/d+1) is heavy-tailed and steps near 1 barely move a point
+  // on the circle. Any symmetric kernel keeps Metropolis– Hastings exact, so the approximation
+  // changes the proposal, never the target.
   float applyMutations(float v, uint64_t n, Rng& rng) const {
     constexpr uint64_t kExactSteps = 8;
     if (n <= kExactSteps) {
@@ -105,7 +108,8 @@ class PrimarySample {
     }
     const double logMoment = static_cast<double>(n) * logFirstMoment();
     if (logMoment < -30.0) return rng.uniform();  // indistinguishable from uniform on the circle
-    const double sigma = std::sqrt(-logMoment) / (kTwoPi / std::sqrt(2.0));  // e^(−2π²σ²) = E[cos 2πΔ]^n
+    const double sigma =
+        std::sqrt(-logMoment) / (kTwoPi / std::sqrt(2.0));  // e^(−2π²σ²) = E[cos 2πΔ]^n
     const double u1 = 1.0 - rng.uniformDouble(), u2 = rng.uniformDouble();  // Box–Muller
     const double z = std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
     double out = v + sigma * z;

@@ -25,12 +25,12 @@
 #include <utility>
 #include <vector>
 
+#include "math/vec.h"
 #include "mcmc/adaptive_size.h"
 #include "mcmc/chain_mis.h"
 #include "mcmc/chain_stats.h"
 #include "mcmc/primary_sample.h"
 #include "mcmc/targets.h"
-#include "math/vec.h"
 
 namespace quartet {
 
@@ -130,8 +130,8 @@ class ReplicaSet {
   // round), with MIS context `mis` for the image and `densityMis` for the density estimate (its
   // samples[c] = 0 for chains that do not feed D_uni); counts into `counters`. Returns the
   // number of rounds run.
-  uint64_t run(Evaluator& e, uint64_t pathBudget, const ChainMisContext& mis, const ChainMisContext& densityMis,
-               ReplicaCounters* counters) {
+  uint64_t run(Evaluator& e, uint64_t pathBudget, const ChainMisContext& mis,
+               const ChainMisContext& densityMis, ReplicaCounters* counters) {
     mis_ = &mis;
     densityMis_ = &densityMis;
     counters_ = counters;
@@ -141,13 +141,14 @@ class ReplicaSet {
     uint64_t rounds = 0;
     do {
       ++rounds;
-      const bool exchanges = ++round_ % static_cast<uint64_t>(std::max(1, config_.exchangeInterval)) == 0;
-      stepUniform(e);                                  // seed Alg. 1 line 3
+      const bool exchanges =
+          ++round_ % static_cast<uint64_t>(std::max(1, config_.exchangeInterval)) == 0;
+      stepUniform(e);  // seed Alg. 1 line 3
       if (m == 0) continue;
-      accumulateNormalization(0, enabled_[1]);         // line 5
+      accumulateNormalization(0, enabled_[1]);  // line 5
       const bool fromUniform = exchanges && exchange(e, 0, enabled_[1]) && enabled_[1] == 1 &&
                                config_.uniformReplacesMutation;  // line 7
-      if (m >= 2) {                                    // lines 9–20
+      if (m >= 2) {                                              // lines 9–20
         const int c = enabled_[1 + middle_];
         middle_ = (middle_ + 1) % (m - 1);
         const int next = nextEnabled(c);
@@ -162,7 +163,7 @@ class ReplicaSet {
       if (m == 1 && fromUniform) {
         recordFreshState(e, enabled_[m]);
       } else {
-        step(e, enabled_[m]);                          // line 22
+        step(e, enabled_[m]);  // line 22
       }
     } while (traced_ < pathBudget);
     flushAll(e);

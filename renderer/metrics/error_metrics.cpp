@@ -12,7 +12,8 @@ ErrorMetrics computeErrorMetrics(std::span<const float> image, std::span<const f
   if (image.size() != reference.size() || image.size() % 3 != 0)
     throw std::invalid_argument("error metrics: image and reference differ in size");
   const size_t n = image.size() / 3;
-  if (!mask.empty() && mask.size() != n) throw std::invalid_argument("error metrics: mask size differs");
+  if (!mask.empty() && mask.size() != n)
+    throw std::invalid_argument("error metrics: mask size differs");
   constexpr double kRelEpsilon = 1e-2, kFineEpsilon = 1e-3;
   ErrorMetrics m;
   double rel = 0.0, relFine = 0.0, sq = 0.0, ape = 0.0, sumImage = 0.0, sumRef = 0.0;
@@ -21,7 +22,8 @@ ErrorMetrics computeErrorMetrics(std::span<const float> image, std::span<const f
   for (size_t p = 0; p < n; ++p) {
     if (!mask.empty() && !mask[p]) continue;
     bool finite = true;
-    for (int c = 0; c < 3; ++c) finite = finite && std::isfinite(image[3 * p + c]) && std::isfinite(reference[3 * p + c]);
+    for (int c = 0; c < 3; ++c)
+      finite = finite && std::isfinite(image[3 * p + c]) && std::isfinite(reference[3 * p + c]);
     if (!finite) continue;
     double pixelRel = 0.0;
     for (int c = 0; c < 3; ++c) {
@@ -35,8 +37,8 @@ ErrorMetrics computeErrorMetrics(std::span<const float> image, std::span<const f
       sumImage += x;
       sumRef += r;
     }
-    const float luminance =
-        0.2126f * reference[3 * p] + 0.7152f * reference[3 * p + 1] + 0.0722f * reference[3 * p + 2];
+    const float luminance = 0.2126f * reference[3 * p] + 0.7152f * reference[3 * p + 1] +
+                            0.0722f * reference[3 * p + 2];
     byLuminance.emplace_back(luminance, static_cast<float>(pixelRel));
     ++m.pixels;
   }
@@ -44,7 +46,8 @@ ErrorMetrics computeErrorMetrics(std::span<const float> image, std::span<const f
   const double k = 3.0 * double(m.pixels);
   m.relMse = rel / k;
   m.relMseFine = relFine / k;
-  std::sort(byLuminance.begin(), byLuminance.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(byLuminance.begin(), byLuminance.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
   for (size_t q = 0; q < m.relMseByQuintile.size(); ++q) {
     const size_t begin = byLuminance.size() * q / 5, end = byLuminance.size() * (q + 1) / 5;
     double sum = 0.0;

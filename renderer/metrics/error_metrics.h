@@ -9,7 +9,8 @@ namespace quartet {
 
 struct ErrorMetrics {
   double relMse = 0.0;
-  double relMseFine = 0.0;  // the same with ε = 1e-3: weighs dark pixels more (the seed code's second column)
+  double relMseFine =
+      0.0;  // the same with ε = 1e-3: weighs dark pixels more (the seed code's second column)
   // relMSE (ε = 1e-2) over the fifths of the compared pixels ordered by reference luminance,
   // darkest first: the spatial target exists to equalise relative error across them.
   std::array<double, 5> relMseByQuintile{};
@@ -17,7 +18,7 @@ struct ErrorMetrics {
   double mape = 0.0;       // mean |x − ref| / (|ref| + 1e-2)
   double meanImage = 0.0;  // mean channel value of the image
   double meanReference = 0.0;
-  size_t pixels = 0;       // pixels compared (inside the mask, finite in both)
+  size_t pixels = 0;  // pixels compared (inside the mask, finite in both)
 };
 
 // Interleaved RGB images of equal size; mask (optional, one byte per pixel) selects pixels.

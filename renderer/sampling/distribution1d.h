@@ -34,7 +34,9 @@ class Distribution1D {
     while (i > 0 && pmf(i) == 0.f) --i;  // u exactly on a boundary of a zero bucket
     double width = cdf_[i + 1] - cdf_[i];
     if (pmfOut) *pmfOut = static_cast<float>(width);
-    if (remapped) *remapped = width > 0.0 ? std::min(static_cast<float>((u - cdf_[i]) / width), 0x1.fffffep-1f) : 0.f;
+    if (remapped)
+      *remapped =
+          width > 0.0 ? std::min(static_cast<float>((u - cdf_[i]) / width), 0x1.fffffep-1f) : 0.f;
     return i;
   }
 

@@ -25,7 +25,9 @@ inline vec3 sampleCosineHemisphere(vec2 u) {
   float z = safeSqrt(1.f - d.x * d.x - d.y * d.y);
   return vec3(d.x, d.y, z);
 }
-inline float cosineHemispherePdf(float cosTheta) { return glm::max(cosTheta, 0.f) * kInvPi; }
+inline float cosineHemispherePdf(float cosTheta) {
+  return glm::max(cosTheta, 0.f) * kInvPi;
+}
 
 inline vec3 sampleUniformSphere(vec2 u) {
   float z = 1.f - 2.f * u.x;
@@ -33,7 +35,9 @@ inline vec3 sampleUniformSphere(vec2 u) {
   float phi = 2.f * kPi * u.y;
   return vec3(r * std::cos(phi), r * std::sin(phi), z);
 }
-inline constexpr float uniformSpherePdf() { return 1.f / (4.f * kPi); }
+inline constexpr float uniformSpherePdf() {
+  return 1.f / (4.f * kPi);
+}
 
 // Uniform direction in the cone of half-angle acos(cosMax) around +z.
 inline vec3 sampleUniformCone(vec2 u, float cosMax) {
@@ -42,7 +46,9 @@ inline vec3 sampleUniformCone(vec2 u, float cosMax) {
   float phi = 2.f * kPi * u.y;
   return vec3(std::cos(phi) * sinTheta, std::sin(phi) * sinTheta, cosTheta);
 }
-inline float uniformConePdf(float cosMax) { return 1.f / (2.f * kPi * (1.f - cosMax)); }
+inline float uniformConePdf(float cosMax) {
+  return 1.f / (2.f * kPi * (1.f - cosMax));
+}
 
 // Barycentrics (b0, b1) uniform over a triangle (Heitz 2019 low-distortion map); b2 = 1-b0-b1.
 inline vec2 sampleUniformTriangle(vec2 u) {

@@ -12,8 +12,8 @@ struct Camera {
   vec3 right{1.f, 0.f, 0.f};
   vec3 up{0.f, 1.f, 0.f};
   vec3 forward{0.f, 0.f, -1.f};
-  float yfov = 0.8f;         // radians, vertical
-  float aspectRatio = 0.f;   // from glTF if given; the image size decides when rendering
+  float yfov = 0.8f;        // radians, vertical
+  float aspectRatio = 0.f;  // from glTF if given; the image size decides when rendering
   float znear = 0.f;
 
   // Primary ray through film position (sx, sy) ∈ [0,1)², (0,0) the top-left corner of the image.

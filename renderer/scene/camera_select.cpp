@@ -6,10 +6,14 @@
 
 namespace quartet {
 
-Camera selectCamera(const Scene& scene, const std::string& spec, std::vector<std::string>* warnings) {
+Camera selectCamera(const Scene& scene, const std::string& spec,
+                    std::vector<std::string>* warnings) {
   if (scene.cameras.empty()) {
-    if (!spec.empty()) throw SceneError(scene.path, "camera '" + spec + "' requested, but the scene has no cameras");
-    if (warnings) warnings->push_back("scene has no camera; using a default camera that frames the scene bounds");
+    if (!spec.empty())
+      throw SceneError(scene.path, "camera '" + spec + "' requested, but the scene has no cameras");
+    if (warnings)
+      warnings->push_back(
+          "scene has no camera; using a default camera that frames the scene bounds");
     return frameBounds(scene.bounds);
   }
   if (spec.empty()) return scene.cameras.front();

@@ -10,6 +10,7 @@ namespace quartet {
 
 // spec: "" (first camera), a decimal index, or a camera name. Throws SceneError for a camera the
 // scene does not have. Appends a warning when it has to make up a camera.
-Camera selectCamera(const Scene& scene, const std::string& spec, std::vector<std::string>* warnings);
+Camera selectCamera(const Scene& scene, const std::string& spec,
+                    std::vector<std::string>* warnings);
 
 }  // namespace quartet

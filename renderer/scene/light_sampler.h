@@ -9,10 +9,10 @@
 namespace quartet {
 
 struct LightLiSample {
-  vec3 wi{0.f};     // from the reference point towards the light
-  vec3 Li{0.f};     // incident radiance (or intensity/r², irradiance for delta lights)
-  vec3 pLight{0.f}; // point on the light; for directional lights a far point along wi
-  float pdf = 0.f;  // solid angle density incl. the choice of light; for delta lights the pmf
+  vec3 wi{0.f};      // from the reference point towards the light
+  vec3 Li{0.f};      // incident radiance (or intensity/r², irradiance for delta lights)
+  vec3 pLight{0.f};  // point on the light; for directional lights a far point along wi
+  float pdf = 0.f;   // solid angle density incl. the choice of light; for delta lights the pmf
   bool delta = false;
 };
 
@@ -25,13 +25,13 @@ float areaLightLiPdf(const Scene& scene, int light, vec3 ref, vec3 pl, vec3 nl);
 vec3 areaLightLe(const Scene& scene, const SurfaceHit& hit, vec3 w);
 
 struct LightLeSample {
-  vec3 p{0.f};        // origin of the emitted ray
-  vec3 n{0.f};        // emitter normal (area lights), 0 for punctual lights
-  vec3 dir{0.f};      // direction of the emitted ray
-  vec3 beta{0.f};     // Le·|cos θ| / (pmf · pdfPos · pdfDir): the photon's initial throughput
-  float pdfPos = 0.f; // area density (1 for point/spot: a delta position)
-  float pdfDir = 0.f; // solid-angle density (1 for directional: a delta direction)
-  float pmf = 0.f;    // probability of choosing this light
+  vec3 p{0.f};         // origin of the emitted ray
+  vec3 n{0.f};         // emitter normal (area lights), 0 for punctual lights
+  vec3 dir{0.f};       // direction of the emitted ray
+  vec3 beta{0.f};      // Le·|cos θ| / (pmf · pdfPos · pdfDir): the photon's initial throughput
+  float pdfPos = 0.f;  // area density (1 for point/spot: a delta position)
+  float pdfDir = 0.f;  // solid-angle density (1 for directional: a delta direction)
+  float pmf = 0.f;     // probability of choosing this light
   int light = -1;
   // Area lights: scale of p's rounding error, which the ray origin is offset by (ray_offset.h).
   float pErrorMagnitude = 1.f;
@@ -42,7 +42,8 @@ struct LightLeSample {
 bool sampleLightLe(const Scene& scene, float uLight, vec2 uPos, vec2 uDir, LightLeSample* out);
 
 // Intensity of a spot light in direction w (unit, pointing away from the light): glTF's
-// recommended smooth angular attenuation, t² with t = clamp((cos − cosOuter)/(cosInner − cosOuter)).
+// recommended smooth angular attenuation, t² with t = clamp((cos − cosOuter)/(cosInner −
+// cosOuter)).
 float spotFalloff(const Light& l, vec3 w);
 
 }  // namespace quartet

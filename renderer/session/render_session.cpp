@@ -70,8 +70,8 @@ std::string validateSessionSettings(const SessionSettings& s) {
     return "max depth must be in 1.." + std::to_string(kMaxDepthLimit);
   if (p.threads < 0 || p.threads > 1024) return "threads must be in 0..1024 (0 = all cores)";
   // Refused before the render thread allocates it (issue 6, "Faults").
-  if (std::string problem = checkRenderMemory({s.pathTracer(), p.width, p.height, p.threads, true},
-                                              s.method);
+  if (std::string problem =
+          checkRenderMemory({s.pathTracer(), p.width, p.height, p.threads, true}, s.method);
       !problem.empty())
     return problem;
   if (!(s.budgetSeconds >= 0.0) || !std::isfinite(s.budgetSeconds))

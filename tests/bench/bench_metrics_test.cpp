@@ -34,7 +34,8 @@ TEST(BenchMetrics, QuintilesOrderPixelsByReferenceLuminance) {
   }
   const ErrorMetrics m = computeErrorMetrics(img, ref);
   const double r1 = double(0.1f), r2 = double(0.2f), d = double(0.1f);
-  EXPECT_NEAR(m.relMseByQuintile[0], (d * d / (r1 * r1 + 0.01) + d * d / (r2 * r2 + 0.01)) / 2.0, 1e-5);
+  EXPECT_NEAR(m.relMseByQuintile[0], (d * d / (r1 * r1 + 0.01) + d * d / (r2 * r2 + 0.01)) / 2.0,
+              1e-5);
   for (int q = 1; q < 5; ++q) EXPECT_EQ(m.relMseByQuintile[q], 0.0) << q;
 }
 
@@ -71,9 +72,12 @@ TEST(BenchReport, SpeedUpOverSppm) {
   EXPECT_NE(md.find("| fast | 2 | 0.125 |"), std::string::npos) << md;
   EXPECT_NE(md.find("4×"), std::string::npos) << md;
   // Columns: seconds, relMSE, relMSE ε=1e-3, MAPE, the five quintiles, speed-up, time to reach.
-  EXPECT_NE(md.find("| sppm | 8 | 0.125 | 0 | 0 | 0 | 0 | 0 | 0 | 0 | 1× (baseline) | 8 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| sppm | 8 | 0.125 | 0 | 0 | 0 | 0 | 0 | 0 | 0 | 1× (baseline) | 8 |"),
+            std::string::npos)
+      << md;
   // Time to reach sppm's final error (0.125): fast is there at its only checkpoint, 2 s.
-  EXPECT_NE(md.find("| fast | 2 | 0.125 | 0 | 0 | 0 | 0 | 0 | 0 | 0 | 4× | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| fast | 2 | 0.125 | 0 | 0 | 0 | 0 | 0 | 0 | 0 | 4× | 2 |"), std::string::npos)
+      << md;
 }
 
 TEST(BenchReport, MedianAndRangeOverSeeds) {

@@ -107,7 +107,8 @@ TEST_P(ScaleTest, NoSelfIntersectionAndNoLeaks) {
       vec3 dir = sh.shading.toWorld(sampleCosineHemisphere(vec2{rng.uniform(), rng.uniform()}));
       Ray next = spawnRay(sh, dir);
       RayHit again;
-      if (bvh.intersect(next, &again) && again.triangle / 2 == rh.triangle / 2) ++reHit;  // same face
+      if (bvh.intersect(next, &again) && again.triangle / 2 == rh.triangle / 2)
+        ++reHit;  // same face
       // Transmission through the wall: outside a convex box there is nothing left to hit.
       if (bvh.intersect(spawnRay(sh, -dir), &again)) ++reHit;
       ray = next;

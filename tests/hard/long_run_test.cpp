@@ -68,8 +68,8 @@ TEST(HardLongRun, NoSeedsErrorGrowsWithDirectLightFromPhotons) {
       if (i == 100) error100 = computeErrorMetrics(integrator.radiance(), exact).relMse;
     }
     const double error1000 = computeErrorMetrics(integrator.radiance(), exact).relMse;
-    EXPECT_LT(error1000, error100) << "seed " << seed << ": relMSE " << error100 << " at 100, " << error1000
-                                   << " at 1000";
+    EXPECT_LT(error1000, error100)
+        << "seed " << seed << ": relMSE " << error100 << " at 100, " << error1000 << " at 1000";
   }
 }
 

@@ -14,7 +14,9 @@
 namespace quartet {
 namespace {
 
-std::string asset(const char* name) { return std::string(QUARTET_ASSETS_DIR) + "/scenes/" + name; }
+std::string asset(const char* name) {
+  return std::string(QUARTET_ASSETS_DIR) + "/scenes/" + name;
+}
 
 struct PixelStats {
   double mean = 0, stdErr = 0;  // mean over pixels of the pixel means, and its standard error

@@ -40,7 +40,8 @@ Scene twoTriangleLights() {
     l.kind = LightKind::Area;
     l.triangle = t;
     const uvec3 tri = s.triangles[t];
-    l.area = 0.5f * glm::length(glm::cross(s.positions[tri.y] - s.positions[tri.x], s.positions[tri.z] - s.positions[tri.x]));
+    l.area = 0.5f * glm::length(glm::cross(s.positions[tri.y] - s.positions[tri.x],
+                                           s.positions[tri.z] - s.positions[tri.x]));
     l.intensity = t == 0 ? vec3(1.f, 2.f, 3.f) : vec3(10.f);
     l.power = luminance(l.intensity) * l.area * kPi;
     s.lights.push_back(l);
@@ -72,7 +73,8 @@ TEST(AreaLightLi, InversePdfIntegratesToTheSolidAngleOfEachLight) {
   }
   double omega = 0;
   for (const uvec3 t : s.triangles)
-    omega += triangleSolidAngle(dvec3(s.positions[t.x] - ref), dvec3(s.positions[t.y] - ref), dvec3(s.positions[t.z] - ref));
+    omega += triangleSolidAngle(dvec3(s.positions[t.x] - ref), dvec3(s.positions[t.y] - ref),
+                                dvec3(s.positions[t.z] - ref));
   EXPECT_NEAR(est.mean(), omega, 4 * est.stdErr()) << "stdErr " << est.stdErr();
 }
 
@@ -155,7 +157,8 @@ TEST(PunctualLights, PointLightFollowsInverseSquareAndEmitsFourPiI) {
   Rng rng(5);
   MeanEstimate dirY;
   for (int i = 0; i < 20000; ++i) {
-    ASSERT_TRUE(sampleLightLe(s, rng.uniform(), vec2{rng.uniform(), rng.uniform()}, vec2{rng.uniform(), rng.uniform()}, &le));
+    ASSERT_TRUE(sampleLightLe(s, rng.uniform(), vec2{rng.uniform(), rng.uniform()},
+                              vec2{rng.uniform(), rng.uniform()}, &le));
     EXPECT_NEAR(le.beta.b, 8.f * 4.f * kPi, 1e-3f);
     dirY.add(le.dir.y);
   }
@@ -183,7 +186,8 @@ TEST(PunctualLights, SpotLightFalloffAndEmittedPower) {
   Rng rng(6);
   for (int i = 0; i < 200000; ++i) {
     LightLeSample le;
-    ASSERT_TRUE(sampleLightLe(s, rng.uniform(), vec2{rng.uniform(), rng.uniform()}, vec2{rng.uniform(), rng.uniform()}, &le));
+    ASSERT_TRUE(sampleLightLe(s, rng.uniform(), vec2{rng.uniform(), rng.uniform()},
+                              vec2{rng.uniform(), rng.uniform()}, &le));
     ASSERT_GE(glm::dot(le.dir, l.direction), l.cosOuter - 1e-5f);
     beta.add(le.beta.r);
   }
@@ -203,7 +207,8 @@ TEST(PunctualLights, DirectionalLightCoversTheSceneWithItsIrradiance) {
   Rng rng(7);
   for (int i = 0; i < 1000; ++i) {
     LightLeSample le;
-    ASSERT_TRUE(sampleLightLe(s, rng.uniform(), vec2{rng.uniform(), rng.uniform()}, vec2{rng.uniform(), rng.uniform()}, &le));
+    ASSERT_TRUE(sampleLightLe(s, rng.uniform(), vec2{rng.uniform(), rng.uniform()},
+                              vec2{rng.uniform(), rng.uniform()}, &le));
     EXPECT_NEAR(le.beta.b, 8.f * kPi * radius * radius, 1e-3f * le.beta.b);
     EXPECT_GE(le.p.y, radius * 0.999f);
     EXPECT_LE(glm::length(vec2(le.p.x, le.p.z)), radius * 1.0001f);

@@ -281,12 +281,13 @@ TEST(BsdfReciprocity, RoughDielectricGeneralised) {
     // (seen: 1.6e-3 at |wo.z| = 0.048), so grazing pairs get 1e-2.
     const bool grazing = std::fabs(wo.z) < 0.1f || std::fabs(wi.z) < 0.1f;
     auto close = [grazing](vec3 a, vec3 b) {
-      return maxComponent(glm::abs(a - b)) <= (grazing ? 1e-2f : 1e-3f) * maxComponent(glm::max(a, b)) + 1e-5f;
+      return maxComponent(glm::abs(a - b)) <=
+             (grazing ? 1e-2f : 1e-3f) * maxComponent(glm::max(a, b)) + 1e-5f;
     };
     ASSERT_TRUE(close(radOI / sqr(eta(wo)), radIO / sqr(eta(wi))));
-    ASSERT_TRUE(close(impOI, radIO)) << "imp(wo,wi) " << impOI.x << " " << impOI.y << " " << impOI.z
-                                     << " rad(wi,wo) " << radIO.x << " " << radIO.y << " " << radIO.z << " wi "
-                                     << wi.x << " " << wi.y << " " << wi.z;
+    ASSERT_TRUE(close(impOI, radIO))
+        << "imp(wo,wi) " << impOI.x << " " << impOI.y << " " << impOI.z << " rad(wi,wo) " << radIO.x
+        << " " << radIO.y << " " << radIO.z << " wi " << wi.x << " " << wi.y << " " << wi.z;
     if (wo.z * wi.z < 0.f && !isBlack(radOI)) ++transmissions;
   }
   EXPECT_GT(transmissions, 2000);

@@ -30,7 +30,10 @@ TEST(PrimarySample, ValuesStayInTheUnitInterval) {
       ASSERT_GE(v, 0.f);
       ASSERT_LT(v, 1.f);
     }
-    if (step % 3) u.accept(); else u.reject();
+    if (step % 3)
+      u.accept();
+    else
+      u.reject();
   }
 }
 
@@ -54,7 +57,8 @@ TEST(PrimarySample, PendingMutationsMatchTheEagerProcess) {
     for (int k = 1; k <= 2; ++k) {
       const int steps = 1 << 20;
       double sum = 0;
-      for (int i = 0; i < steps; ++i) sum += std::cos(2 * M_PI * k * std::pow((i + 0.5) / steps, p));
+      for (int i = 0; i < steps; ++i)
+        sum += std::cos(2 * M_PI * k * std::pow((i + 0.5) / steps, p));
       moment[k] = std::pow(sum / steps, m);
     }
     double cos1 = 0, cos2 = 0, sin1 = 0;
@@ -72,7 +76,8 @@ TEST(PrimarySample, PendingMutationsMatchTheEagerProcess) {
       }
       u.beginProposal(c.d);
       const double disp = static_cast<double>(u.get(0, rng)) - v0;
-      cos1 += std::cos(2 * M_PI * disp), cos2 += std::cos(4 * M_PI * disp), sin1 += std::sin(2 * M_PI * disp);
+      cos1 += std::cos(2 * M_PI * disp), cos2 += std::cos(4 * M_PI * disp),
+          sin1 += std::sin(2 * M_PI * disp);
     }
     const double tol = 4 * std::sqrt(1.0 / K);
     EXPECT_NEAR(cos1 / K, moment[1], tol) << c.n;

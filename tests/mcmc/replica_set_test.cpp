@@ -33,14 +33,16 @@ ChainMisContext misFor(const ChainConfig& cfg, uint64_t rounds, MisHeuristic h) 
   for (int c = 0; c < kChainCount; ++c) {
     bool middle = c == 1 || c == 2;
     bool bothMiddle = cfg.enabled[1] && cfg.enabled[2] && cfg.enabled[3];
-    mis.samples[c] = cfg.enabled[c] || c == 0 ? (middle && bothMiddle ? rounds / 2.0 : double(rounds)) : 0.0;
+    mis.samples[c] =
+        cfg.enabled[c] || c == 0 ? (middle && bothMiddle ? rounds / 2.0 : double(rounds)) : 0.0;
     mis.previousNorm[c] = toy::kNorm[c];
   }
   return mis;
 }
 
 // b from the pooled accumulators: b_{e_i} = b_{e_{i−1}} accum / samples (seed Alg. 4).
-std::array<double, kChainCount> normalizations(const std::vector<int>& enabled, const ReplicaCounters& k) {
+std::array<double, kChainCount> normalizations(const std::vector<int>& enabled,
+                                               const ReplicaCounters& k) {
   std::array<double, kChainCount> b{1.0, 0.0, 0.0, 0.0};
   for (size_t i = 1; i < enabled.size(); ++i) {
     const ChainCounters& n = k.chain[enabled[i]];
@@ -50,7 +52,8 @@ std::array<double, kChainCount> normalizations(const std::vector<int>& enabled, 
 }
 
 // `paths`: the run's budget of traced paths (ReplicaSet::run), as the integrator's M.
-RunResult runOnce(const ChainConfig& cfg, uint64_t seed, uint64_t paths, MisHeuristic h = MisHeuristic::Power) {
+RunResult runOnce(const ChainConfig& cfg, uint64_t seed, uint64_t paths,
+                  MisHeuristic h = MisHeuristic::Power) {
   const uint64_t rounds = paths;  // the MIS weights' planned N_c: any positive values are unbiased
   Evaluator e;
   ReplicaSet<Evaluator> set(cfg, seed);
@@ -92,7 +95,8 @@ TEST(ReplicaSet, NormalizationsConvergeToTheirIntegrals) {
   for (int c = 1; c < kChainCount; ++c)
     b[c] = overRuns(runs, [&](int i) { return runOnce(cfg, 1000 + i, 20000).b[c]; });
   for (int c = 1; c < kChainCount; ++c)
-    EXPECT_NEAR(b[c].mean, toy::kNorm[c], 4 * b[c].stdErr) << "chain " << c << " stdErr " << b[c].stdErr;
+    EXPECT_NEAR(b[c].mean, toy::kNorm[c], 4 * b[c].stdErr)
+        << "chain " << c << " stdErr " << b[c].stdErr;
 }
 
 // Histogram of each chain's state over u0 (5 bins across R) against T_c/b_c's marginal, by a
@@ -142,8 +146,12 @@ void expectStatesFollowTargets(bool frozen) {
   }
 }
 
-TEST(ReplicaSet, ChainStatesFollowTheirTargets) { expectStatesFollowTargets(false); }
-TEST(ReplicaSet, ExchangesAlonePreserveTheProductDistribution) { expectStatesFollowTargets(true); }
+TEST(ReplicaSet, ChainStatesFollowTheirTargets) {
+  expectStatesFollowTargets(false);
+}
+TEST(ReplicaSet, ExchangesAlonePreserveTheProductDistribution) {
+  expectStatesFollowTargets(true);
+}
 
 TEST(ReplicaSet, EstimateIsUnbiasedForEveryMethodAndSplatting) {
   struct Case {
@@ -178,15 +186,18 @@ TEST(ReplicaSet, EstimateIsUnbiasedForEveryMethodAndSplatting) {
 // four-chain weights it would estimate ∫(1 − w_3)·V, well below ∫V = 0.5 here (issue 10).
 // Tolerance: 4 standard errors of the mean over independent runs (as above).
 TEST(ReplicaSet, DensityEstimateIsUnbiasedWhicheverChainsRun) {
-  const std::array<bool, 4> sets[] = {
-      {true, true, true, true}, {true, true, false, true}, {true, false, false, true}, {true, true, true, false}};
+  const std::array<bool, 4> sets[] = {{true, true, true, true},
+                                      {true, true, false, true},
+                                      {true, false, false, true},
+                                      {true, true, true, false}};
   for (const auto& enabled : sets)
     for (MisHeuristic h : {MisHeuristic::Power, MisHeuristic::Balance}) {
       ChainConfig cfg;
       cfg.enabled = enabled;
       Spread s = overRuns(24, [&](int i) { return runOnce(cfg, 7000 + i, 4000, h).density; });
       EXPECT_NEAR(s.mean, toy::kNorm[1], 4 * s.stdErr + 1e-12)
-          << enabled[1] << enabled[2] << enabled[3] << " heuristic " << int(h) << " stdErr " << s.stdErr;
+          << enabled[1] << enabled[2] << enabled[3] << " heuristic " << int(h) << " stdErr "
+          << s.stdErr;
       EXPECT_GT(s.stdErr, 0.0);
     }
 }

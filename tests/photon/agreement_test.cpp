@@ -39,7 +39,8 @@ class AgreementTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(AgreementTest, ImageMeanAgreesWithThePathTracer) {
   std::vector<double> means;
-  for (int run = 0; run < 4; ++run) means.push_back(imageMean(renderPhotons(spheres(), smallSettings(GetParam(), 10 + run), 6)));
+  for (int run = 0; run < 4; ++run)
+    means.push_back(imageMean(renderPhotons(spheres(), smallSettings(GetParam(), 10 + run), 6)));
   Spread sp = spreadOf(means);
   const double ref = imageMean(spheresReference());
   // 4σ across independent runs plus 3% for SPPM's finite-radius bias after 6 iterations (blur
@@ -52,7 +53,8 @@ TEST_P(AgreementTest, ErrorFallsAsIterationsGrow) {
   // error (variance + bias²) must fall with iterations for every method.
   double early = 0, late = 0;
   for (int run = 0; run < 3; ++run) {
-    PhotonIntegrator integrator(spheres().scene, *spheres().bvh, spheres().camera, smallSettings(GetParam(), 70 + run));
+    PhotonIntegrator integrator(spheres().scene, *spheres().bvh, spheres().camera,
+                                smallSettings(GetParam(), 70 + run));
     for (int i = 0; i < 24; ++i) {
       integrator.runIteration();
       if (i == 2) early += computeErrorMetrics(integrator.radiance(), spheresReference()).relMse;
@@ -77,7 +79,8 @@ TEST(PhotonIntegrator, SameSeedAndThreadCountReproduceTheImageExactly) {
 }
 
 TEST(PhotonIntegrator, StatisticsAreConsistent) {
-  PhotonIntegrator integrator(spheres().scene, *spheres().bvh, spheres().camera, smallSettings("fourchain", 9));
+  PhotonIntegrator integrator(spheres().scene, *spheres().bvh, spheres().camera,
+                              smallSettings("fourchain", 9));
   for (int i = 0; i < 3; ++i) integrator.runIteration();
   const PhotonStats& st = integrator.stats();
   EXPECT_EQ(st.iterations, 3u);
@@ -103,12 +106,14 @@ TEST(PhotonIntegrator, StatisticsAreConsistent) {
   EXPECT_LE(st.chains[0].samplesTotal, 3u * 10000u / 2);
   // A chain takes no sample in a step from a stale state (method.md §7.2).
   EXPECT_LE(st.chains[1].samplesTotal + st.chains[2].samplesTotal, st.chains[0].samplesTotal);
-  EXPECT_GE(st.chains[1].samplesTotal + st.chains[2].samplesTotal + st.chains[1].staleSteps + st.chains[2].staleSteps,
+  EXPECT_GE(st.chains[1].samplesTotal + st.chains[2].samplesTotal + st.chains[1].staleSteps +
+                st.chains[2].staleSteps,
             st.chains[0].samplesTotal);
   EXPECT_LE(st.chains[3].samplesTotal, st.chains[0].samplesTotal);
   EXPECT_GE(st.chains[3].samplesTotal + st.chains[3].staleSteps, st.chains[0].samplesTotal);
   EXPECT_GE(st.lightPaths, 3u * 10000u);
-  for (int p = 0; p < 3; ++p) EXPECT_LE(st.exchanges[p].acceptsTotal, st.exchanges[p].attemptsTotal);
+  for (int p = 0; p < 3; ++p)
+    EXPECT_LE(st.exchanges[p].acceptsTotal, st.exchanges[p].attemptsTotal);
 }
 
 TEST(DoorAjar, FourChainBeatsUniformSppmAtEqualIterations) {
@@ -124,13 +129,15 @@ TEST(DoorAjar, FourChainBeatsUniformSppmAtEqualIterations) {
   for (int run = 0; run < 3; ++run) {
     for (const char* method : {"sppm", "fourchain"}) {
       PhotonSettings s = smallSettings(method, 300 + run);
-      s.radiusScale = 1.f;  // the visible fraction below is a property of the scene at the footprint radius
+      s.radiusScale =
+          1.f;  // the visible fraction below is a property of the scene at the footprint radius
       s.width = s.height = size;
       PhotonIntegrator integrator(ls.scene, *ls.bvh, ls.camera, s);
       for (int i = 0; i < 6; ++i) integrator.runIteration();
       const double e = computeErrorMetrics(integrator.radiance(), ref).relMse;
       (std::string(method) == "sppm" ? sppm : fourchain) += e;
-      if (std::string(method) == "sppm") visible = std::min(visible, integrator.stats().visibleFraction);
+      if (std::string(method) == "sppm")
+        visible = std::min(visible, integrator.stats().visibleFraction);
     }
   }
   EXPECT_LT(visible, 0.02);  // light reaches the visible room only through the gap

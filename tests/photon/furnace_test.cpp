@@ -42,20 +42,25 @@ TEST_P(FurnacePhotonTest, ImageMeanMatchesTheNeumannSeries) {
       << c.method << " depth " << c.maxDepth << " stdErr " << sp.stdErr;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Methods, FurnacePhotonTest,
-    ::testing::Values(Case{"sppm", 16, DirectLight::NextEvent}, Case{"rapt", 16, DirectLight::NextEvent},
-                      Case{"fourchain", 16, DirectLight::NextEvent}, Case{"l0l3", 16, DirectLight::NextEvent},
-                      Case{"l0l1l3", 16, DirectLight::NextEvent}, Case{"fourchain-nomis", 16, DirectLight::NextEvent},
-                      Case{"fourchain", 16, DirectLight::Photons}, Case{"sppm", 2, DirectLight::NextEvent},
-                      Case{"fourchain", 3, DirectLight::Photons}),
-    [](const auto& info) {
-      std::string n = std::string(info.param.method) + "_d" + std::to_string(info.param.maxDepth) +
-                      (info.param.direct == DirectLight::Photons ? "_photons" : "_nee");
-      for (char& ch : n)
-        if (ch == '-') ch = '_';
-      return n;
-    });
+INSTANTIATE_TEST_SUITE_P(Methods, FurnacePhotonTest,
+                         ::testing::Values(Case{"sppm", 16, DirectLight::NextEvent},
+                                           Case{"rapt", 16, DirectLight::NextEvent},
+                                           Case{"fourchain", 16, DirectLight::NextEvent},
+                                           Case{"l0l3", 16, DirectLight::NextEvent},
+                                           Case{"l0l1l3", 16, DirectLight::NextEvent},
+                                           Case{"fourchain-nomis", 16, DirectLight::NextEvent},
+                                           Case{"fourchain", 16, DirectLight::Photons},
+                                           Case{"sppm", 2, DirectLight::NextEvent},
+                                           Case{"fourchain", 3, DirectLight::Photons}),
+                         [](const auto& info) {
+                           std::string n =
+                               std::string(info.param.method) + "_d" +
+                               std::to_string(info.param.maxDepth) +
+                               (info.param.direct == DirectLight::Photons ? "_photons" : "_nee");
+                           for (char& ch : n)
+                             if (ch == '-') ch = '_';
+                           return n;
+                         });
 
 }  // namespace
 }  // namespace quartet

@@ -52,7 +52,8 @@ inline std::vector<float> renderPhotons(const LoadedScene& ls, PhotonSettings s,
   return integrator.radiance();
 }
 
-inline std::vector<float> renderReference(const LoadedScene& ls, int width, int height, int spp, int maxDepth = 16) {
+inline std::vector<float> renderReference(const LoadedScene& ls, int width, int height, int spp,
+                                          int maxDepth = 16) {
   PathTracerSettings s;
   s.width = width;
   s.height = height;

@@ -55,7 +55,8 @@ TEST(Reduction, MeanRadianceDoesNotDriftWithIterationsWithOrWithoutBurnIn) {
     const Spread late = meansOver(5, 24, s);
     // The drift reported for the public implementation is ≥ 8%; 4σ + 1.5% (SPPM's own bias
     // change as radii shrink) would catch it.
-    EXPECT_NEAR(late.mean, early.mean, 4 * std::hypot(early.stdErr, late.stdErr) + 0.015 * early.mean)
+    EXPECT_NEAR(late.mean, early.mean,
+                4 * std::hypot(early.stdErr, late.stdErr) + 0.015 * early.mean)
         << "burn-in " << burnIn << ": " << early.mean << " → " << late.mean;
   }
 }

@@ -8,8 +8,8 @@
 // denominator). It measures variance only: an estimator's bias (SPPM's radius bias) is not in it.
 #include <CLI/CLI.hpp>
 
-#include "integrator/path_depth.h"
 #include "cli_support.h"
+#include "integrator/path_depth.h"
 
 #include <chrono>
 #include <cstdio>
