@@ -67,19 +67,33 @@ class SppmFilm {
       chainTau_.assign(perChain.size(), std::vector<dvec3>(pixels_.size(), dvec3(0.0)));
     for (size_t j = 0; j < pixels_.size(); ++j) {
       SppmPixel& p = pixels_[j];
-      p.directSum += dvec3(direct[j]);
       const double m = photons[j];
-      if (m <= 0.0) continue;
-      const double nNew = p.n + alpha * m;
-      const double shrink = nNew / (p.n + m);  // r'²/r²
-      for (size_t c = 0; c < perChain.size(); ++c)
-        chainTau_[c][j] = (chainTau_[c][j] + nRef * perChain[c][j]) * shrink;
-      p.tau = (p.tau + nRef * phiHat[j]) * shrink;
-      p.radius *= std::sqrt(shrink);
-      p.n = nNew;
+      if (m > 0.0) {
+        const double shrink = shrinkOf(p, m, alpha);
+        for (size_t c = 0; c < perChain.size(); ++c)
+          chainTau_[c][j] = (chainTau_[c][j] + nRef * perChain[c][j]) * shrink;
+      }
+      p = updated(p, phiHat[j], m, nRef, alpha, direct[j]);
     }
     emitted_ += nRef;
     ++iterations_;
+  }
+
+  // radiance() as it would be after update(phiHat, photons, nRef, alpha, direct), the film left
+  // as it is: the viewer's running estimate of an iteration in flight (photons may be
+  // fractional, extrapolated to the whole pass).
+  std::vector<float> tentativeRadiance(std::span<const dvec3> phiHat,
+                                       std::span<const double> photons, double nRef, double alpha,
+                                       std::span<const vec3> direct) const {
+    std::vector<float> out(pixels_.size() * 3, 0.f);
+    const double emitted = emitted_ + nRef;
+    const uint64_t iterations = iterations_ + 1;
+    for (size_t j = 0; j < pixels_.size(); ++j) {
+      const dvec3 l = radianceOf(updated(pixels_[j], phiHat[j], photons[j], nRef, alpha, direct[j]),
+                                 emitted, iterations);
+      for (int c = 0; c < 3; ++c) out[3 * j + c] = static_cast<float>(l[c]);
+    }
+    return out;
   }
 
   // Chain c's share of the photon term τ_c/(π r² N_e) (no direct term), interleaved float RGB;
@@ -114,16 +128,34 @@ class SppmFilm {
     std::vector<float> out(pixels_.size() * 3, 0.f);
     if (iterations_ == 0) return out;
     for (size_t j = 0; j < pixels_.size(); ++j) {
-      const SppmPixel& p = pixels_[j];
-      const double area = 3.141592653589793 * p.radius * p.radius;
-      const dvec3 photon = area > 0.0 && emitted_ > 0.0 ? p.tau / (area * emitted_) : dvec3(0.0);
-      const dvec3 l = photon + p.directSum / double(iterations_);
+      const dvec3 l = radianceOf(pixels_[j], emitted_, iterations_);
       for (int c = 0; c < 3; ++c) out[3 * j + c] = static_cast<float>(l[c]);
     }
     return out;
   }
 
  private:
+  // r'²/r² = (N + αM)/(N + M) (Hachisuka & Jensen 2009).
+  static double shrinkOf(const SppmPixel& p, double m, double alpha) {
+    return (p.n + alpha * m) / (p.n + m);
+  }
+  // One pixel after an iteration's update (method.md §2.7).
+  static SppmPixel updated(SppmPixel p, dvec3 phiHat, double m, double nRef, double alpha,
+                           vec3 direct) {
+    p.directSum += dvec3(direct);
+    if (!(m > 0.0)) return p;
+    const double shrink = shrinkOf(p, m, alpha);
+    p.tau = (p.tau + nRef * phiHat) * shrink;
+    p.radius *= std::sqrt(shrink);
+    p.n += alpha * m;
+    return p;
+  }
+  static dvec3 radianceOf(const SppmPixel& p, double emitted, uint64_t iterations) {
+    const double area = 3.141592653589793 * p.radius * p.radius;
+    const dvec3 photon = area > 0.0 && emitted > 0.0 ? p.tau / (area * emitted) : dvec3(0.0);
+    return photon + p.directSum / double(iterations);
+  }
+
   int width_, height_;
   std::vector<SppmPixel> pixels_;
   std::vector<std::vector<dvec3>> chainTau_;  // per chain, when update() is given per-chain fluxes

@@ -55,7 +55,7 @@ float cappedRadius(float footprint, float scale, float clearance) {
 InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
                                       const MeasurementPoints& points, uint64_t paths, int minDepth,
                                       int maxDepth, double photonsPerPoint, uint64_t seed,
-                                      tbb::task_arena& arena) {
+                                      tbb::task_arena& arena, const ProbePieces* pieces) {
   const auto start = std::chrono::steady_clock::now();
   const size_t pixels = points.size();
   const std::vector<float> clearance = tangentClearance(bvh, points, kProbeScale, arena);
@@ -80,23 +80,50 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
 
   const int workers = std::max(1, arena.max_concurrency());
   std::vector<std::unique_ptr<PhotonEvaluator>> evaluators(static_cast<size_t>(workers));
-  arena.execute([&] {
-    tbb::parallel_for(0, workers, 1, [&](int w) {
-      enableFlushToZero();
-      auto e = std::make_unique<PhotonEvaluator>(pixels);
-      e->beginIteration(&ctx);
-      e->setCountingPhotons(true);
-      Rng rng(hashIndices(seed, kProbeStream, static_cast<uint64_t>(w)));
-      PrimarySample u;
-      PhotonRecord record;
-      const uint64_t n = paths / workers + (static_cast<uint64_t>(w) < paths % workers ? 1 : 0);
-      for (uint64_t i = 0; i < n; ++i) {
-        u.resetUniform();
-        e->evaluate(u, rng, &record);
-      }
-      evaluators[static_cast<size_t>(w)] = std::move(e);
+  std::vector<Rng> rngs;
+  for (int w = 0; w < workers; ++w)
+    rngs.emplace_back(hashIndices(seed, kProbeStream, static_cast<uint64_t>(w)));
+  // Worker w's share of the first `total` paths: monotone in total, so the pieces add up to
+  // exactly the paths of one piece.
+  auto share = [&](int w, uint64_t total) {
+    return total / workers + (static_cast<uint64_t>(w) < total % workers ? 1 : 0);
+  };
+  uint64_t done = 0;
+  double pathsPerSecond = 0.0;
+  while (done < paths || done == 0) {
+    uint64_t target = paths;
+    if (pieces) {
+      const double piece = pathsPerSecond > 0.0 ? pathsPerSecond * pieces->period : 2048.0;
+      target = std::min<uint64_t>(paths, done + std::max<uint64_t>(256, uint64_t(piece)));
+    }
+    const auto pieceStart = std::chrono::steady_clock::now();
+    arena.execute([&] {
+      tbb::parallel_for(0, workers, 1, [&](int w) {
+        enableFlushToZero();
+        auto& e = evaluators[static_cast<size_t>(w)];
+        if (!e) {
+          e = std::make_unique<PhotonEvaluator>(pixels);
+          e->beginIteration(&ctx);
+          e->setCountingPhotons(true);
+        }
+        PrimarySample u;
+        PhotonRecord record;
+        for (uint64_t i = share(w, done); i < share(w, target); ++i) {
+          u.resetUniform();
+          e->evaluate(u, rngs[static_cast<size_t>(w)], &record);
+        }
+      });
     });
-  });
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - pieceStart).count();
+    if (seconds > 0.0) pathsPerSecond = double(target - done) / seconds;
+    done = std::max<uint64_t>(target, 1);
+    if (pieces && done < paths && pieces->between && !pieces->between(double(done) / paths)) {
+      InitialRadiusProbe cancelled;
+      cancelled.cancelled = true;
+      return cancelled;
+    }
+  }
 
   // Expected photons per iteration of `paths` paths at s0 = 1 (radius = footprint), per valid
   // point: the count scales with the disc's area.

@@ -23,6 +23,7 @@
 #include <tbb/task_arena.h>
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "camera/measurement_points.h"
@@ -37,6 +38,15 @@ struct InitialRadiusProbe {
   double medianPhotons = 0.0;  // expected uniform photons per iteration at the median point, s0 = 1
   uint64_t probePaths = 0;
   double seconds = 0.0;
+  bool cancelled = false;  // `between` said stop; the other fields are not set
+};
+
+// Called between pieces of the probe's light pass with the fraction traced; returning false
+// stops the probe (cancelled). The pieces last about `period` seconds each and do not change
+// the result: each worker traces the same paths in the same order however the pass is cut.
+struct ProbePieces {
+  std::function<bool(double fraction)> between;
+  double period = 0.5;
 };
 
 inline constexpr float kProbeScale = 4.f;
@@ -60,6 +70,6 @@ float cappedRadius(float footprint, float scale, float clearance);
 InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
                                       const MeasurementPoints& points, uint64_t paths, int minDepth,
                                       int maxDepth, double photonsPerPoint, uint64_t seed,
-                                      tbb::task_arena& arena);
+                                      tbb::task_arena& arena, const ProbePieces* pieces = nullptr);
 
 }  // namespace quartet

@@ -37,6 +37,43 @@ struct Worker {
       : evaluator(pixels), replicas(config, stream) {}
 };
 
+// seed Alg. 4's normalizations from pooled accumulators, b_{e_i} = b_{e_{i−1}} · accum/samples
+// (a chain without valid samples is left out, method.md §3.3), and seed Eq. 2's per-chain
+// scale b_c/N_c.
+struct ChainScales {
+  std::array<double, kChainCount> b{1.0, 0.0, 0.0, 0.0};
+  std::array<double, kChainCount> scale{};
+};
+
+ChainScales chainScales(const ReplicaCounters& pooled, const std::vector<int>& enabled) {
+  ChainScales s;
+  for (size_t i = 1; i < enabled.size(); ++i) {
+    const ChainCounters& n = pooled.chain[enabled[i]];
+    const double prev = s.b[enabled[i - 1]];
+    s.b[enabled[i]] =
+        n.normSamples > 0 && prev > 0.0 ? prev * n.normAccum / double(n.normSamples) : 0.0;
+  }
+  for (int c : enabled) {
+    const double n = static_cast<double>(pooled.chain[c].samples);
+    s.scale[c] = n > 0.0 && s.b[c] > 0.0 && std::isfinite(s.b[c]) ? s.b[c] / n : 0.0;
+  }
+  return s;
+}
+
+// Calls f(evaluator, j) for every pixel j and every worker's evaluator, pixels split over the
+// arena, workers in a fixed order per pixel: per-pixel sums do not depend on the thread count.
+template <class F>
+void forEachWorkerPixel(tbb::task_arena& arena, const std::vector<std::unique_ptr<Worker>>& workers,
+                        size_t pixels, F&& f) {
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, pixels, 4096),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                        for (const auto& k : workers)
+                          for (size_t j = r.begin(); j != r.end(); ++j) f(k->evaluator, j);
+                      });
+  });
+}
+
 }  // namespace
 
 std::string validatePhotonSettings(const PhotonSettings& s) {
@@ -67,7 +104,7 @@ std::string validatePhotonSettings(const PhotonSettings& s) {
 }
 
 struct PhotonIntegrator::Impl {
-  tbb::task_arena arena;
+  mutable tbb::task_arena arena;  // execute() is not const; the running estimate uses it
   HashGrid grid;
   std::vector<std::unique_ptr<Worker>> workers;
   DensityClusters clusters;
@@ -83,6 +120,7 @@ struct PhotonIntegrator::Impl {
   double previousMeanS = 0.0, previousMeanSD = 0.0;
   uint64_t iteration = 0;
   uint64_t lastRounds = 0;
+  double lastPathsPerSecond = 0.0;  // of the last light pass run in pieces
   int autoDirectSamples = 1;
 
   explicit Impl(int threads) : arena(threads > 0 ? threads : tbb::task_arena::automatic) {}
@@ -136,7 +174,7 @@ std::string PhotonIntegrator::applyProposalSettings(const PhotonSettings& s) {
   return {};
 }
 
-void PhotonIntegrator::runIteration() {
+bool PhotonIntegrator::runIteration(const IterationControl* control) {
   Impl& m = *impl_;
   const auto start = Clock::now();
   const size_t pixels = static_cast<size_t>(settings_.width) * settings_.height;
@@ -152,15 +190,42 @@ void PhotonIntegrator::runIteration() {
   cs.directLight = settings_.direct;
   cs.directSamples = settings_.directSamples > 0 ? settings_.directSamples : m.autoDirectSamples;
   traceCameraPass(scene_, bvh_, camera_, cs, m.iteration, m.arena, &points_);
+  // Before the first iteration lands the viewer has nothing to show but this: the camera pass's
+  // direct and emitted light, a useful image of the scene within the camera pass's time.
+  Clock::time_point lastProgress = Clock::now();
+  IterationProgress directImage;
+  if (control && control->onProgress && film_.iterations() == 0) {
+    directImage.directOnly = true;
+    directImage.radiance.resize(3 * pixels);
+    for (size_t j = 0; j < pixels; ++j)
+      for (int c = 0; c < 3; ++c) directImage.radiance[3 * j + c] = points_.direct[j][c];
+    control->onProgress(directImage);
+  }
   if (!film_.radiiInitialized()) {
     const float s0 = settings_.radiusScale;
     if (s0 > 0.f) {
       stats_.radiusScale = s0;
       film_.initializeRadii(points_.footprints(), s0);
     } else {
+      // Watched or cancellable: the probe in pieces too, its progress shown over the direct
+      // light image (it costs about one uniform light pass).
+      ProbePieces pieces;
+      pieces.period = control ? control->progressPeriod : 0.5;
+      pieces.between = [&](double fraction) {
+        if (control->cancel && control->cancel->load()) return false;
+        if (control->onProgress && since(lastProgress) >= pieces.period) {
+          directImage.fraction = fraction;
+          directImage.probing = true;
+          control->onProgress(directImage);
+          lastProgress = Clock::now();
+        }
+        return true;
+      };
       const InitialRadiusProbe probe = probeInitialRadius(
           scene_, bvh_, points_, settings_.photonsPerIteration, minPhotonDepth(settings_.direct),
-          settings_.maxDepth, settings_.photonsPerPoint, settings_.seed, m.arena);
+          settings_.maxDepth, settings_.photonsPerPoint, settings_.seed, m.arena,
+          control ? &pieces : nullptr);
+      if (probe.cancelled) return false;
       stats_.radiusScale = probe.scale;
       stats_.radiusScaleAutomatic = true;
       stats_.probeMedianPhotons = probe.medianPhotons;
@@ -305,22 +370,56 @@ void PhotonIntegrator::runIteration() {
   // Ψ's own MIS over the chains that feed D_uni (method.md §3.1: L0–L2, L3's weight 0).
   ChainMisContext densityMis = mis;
   for (int c = PhotonEvaluator::kDensityChains; c < kChainCount; ++c) densityMis.samples[c] = 0.0;
-  m.arena.execute([&] {
-    tbb::parallel_for(0, workerCount, 1, [&](int w) {
-      enableFlushToZero();
-      Worker& k = *m.workers[w];
-      k.evaluator.setCountingPhotons(true);
-      const uint64_t paths =
-          settings_.photonsPerIteration / workerCount +
-          (static_cast<uint64_t>(w) < settings_.photonsPerIteration % workerCount ? 1 : 0);
-      k.rounds = k.replicas.run(k.evaluator, paths, mis, densityMis, &k.counters);
+  // In pieces when someone watches or may cancel (IterationControl): each piece runs every
+  // worker's replica set to its next cumulative budget, sized so a piece lasts about the
+  // progress period at the last piece's rate; between pieces the workers are idle, so the
+  // accumulators can be read race-free for the running estimate.
+  const uint64_t total = settings_.photonsPerIteration;
+  auto workerBudget = [&](int w, uint64_t paths) {
+    return paths / workerCount + (static_cast<uint64_t>(w) < paths % workerCount ? 1 : 0);
+  };
+  const std::atomic<bool>* cancel = control ? control->cancel : nullptr;
+  const bool inPieces = control && (control->onProgress || cancel);
+  const double period = control && control->progressPeriod > 0.0 ? control->progressPeriod : 0.5;
+  for (auto& k : m.workers) {
+    k->evaluator.setCountingPhotons(true);
+    k->replicas.beginPass(mis, densityMis, &k->counters);
+  }
+  uint64_t done = 0;
+  double pathsPerSecond = m.lastPathsPerSecond;
+  while (true) {
+    uint64_t target = total;
+    if (inPieces) {
+      const double piece = pathsPerSecond > 0.0 ? pathsPerSecond * period : 2048.0;
+      target = std::min<uint64_t>(total, done + std::max<uint64_t>(256, uint64_t(piece)));
+    }
+    const auto pieceStart = Clock::now();
+    m.arena.execute([&] {
+      tbb::parallel_for(0, workerCount, 1, [&](int w) {
+        enableFlushToZero();
+        Worker& k = *m.workers[w];
+        k.replicas.advance(k.evaluator, workerBudget(w, target), cancel);
+      });
     });
-  });
+    if (cancel && cancel->load()) return false;  // the caller drops this integrator's state
+    const double pieceSeconds = since(pieceStart);
+    if (pieceSeconds > 0.0) pathsPerSecond = double(target - done) / pieceSeconds;
+    done = target;
+    if (done >= total) break;
+    if (control->onProgress && since(lastProgress) >= period) {
+      control->onProgress(runningEstimate(double(done) / double(total), enabled));
+      lastProgress = Clock::now();
+    }
+  }
+  if (inPieces && pathsPerSecond > 0.0) m.lastPathsPerSecond = pathsPerSecond;
+  for (auto& k : m.workers) {
+    k->replicas.finishPass(k->evaluator);
+    k->rounds = k->replicas.passRounds();
+  }
   phase.lightPass = since(t);
   t = Clock::now();
 
-  // 6. Normalizations from the pooled accumulators (seed Alg. 4): b_{e_i} = b_{e_{i−1}} ·
-  // accum/samples; a chain without valid samples is left out (method.md §3.3).
+  // 6. Normalizations from the pooled accumulators (seed Alg. 4, chainScales).
   ReplicaCounters pooled;
   PhotonPassCounters passCounters;
   m.lastRounds = 0;
@@ -329,49 +428,30 @@ void PhotonIntegrator::runIteration() {
     pooled.merge(k->counters);
     passCounters.merge(k->evaluator.counters());
   }
-  std::array<double, kChainCount> b{1.0, 0.0, 0.0, 0.0};
-  for (int i = 1; i <= last; ++i) {
-    const ChainCounters& n = pooled.chain[enabled[i]];
-    const double prev = b[enabled[i - 1]];
-    b[enabled[i]] =
-        n.normSamples > 0 && prev > 0.0 ? prev * n.normAccum / double(n.normSamples) : 0.0;
-  }
-  // seed Eq. 2: each chain's buffer scaled by b_c/N_c.
-  std::array<double, kChainCount> scale{};
-  for (int c : enabled) {
-    const double n = static_cast<double>(pooled.chain[c].samples);
-    scale[c] = n > 0.0 && b[c] > 0.0 && std::isfinite(b[c]) ? b[c] / n : 0.0;
-  }
+  const ChainScales scales = chainScales(pooled, enabled);
+  const std::array<double, kChainCount>& b = scales.b;
+  const std::array<double, kChainCount>& scale = scales.scale;
   m.phiHat.assign(pixels, dvec3(0.0));
   m.phiChain.resize(kChainCount);
   for (auto& p : m.phiChain) p.assign(pixels, dvec3(0.0));
   m.photons.assign(pixels, 0);
   for (auto& h : m.psiHalf) h.assign(pixels, 0.0);
   m.splats.assign(pixels, 0);
-  m.arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, pixels, 4096),
-                      [&](const tbb::blocked_range<size_t>& r) {
-                        for (const auto& k : m.workers) {
-                          const PhotonEvaluator& e = k->evaluator;
-                          for (size_t j = r.begin(); j != r.end(); ++j) {
-                            dvec3 phi(0.0);
-                            for (int c : enabled) {
-                              const dvec3 share = scale[c] * e.phi()[c][j];
-                              m.phiChain[c][j] += share;
-                              phi += share;
-                            }
-                            m.phiHat[j] += phi;
-                            m.photons[j] += e.photons()[j];
-                            for (int h = 0; h < 2; ++h) {
-                              double psi = 0.0;
-                              for (int c = 0; c < PhotonEvaluator::kDensityChains; ++c)
-                                psi += scale[c] * e.psi()[c][h][j];
-                              m.psiHalf[h][j] += psi;
-                            }
-                            m.splats[j] += e.splats()[j];
-                          }
-                        }
-                      });
+  forEachWorkerPixel(m.arena, m.workers, pixels, [&](const PhotonEvaluator& e, size_t j) {
+    dvec3 phi(0.0);
+    for (int c : enabled) {
+      const dvec3 share = scale[c] * e.phi()[c][j];
+      m.phiChain[c][j] += share;
+      phi += share;
+    }
+    m.phiHat[j] += phi;
+    m.photons[j] += e.photons()[j];
+    for (int h = 0; h < 2; ++h) {
+      double psi = 0.0;
+      for (int c = 0; c < PhotonEvaluator::kDensityChains; ++c) psi += scale[c] * e.psi()[c][h][j];
+      m.psiHalf[h][j] += psi;
+    }
+    m.splats[j] += e.splats()[j];
   });
 
   // 7. SPPM update (method.md §2.7) with N_ref = M; 8. the D_uni estimate for the next iteration.
@@ -439,6 +519,30 @@ void PhotonIntegrator::runIteration() {
   stats_.phaseTotal.gridBuild += phase.gridBuild;
   stats_.phaseTotal.lightPass += phase.lightPass;
   stats_.phaseTotal.filmUpdate += phase.filmUpdate;
+  return true;
+}
+
+IterationProgress PhotonIntegrator::runningEstimate(double fraction,
+                                                    const std::vector<int>& enabled) const {
+  const Impl& m = *impl_;
+  ReplicaCounters pooled;
+  for (const auto& k : m.workers) pooled.merge(k->counters);
+  const ChainScales scales = chainScales(pooled, enabled);
+  const size_t pixels = points_.size();
+  // Φ̂ is already per traced path (b_c/N_c over the samples so far); M_j grows with the pass, so
+  // it is extrapolated to the whole pass for the radius schedule.
+  std::vector<dvec3> phiHat(pixels, dvec3(0.0));
+  std::vector<double> photons(pixels, 0.0);
+  const double toWhole = fraction > 0.0 ? 1.0 / fraction : 0.0;
+  forEachWorkerPixel(m.arena, m.workers, pixels, [&](const PhotonEvaluator& e, size_t j) {
+    for (int c : enabled) phiHat[j] += scales.scale[c] * e.phi()[c][j];
+    photons[j] += double(e.photons()[j]) * toWhole;
+  });
+  IterationProgress p;
+  p.fraction = fraction;
+  p.radiance = film_.tentativeRadiance(phiHat, photons, double(settings_.photonsPerIteration),
+                                       settings_.alpha, points_.direct);
+  return p;
 }
 
 }  // namespace quartet

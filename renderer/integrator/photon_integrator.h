@@ -4,6 +4,8 @@
 // chains' states, M rounds of seed Algorithm 1 per replica set, normalizations (seed Alg. 4),
 // the b_c/N_c scaling (seed Eq. 2), the SPPM update and the D_uni estimate. Uniform SPPM and RAPT
 // are the same loop with chains switched off (photon_methods.h).
+#include <atomic>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,6 +58,27 @@ struct PhotonSettings {
   ClusterSpace clusterSpace = ClusterSpace::World;  // D_uni clusters (density_clusters.h)
 };
 
+// What a viewer sees of an iteration before it lands (issue 11: a first image within a second, a
+// refresh at least twice a second whatever an iteration costs).
+struct IterationProgress {
+  double fraction = 0.0;  // of the light pass (or, probing, of the radius probe) traced
+  bool probing = false;   // the first iteration's radius probe (initial_radius.h) is running
+  // Interleaved RGB: the image as if the iteration ended now, its photons so far extrapolated
+  // to the whole pass (directOnly: the first iteration's camera pass alone, direct light).
+  std::vector<float> radiance;
+  bool directOnly = false;
+};
+
+struct IterationControl {
+  // Polled between light-pass rounds: once true, runIteration returns false within a few
+  // rounds, leaving the integrator unusable (a viewer stopping or resetting drops it).
+  const std::atomic<bool>* cancel = nullptr;
+  // Called on the calling thread after the first iteration's camera pass and then about every
+  // progressPeriod seconds of the light pass, while the workers wait.
+  std::function<void(const IterationProgress&)> onProgress;
+  double progressPeriod = 0.5;
+};
+
 // Returns an empty string when the settings can run, else one line saying what is wrong.
 std::string validatePhotonSettings(const PhotonSettings& s);
 
@@ -65,7 +88,9 @@ class PhotonIntegrator {
                    const PhotonSettings& settings);
   ~PhotonIntegrator();
 
-  void runIteration();
+  // One iteration; false when control->cancel stopped it (then the integrator must not run
+  // again). Without a control the light pass runs in one piece.
+  bool runIteration(const IterationControl* control = nullptr);
   // Proposal-tier edits (architecture.md): target acceptance, mutation bounds, exchange
   // schedule and M take effect from the next iteration, without a reset. Other fields of `s`
   // are ignored (they need a new integrator). Returns a one-line problem, or "" when applied.
@@ -83,6 +108,7 @@ class PhotonIntegrator {
 
  private:
   struct Impl;
+  IterationProgress runningEstimate(double fraction, const std::vector<int>& enabled) const;
   const Scene& scene_;
   const EmbreeBvh& bvh_;
   Camera camera_;

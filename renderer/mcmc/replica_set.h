@@ -22,6 +22,7 @@
 // (the seed alternates L1 and L2), accumulate the next chain's b, exchange with it; step e_m.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <utility>
 #include <vector>
 
@@ -132,15 +133,33 @@ class ReplicaSet {
   // number of rounds run.
   uint64_t run(Evaluator& e, uint64_t pathBudget, const ChainMisContext& mis,
                const ChainMisContext& densityMis, ReplicaCounters* counters) {
+    beginPass(mis, densityMis, counters);
+    advance(e, pathBudget);
+    finishPass(e);
+    return passRounds_;
+  }
+
+  // run() in pieces, so a long light pass can stop for the viewer's running estimate or be
+  // cancelled (issue 11): beginPass, advance to growing cumulative budgets, finishPass. The
+  // pieces make exactly the rounds one run() to the last budget makes.
+  void beginPass(const ChainMisContext& mis, const ChainMisContext& densityMis,
+                 ReplicaCounters* counters) {
     mis_ = &mis;
     densityMis_ = &densityMis;
     counters_ = counters;
     updatesThisIteration_.fill(0);
     traced_ = 0;
+    passRounds_ = 0;
+  }
+  // Rounds until this pass has traced `pathBudget` paths (the pass's first call makes at least
+  // one). Returns early, between rounds, once *cancel is true (polled every kCancelPoll rounds:
+  // an atomic load per round would be cheap too, but the poll keeps it off the profile).
+  void advance(Evaluator& e, uint64_t pathBudget, const std::atomic<bool>* cancel = nullptr) {
     const int m = static_cast<int>(enabled_.size()) - 1;
-    uint64_t rounds = 0;
-    do {
-      ++rounds;
+    while (traced_ < pathBudget || passRounds_ == 0) {
+      if (cancel && passRounds_ % kCancelPoll == 0 && cancel->load(std::memory_order_relaxed))
+        return;
+      ++passRounds_;
       const bool exchanges =
           ++round_ % static_cast<uint64_t>(std::max(1, config_.exchangeInterval)) == 0;
       stepUniform(e);  // seed Alg. 1 line 3
@@ -165,10 +184,12 @@ class ReplicaSet {
       } else {
         step(e, enabled_[m]);  // line 22
       }
-    } while (traced_ < pathBudget);
-    flushAll(e);
-    return rounds;
+    }
   }
+  void finishPass(Evaluator& e) { flushAll(e); }
+  uint64_t passRounds() const { return passRounds_; }
+  static constexpr uint64_t kCancelPoll = 64;
+
   uint64_t tracedPaths() const { return traced_; }
 
  private:
@@ -342,7 +363,8 @@ class ReplicaSet {
   std::array<int, kChainCount> updatesThisIteration_{};
   int middle_ = 0;
   uint64_t round_ = 0;
-  uint64_t traced_ = 0;  // light paths evaluated by this run()
+  uint64_t traced_ = 0;      // light paths evaluated by this pass
+  uint64_t passRounds_ = 0;  // rounds of this pass
   const ChainMisContext* mis_ = nullptr;
   const ChainMisContext* densityMis_ = nullptr;
   ReplicaCounters* counters_ = nullptr;
