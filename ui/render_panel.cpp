@@ -70,6 +70,16 @@ void drawRenderPanel(RenderSession& session, UiState& ui) {
                 formatDuration(s.elapsedSeconds).c_str(), s.iterationSeconds * 1e3);
     ImGui::Text("%.3g %s/s   %dx%d", s.lightPathsPerSecond, pt ? "samples" : "light paths",
                 f->image.width, f->image.height);
+    if (s.probing)
+      ImGui::TextColored(ImVec4(0.6f, 0.8f, 1, 1),
+                         "direct light only: choosing the initial radius (%.0f%%)",
+                         100.0 * s.inFlight);
+    else if (s.directOnly)
+      ImGui::TextColored(ImVec4(0.6f, 0.8f, 1, 1), "direct light only: first iteration running");
+    else if (s.running)
+      ImGui::TextColored(ImVec4(0.6f, 0.8f, 1, 1),
+                         "iteration %llu in flight: %.0f%% (running estimate)",
+                         static_cast<unsigned long long>(s.iterations + 1), 100.0 * s.inFlight);
     if (!pt && !s.photon.visiblePathFound)
       ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "no visible light path found yet");
     // Progress towards whichever budget is set (the larger fraction when both are).

@@ -14,6 +14,10 @@
 namespace quartet {
 namespace {
 
+// Seconds between running-estimate frames of a long iteration: the viewer then refreshes at
+// least twice a second (issue 11), at the cost of the workers idling at each piece's end.
+constexpr double kRunningFramePeriod = 0.4;
+
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -35,12 +39,9 @@ void thinByTwo(std::vector<T>& v) {
 struct RenderSession::Requests {
   std::vector<SessionEdit> edits;
   bool step = false;
-  int snapshots = 0;
   std::optional<std::string> reference;
   bool chainView = false;  // the chain view changed
-  bool any() const {
-    return !edits.empty() || step || snapshots > 0 || reference.has_value() || chainView;
-  }
+  bool any() const { return !edits.empty() || step || reference.has_value() || chainView; }
 };
 
 SessionEdit makeEdit(EditTier tier, std::string what,
@@ -94,6 +95,7 @@ RenderSession::RenderSession(SessionSettings settings, DisplaySettings display, 
       chainView_(display.chainView) {
   if (!settings_.pathTracer()) settings_.photon.method = settings_.method;
   appliedSettings_ = settings_;
+  postedDisplay_ = display_;
   // The first runOnce() loads the scene as a scene-tier edit, on the render thread, so the
   // window opens at once.
   SessionEdit load;
@@ -107,9 +109,23 @@ RenderSession::~RenderSession() = default;
 void RenderSession::post(SessionEdit edit) {
   {
     std::lock_guard lock(mutex_);
+    if (resetsIntegrator(edit)) cancel_.store(true);
     requests_->edits.push_back(std::move(edit));
   }
   wake_.notify_one();
+}
+
+// Judged on the last applied settings, with mutex_ held: an edit that will be applied moves
+// postedDisplay_ at once; estimator and scene edits rebuild the integrator (applyEdits), so the
+// iteration in flight is wasted work and is cancelled, unless the edit will be refused.
+bool RenderSession::resetsIntegrator(const SessionEdit& edit) {
+  SessionSettings trial = appliedSettings_;
+  DisplaySettings display = postedDisplay_;
+  if (edit.apply) edit.apply(trial, display);
+  if (!trial.pathTracer()) trial.photon.method = trial.method;
+  if (!validateSessionSettings(trial).empty()) return false;
+  postedDisplay_ = display;
+  return edit.tier >= EditTier::Estimator;
 }
 
 SessionSettings RenderSession::appliedSettings() const {
@@ -137,11 +153,18 @@ void RenderSession::requestStep() {
 }
 
 void RenderSession::requestSnapshot() {
-  {
-    std::lock_guard lock(mutex_);
-    ++requests_->snapshots;
-  }
-  wake_.notify_one();
+  std::lock_guard lock(mutex_);
+  snapshots_.request(snapshotRequest(SnapshotKind::Manual));
+}
+
+SnapshotRequest RenderSession::snapshotRequest(SnapshotKind kind) const {
+  SnapshotRequest r;
+  r.kind = kind;
+  r.folder = appliedSettings_.snapshotFolder;
+  r.display = postedDisplay_;
+  r.warnings = postedWarnings_;
+  r.paused = paused_.load();
+  return r;
 }
 
 void RenderSession::requestReference(std::string path) {
@@ -154,6 +177,7 @@ void RenderSession::requestReference(std::string path) {
 
 void RenderSession::requestStop() {
   stop_.store(true);
+  cancel_.store(true);
   wake_.notify_one();
 }
 
@@ -178,6 +202,9 @@ void RenderSession::run() {
 }
 
 bool RenderSession::runOnce() {
+  // Cleared before the queue is drained: an edit posted after the drain cancels the next
+  // iteration, one drained here was meant for the iteration already cancelled.
+  cancel_.store(stop_.load());
   bool step = false;
   {
     std::lock_guard lock(mutex_);
@@ -185,6 +212,7 @@ bool RenderSession::runOnce() {
     requests_->step = false;
   }
   drainRequests();
+  if (integratorStale_ && scene_) buildIntegrator();
   if (!scene_ || (!photon_ && !tracer_)) return false;
   checkBudget();
   if (!step && (paused_.load() || budgetReached_)) {
@@ -194,7 +222,7 @@ bool RenderSession::runOnce() {
     return false;
   }
   chainViewChanged_ = false;
-  iterate();
+  if (!iterate()) return true;  // cancelled: the next turn drains what cancelled it
   checkBudget();
   publish();
   return true;
@@ -216,7 +244,9 @@ void RenderSession::drainRequests() {
     }
     appliedVersion_.fetch_add(1, std::memory_order_release);
   }
-  for (int i = 0; i < taken.snapshots; ++i) writeSnapshot(SnapshotKind::Manual);
+  // Snapshots are written on their own thread; waiting here keeps a session driven by
+  // runOnce() (tests, scripts) deterministic: what was asked before is on disk after.
+  snapshots_.waitIdle();
 }
 
 void RenderSession::applyEdits(std::vector<SessionEdit>& edits) {
@@ -284,6 +314,8 @@ void RenderSession::applyEdits(std::vector<SessionEdit>& edits) {
 
 bool RenderSession::loadScene(const SessionSettings& next) {
   const auto t0 = Clock::now();
+  loadStart_ = t0;
+  firstImageSeconds_ = -1.0;
   try {
     auto scene = std::make_unique<Scene>(loadGltfScene(next.scenePath));
     std::vector<std::string> warnings = scene->warnings;
@@ -295,7 +327,10 @@ bool RenderSession::loadScene(const SessionSettings& next) {
     bvh_ = std::make_unique<EmbreeBvh>(*scene);
     scene_ = std::move(scene);
     rig_ = makeCameraRig(camera, scene_->bounds);
-    sceneWarnings_ = warnings;
+    {
+      std::lock_guard lock(mutex_);
+      postedWarnings_ = warnings;
+    }
     ++sceneGeneration_;
     char line[512];
     std::snprintf(line, sizeof line,
@@ -339,15 +374,25 @@ bool RenderSession::buildIntegrator() {
   warnedNoVisiblePath_ = false;
   droppedReported_ = 0;
   budgetReached_ = false;
+  integratorStale_ = false;
   return true;
 }
 
-void RenderSession::iterate() {
+bool RenderSession::iterate() {
   const auto t0 = Clock::now();
   if (tracer_) {
     tracer_->renderPass();
   } else {
-    photon_->runIteration();
+    // A long iteration publishes its running estimate as it goes and stops when cancelled
+    // (issue 11).
+    IterationControl control;
+    control.cancel = &cancel_;
+    control.progressPeriod = kRunningFramePeriod;
+    control.onProgress = [this](const IterationProgress& p) { publishRunning(p); };
+    if (!photon_->runIteration(&control)) {
+      integratorStale_ = true;
+      return false;
+    }
   }
   lastIterationSeconds_ = secondsSince(t0);
   elapsed_ += lastIterationSeconds_;
@@ -368,6 +413,7 @@ void RenderSession::iterate() {
                   " non-finite samples dropped");
     droppedReported_ = tracer_->stats().droppedNonFinite;
   }
+  return true;
 }
 
 void RenderSession::recordHistory(const Image& image) {
@@ -402,14 +448,13 @@ void RenderSession::recordHistory(const Image& image) {
   if (h.error.size() >= kHistoryCapacity) thinByTwo(h.error);
 }
 
-void RenderSession::publish() {
+std::shared_ptr<SessionFrame> RenderSession::makeFrame() {
   auto frame = std::make_shared<SessionFrame>();
   frame->image.width = settings_.photon.width;
   frame->image.height = settings_.photon.height;
   const size_t pixels = frame->image.pixelCount();
   StatsSnapshot& s = frame->stats;
   if (photon_) {
-    frame->image.rgb = photon_->radiance();
     frame->radius = photon_->film().radii();
     frame->sampleCount.resize(pixels);
     const auto sppm = photon_->film().pixels();
@@ -419,15 +464,12 @@ void RenderSession::publish() {
     s.lightPathsPerSecond =
         elapsed_ > 0.0 ? static_cast<double>(s.photon.lightPaths) / elapsed_ : 0.0;
   } else {
-    frame->image.rgb = tracer_->film().meanRgb();
     s.pathTracer = tracer_->stats();
     s.iterations = tracer_->film().samplesPerPixel();
     frame->sampleCount.assign(pixels, static_cast<float>(s.iterations));
     s.lightPathsPerSecond =
         elapsed_ > 0.0 ? static_cast<double>(s.pathTracer.samples) / elapsed_ : 0.0;
   }
-  fillChainView(*frame);
-  recordHistory(frame->image);
   s.settings = settings_;
   s.sceneName = settings_.scenePath;
   s.cameraName = rig_.camera.name;
@@ -445,22 +487,55 @@ void RenderSession::publish() {
   if (reference_ && reference_->width == frame->image.width &&
       reference_->height == frame->image.height)
     frame->reference = reference_;
-  if (sequence_ == 0) {
+  if (firstImageSeconds_ < 0.0) {
+    firstImageSeconds_ = secondsSince(loadStart_);
+    char line[96];
+    std::snprintf(line, sizeof line, "first image %.2fs after loading began", firstImageSeconds_);
+    log_->info(line);
+  }
+  s.firstImageSeconds = firstImageSeconds_;
+  return frame;
+}
+
+void RenderSession::publishRunning(const IterationProgress& progress) {
+  std::shared_ptr<SessionFrame> frame = makeFrame();
+  frame->image.rgb = progress.radiance;
+  frame->stats.running = true;
+  frame->stats.directOnly = progress.directOnly;
+  frame->stats.probing = progress.probing;
+  frame->stats.inFlight = progress.fraction;
+  fillChainView(*frame);
+  frame->sequence = ++sequence_;
+  frames_.publish(std::move(frame));
+}
+
+void RenderSession::publish() {
+  std::shared_ptr<SessionFrame> frame = makeFrame();
+  frame->image.rgb = photon_ ? photon_->radiance() : tracer_->film().meanRgb();
+  fillChainView(*frame);
+  recordHistory(frame->image);
+  frame->stats.history = history_;
+  if (!firstIterationLogged_) {
+    firstIterationLogged_ = true;
     char line[96];
     std::snprintf(line, sizeof line, "first iteration done in %.2fs", lastIterationSeconds_);
     log_->info(line);
   }
+  const uint64_t n = frame->stats.iterations;
   frame->sequence = ++sequence_;
   frames_.publish(std::move(frame));
 
-  const uint64_t n = s.iterations;
   const bool byIterations =
       settings_.autosaveIterations > 0 && n % settings_.autosaveIterations == 0;
   const bool bySeconds =
       settings_.autosaveSeconds > 0.0 && elapsed_ - lastAutosave_ >= settings_.autosaveSeconds;
   if (byIterations || bySeconds) {
     lastAutosave_ = elapsed_;
-    writeSnapshot(SnapshotKind::Autosave);
+    {
+      std::lock_guard lock(mutex_);
+      snapshots_.request(snapshotRequest(SnapshotKind::Autosave));
+    }
+    snapshots_.waitIdle();  // as before the writer thread: an autosave is on disk when it returns
   }
 }
 
@@ -535,67 +610,6 @@ void RenderSession::loadReference(const std::string& path) {
     history_.error.clear();
   } catch (const std::exception& e) {
     log_->error(std::string("cannot load reference: ") + e.what());
-  }
-}
-
-std::filesystem::path snapshotPrefix(const std::filesystem::path& folder,
-                                     const std::string& scenePath, const std::string& method,
-                                     uint64_t iterations) {
-  const std::time_t now = std::time(nullptr);
-  std::tm local{};
-  localtime_r(&now, &local);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
-  const std::string base = std::filesystem::path(scenePath).stem().string() + "-" + method + "-" +
-                           stamp + "-i" + std::to_string(iterations);
-  auto taken = [&](const std::string& name) {
-    for (const char* ext : {".exr", ".png", ".json"})
-      if (std::filesystem::exists(folder / (name + ext))) return true;
-    return false;
-  };
-  std::string name = base;
-  for (int k = 2; taken(name); ++k) name = base + "-" + std::to_string(k);
-  return folder / name;
-}
-
-void RenderSession::writeSnapshot(SnapshotKind kind) {
-  const std::shared_ptr<const SessionFrame> frame = frames_.latest();
-  if (!frame) {
-    log_->warning("nothing to save yet: no iteration has finished");
-    return;
-  }
-  const StatsSnapshot& s = frame->stats;
-  try {
-    const auto prefix = snapshotPrefix(settings_.snapshotFolder, s.settings.scenePath,
-                                       s.settings.method, s.iterations);
-    nlohmann::json j;
-    j["quartet"] = "0.1";
-    j["scene"] = s.settings.scenePath;
-    j["camera"] = s.cameraName;
-    // The view itself: after mouse moves the named glTF camera no longer says where it was.
-    const Camera& v = s.view;
-    j["view"] = {{"position", {v.position.x, v.position.y, v.position.z}},
-                 {"forward", {v.forward.x, v.forward.y, v.forward.z}},
-                 {"up", {v.up.x, v.up.y, v.up.z}},
-                 {"yfovRadians", v.yfov}};
-    j["effects"] = s.effects;
-    j["lightUnits"] = kLightUnitsNote;
-    j["warnings"] = sceneWarnings_;
-    j["settings"] = settingsJson(s.settings);
-    j["stats"] = statsJson(s);
-    j["viewer"] = {{"snapshot", kind == SnapshotKind::Manual ? "manual" : "autosave"},
-                   {"display", displayJson(display_)},
-                   {"paused", paused_.load()},
-                   {"reference", s.referencePath}};
-    j["timings"] = {{"renderSeconds", s.elapsedSeconds}};
-    lastSnapshot_ = writeOutputs(prefix, frame->image, j, display_.exposureStops, Overwrite::No,
-                                 display_.curve);
-    snapshotsWritten_.fetch_add(1);
-    log_->info(std::string(kind == SnapshotKind::Manual ? "snapshot" : "autosave") +
-               " written: " + lastSnapshot_.exr.string() + ", " + lastSnapshot_.png.string() +
-               ", " + lastSnapshot_.json.string());
-  } catch (const std::exception& e) {
-    log_->error(std::string("snapshot failed: ") + e.what());
   }
 }
 

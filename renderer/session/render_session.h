@@ -6,6 +6,7 @@
 // GUI while the render thread runs; the rest belongs to the render thread (or a test driving
 // the session without one).
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <filesystem>
 #include <functional>
@@ -24,6 +25,7 @@
 #include "session/frame_exchange.h"
 #include "session/session_log.h"
 #include "session/session_settings.h"
+#include "session/snapshot_writer.h"
 #include "session/stats_snapshot.h"
 
 namespace quartet {
@@ -46,8 +48,6 @@ SessionEdit makeEdit(EditTier tier, std::string what,
                      std::function<void(SessionSettings&, DisplaySettings&)> apply);
 SessionEdit makeCameraEdit(CameraMove move);
 
-enum class SnapshotKind : uint8_t { Manual, Autosave };
-
 class RenderSession {
  public:
   RenderSession(SessionSettings settings, DisplaySettings display, SessionLog* log);
@@ -59,8 +59,10 @@ class RenderSession {
   void post(SessionEdit edit);
   void setPaused(bool paused);
   bool paused() const { return paused_.load(); }
-  void requestStep();                       // one iteration, then paused
-  void requestSnapshot();                   // written from the latest published frame
+  void requestStep();  // one iteration, then paused
+  // Written on the snapshot thread from the latest published frame (what is on screen), with
+  // the display settings last posted, whatever the render thread is doing.
+  void requestSnapshot();
   void requestReference(std::string path);  // "" unloads
   void requestStop();
   // The display's chain view (DisplaySettings::chainView): read by the render thread when it
@@ -69,7 +71,7 @@ class RenderSession {
   void setChainView(int view);
   FrameExchange& frames() { return frames_; }
   SessionLog& log() { return *log_; }
-  uint64_t snapshotsWritten() const { return snapshotsWritten_.load(); }
+  uint64_t snapshotsWritten() const { return snapshots_.written(); }
   // The settings in force, copied after every batch of edits is applied or refused, so a GUI
   // can show what the session kept instead of a refused value. The version rises with each
   // copy; editsPending() says whether posted edits are still queued (their outcome unknown).
@@ -88,8 +90,9 @@ class RenderSession {
   const DisplaySettings& display() const { return display_; }
   const CameraRig& cameraRig() const { return rig_; }
   bool sceneLoaded() const { return scene_ != nullptr; }
-  // The last snapshot's files (empty before the first).
-  const OutputSet& lastSnapshot() const { return lastSnapshot_; }
+  // The last snapshot's files (empty before the first). runOnce() returns only once the
+  // snapshots requested before it are written.
+  OutputSet lastSnapshot() const { return snapshots_.last(); }
   const std::array<uint64_t, kEditTierCount>& appliedEdits() const { return appliedEdits_; }
   uint64_t integratorGeneration() const { return integratorGeneration_; }
   uint64_t sceneGeneration() const { return sceneGeneration_; }
@@ -100,13 +103,16 @@ class RenderSession {
   void applyEdits(std::vector<SessionEdit>& edits);
   bool loadScene(const SessionSettings& next);
   bool buildIntegrator();
-  void iterate();
+  bool iterate();
+  std::shared_ptr<SessionFrame> makeFrame();
   void publish();
+  void publishRunning(const IterationProgress& progress);
+  bool resetsIntegrator(const SessionEdit& edit);
   void fillChainView(SessionFrame& frame) const;
   void republishChainView();
   void recordHistory(const Image& image);
   void checkBudget();
-  void writeSnapshot(SnapshotKind kind);
+  SnapshotRequest snapshotRequest(SnapshotKind kind) const;  // mutex_ held
   void loadReference(const std::string& path);
 
   SessionLog* log_;
@@ -117,7 +123,6 @@ class RenderSession {
   // scene, so they are declared after them.
   std::unique_ptr<Scene> scene_;
   std::unique_ptr<EmbreeBvh> bvh_;
-  std::vector<std::string> sceneWarnings_;
   CameraRig rig_;
   std::unique_ptr<PhotonIntegrator> photon_;
   std::unique_ptr<PathTracer> tracer_;
@@ -133,7 +138,10 @@ class RenderSession {
   bool budgetReached_ = false;
   uint64_t sequence_ = 0;
   bool chainViewChanged_ = false;
-  OutputSet lastSnapshot_;
+  bool integratorStale_ = false;
+  bool firstIterationLogged_ = false;  // an iteration was cancelled: rebuild before the next
+  std::chrono::steady_clock::time_point loadStart_{};
+  double firstImageSeconds_ = -1.0;  // < 0 until the scene's first frame
 
   // Shared with other threads.
   std::unique_ptr<Requests> requests_;
@@ -141,17 +149,19 @@ class RenderSession {
   std::condition_variable wake_;
   std::atomic<bool> paused_{false};
   std::atomic<bool> stop_{false};
-  std::atomic<uint64_t> snapshotsWritten_{0};
+  // Set by requestStop and by posted edits that rebuild the integrator: the running iteration
+  // stops within a few light-pass rounds instead of finishing (issue 11: Esc and camera drags
+  // answer within a second whatever an iteration costs).
+  std::atomic<bool> cancel_{false};
   SessionSettings appliedSettings_;  // guarded by mutex_
+  // Guarded by mutex_: the display as the posted edits leave it (a snapshot's PNG shows what the
+  // user sees even while those edits wait for the iteration to end), the scene's warnings.
+  DisplaySettings postedDisplay_;
+  std::vector<std::string> postedWarnings_;
   std::atomic<uint64_t> appliedVersion_{0};
   std::atomic<int> chainView_{kEstimateView};
   FrameExchange frames_;
+  SnapshotWriter snapshots_{frames_, log_};  // after frames_: its thread reads them
 };
-
-// The prefix of a snapshot: FOLDER/SCENE-METHOD-YYYYMMDD-HHMMSS-iN, with -2, -3, ... appended
-// when files of that name exist already.
-std::filesystem::path snapshotPrefix(const std::filesystem::path& folder,
-                                     const std::string& scenePath, const std::string& method,
-                                     uint64_t iterations);
 
 }  // namespace quartet

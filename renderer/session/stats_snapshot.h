@@ -49,8 +49,15 @@ struct StatsSnapshot {
   double iterationSeconds = 0.0;     // the last iteration
   double lightPathsPerSecond = 0.0;  // pt: camera samples per second
   bool paused = false, budgetReached = false;
-  PhotonStats photon;          // photon methods
-  PathTracerStats pathTracer;  // pt
+  // A frame published while an iteration runs (PhotonIntegrator's IterationProgress): the image
+  // is the running estimate of iteration `iterations` + 1, `inFlight` of its light pass traced;
+  // directOnly: the first iteration's camera pass alone. The stats are those of the last
+  // iteration that landed.
+  bool running = false, directOnly = false, probing = false;
+  double inFlight = 0.0;
+  double firstImageSeconds = 0.0;  // from the start of loading the scene to its first frame
+  PhotonStats photon;              // photon methods
+  PathTracerStats pathTracer;      // pt
   StatsHistory history;
   std::string referencePath;  // "" when none is loaded
 };
