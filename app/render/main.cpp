@@ -14,8 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "integrator/path_tracer.h"
-#include "integrator/photon_integrator.h"
+#include "bench/progressive_run.h"
 #include "integrator/render_memory.h"
 #include "io/output_set.h"
 #include "progress.h"
@@ -95,13 +94,14 @@ std::string checkSettings(Options& o) {
   if (!std::isfinite(o.exposure) || std::fabs(o.exposure) > 64.f)
     return "--exposure must be a finite number of stops in -64..64";
   if (!parseToneCurve(o.tonemap)) return "unknown --tonemap '" + o.tonemap + "' (clamp, aces)";
+  // The path tracer takes its size, depth, seed and threads from here too (ProgressiveRun).
+  o.photon.width = o.width;
+  o.photon.height = o.height;
+  o.photon.seed = o.seed;
+  o.photon.threads = o.threads;
+  o.photon.maxDepth = o.maxDepth;
   if (!pt) {
     o.photon.method = o.method;
-    o.photon.width = o.width;
-    o.photon.height = o.height;
-    o.photon.seed = o.seed;
-    o.photon.threads = o.threads;
-    o.photon.maxDepth = o.maxDepth;
     if (std::string problem = validatePhotonSettings(o.photon); !problem.empty()) return problem;
   }
   // Refused here, before the scene loads, rather than by the OOM killer minutes into the render.
@@ -164,24 +164,12 @@ int main(int argc, char** argv) {
     EmbreeBvh bvh(scene);
     const double bvhSeconds = secondsSince(t1);
 
-    // One progressive loop for every method: a step is a path-tracer pass (1 spp) or a photon
-    // iteration; the budget is steps or seconds.
-    std::unique_ptr<PathTracer> tracer;
-    std::unique_ptr<PhotonIntegrator> photons;
-    if (o.method == "pt") {
-      PathTracerSettings ps;
-      ps.width = o.width;
-      ps.height = o.height;
-      ps.maxDepth = o.maxDepth;
-      ps.seed = o.seed;
-      ps.threads = o.threads;
-      tracer = std::make_unique<PathTracer>(scene, bvh, camera, ps);
-    } else {
-      photons = std::make_unique<PhotonIntegrator>(scene, bvh, camera, o.photon);
-    }
-    auto steps = [&]() -> uint64_t {
-      return tracer ? tracer->film().samplesPerPixel() : photons->stats().iterations;
-    };
+    // One progressive loop for every method (bench/progressive_run.h): a step is a path-tracer
+    // pass (1 spp) or a photon iteration; the budget is steps or seconds. Ctrl+C cancels an
+    // iteration in flight, so a long one does not hold the process for its remaining time.
+    ProgressiveRun run(scene, bvh, camera, o.method, o.photon);
+    const PathTracer* tracer = run.pathTracer();
+    const PhotonIntegrator* photons = run.photonIntegrator();
     const uint64_t stepBudget =
         tracer ? static_cast<uint64_t>(o.spp) : static_cast<uint64_t>(o.iterations);
 
@@ -189,29 +177,23 @@ int main(int argc, char** argv) {
     const bool byTime = o.time > 0.0;
     ProgressReporter progress(byTime ? o.time : static_cast<double>(stepBudget), byTime,
                               tracer ? "spp" : "iterations");
+    IterationControl control;
+    control.cancel = &gInterrupted;
     const auto t2 = Clock::now();
     while (!gInterrupted) {
-      if (byTime ? secondsSince(t2) >= o.time : steps() >= stepBudget) break;
-      if (tracer) {
-        tracer->renderPass();
-      } else {
-        photons->runIteration();
-      }
+      if (byTime ? secondsSince(t2) >= o.time : run.iterations() >= stepBudget) break;
+      if (!run.step(&control)) break;
       const double now = secondsSince(t2);
       if (!o.quiet) {
-        if (tracer)
-          progress.update(double(steps()), now, double(tracer->stats().samples) / now * 1e-6,
-                          "Msamples/s");
-        else
-          progress.update(double(steps()), now, double(photons->stats().lightPaths) / now * 1e-6,
-                          "Mpaths/s");
+        progress.update(double(run.iterations()), now, double(run.paths()) / now * 1e-6,
+                        tracer ? "Msamples/s" : "Mpaths/s");
       }
     }
     const double renderSeconds = secondsSince(t2);
     if (!o.quiet) progress.finish();
     if (gInterrupted) std::fprintf(stderr, "interrupted: writing the image reached so far\n");
 
-    Image image{o.width, o.height, tracer ? tracer->film().meanRgb() : photons->radiance()};
+    Image image{o.width, o.height, run.image()};
     nlohmann::json j;
     j["quartet"] = "0.1";
     j["scene"] = o.scene;
@@ -280,7 +262,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "warning: %llu non-finite contributions were dropped\n",
                    static_cast<unsigned long long>(dropped));
     std::printf("wrote %s, %s, %s (%llu %s in %.2fs)\n", paths.exr.c_str(), paths.png.c_str(),
-                paths.json.c_str(), static_cast<unsigned long long>(steps()),
+                paths.json.c_str(), static_cast<unsigned long long>(run.iterations()),
                 tracer ? "spp" : "iterations", renderSeconds);
     return gInterrupted ? 130 : 0;
   } catch (const SceneError& e) {

@@ -4,21 +4,9 @@
 
 namespace quartet {
 
-ProgressiveRun::ProgressiveRun(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
-                               const RunSettings& s) {
-  if (s.method == "pt") {
-    PathTracerSettings ps;
-    ps.width = s.width;
-    ps.height = s.height;
-    ps.maxDepth = s.maxDepth;
-    ps.seed = s.seed;
-    ps.threads = s.threads;
-    tracer_ = std::make_unique<PathTracer>(scene, bvh, camera, ps);
-    return;
-  }
-  if (!findPhotonMethod(s.method)) throw std::runtime_error("unknown method '" + s.method + "'");
+namespace {
+PhotonSettings photonSettingsOf(const RunSettings& s) {
   PhotonSettings ps;
-  ps.method = s.method;
   ps.width = s.width;
   ps.height = s.height;
   ps.seed = s.seed;
@@ -26,6 +14,29 @@ ProgressiveRun::ProgressiveRun(const Scene& scene, const EmbreeBvh& bvh, const C
   ps.maxDepth = s.maxDepth;
   ps.photonsPerIteration = s.photons;
   ps.seedCandidates = s.seedCandidates;
+  return ps;
+}
+}  // namespace
+
+ProgressiveRun::ProgressiveRun(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
+                               const RunSettings& s)
+    : ProgressiveRun(scene, bvh, camera, s.method, photonSettingsOf(s)) {}
+
+ProgressiveRun::ProgressiveRun(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
+                               const std::string& method, const PhotonSettings& settings) {
+  if (method == "pt") {
+    PathTracerSettings ps;
+    ps.width = settings.width;
+    ps.height = settings.height;
+    ps.maxDepth = settings.maxDepth;
+    ps.seed = settings.seed;
+    ps.threads = settings.threads;
+    tracer_ = std::make_unique<PathTracer>(scene, bvh, camera, ps);
+    return;
+  }
+  if (!findPhotonMethod(method)) throw std::runtime_error("unknown method '" + method + "'");
+  PhotonSettings ps = settings;
+  ps.method = method;
   if (std::string problem = validatePhotonSettings(ps); !problem.empty())
     throw std::runtime_error(problem);
   photons_ = std::make_unique<PhotonIntegrator>(scene, bvh, camera, ps);

@@ -1,6 +1,7 @@
 #pragma once
-// One progressive renderer behind the benchmarks' loops, whatever the method: a step is a
-// path-tracer pass (one sample per pixel) or a photon iteration (method.md §2).
+// One progressive renderer behind every headless loop (quartet-render, quartet-reference, the
+// benchmarks), whatever the method: a step is a path-tracer pass (one sample per pixel) or a
+// photon iteration (method.md §2), cancellable between light-pass rounds.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -27,8 +28,21 @@ class ProgressiveRun {
   // Throws std::runtime_error (one line) when the method is unknown or its settings cannot run.
   ProgressiveRun(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
                  const RunSettings& settings);
+  // Every photon setting; method "pt" takes the image size, depth, seed and threads from it.
+  ProgressiveRun(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
+                 const std::string& method, const PhotonSettings& settings);
 
-  void step() { tracer_ ? tracer_->renderPass() : photons_->runIteration(); }
+  // False when control->cancel stopped a photon iteration: the image stays that of the steps
+  // completed before, and no further step may run. A path-tracer pass is never cut.
+  bool step(const IterationControl* control = nullptr) {
+    if (tracer_) {
+      tracer_->renderPass();
+      return true;
+    }
+    return photons_->runIteration(control);
+  }
+  const PathTracer* pathTracer() const { return tracer_.get(); }
+  const PhotonIntegrator* photonIntegrator() const { return photons_.get(); }
   bool isPathTracer() const { return tracer_ != nullptr; }
   uint64_t iterations() const;
   // Light sub-paths of a photon method, camera paths (samples) of the path tracer.

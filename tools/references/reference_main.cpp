@@ -17,8 +17,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "integrator/path_tracer.h"
-#include "integrator/photon_integrator.h"
+#include "bench/progressive_run.h"
 #include "io/exr_io.h"
 #include "io/json_io.h"
 #include "io/png_io.h"
@@ -55,33 +54,19 @@ Half renderHalf(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera, 
                 uint64_t seed) {
   Half half;
   const auto t0 = Clock::now();
-  if (o.method == "pt") {
-    PathTracerSettings s;
-    s.width = o.width;
-    s.height = o.height;
-    s.maxDepth = o.maxDepth;
-    s.seed = seed;
-    s.threads = o.threads;
-    PathTracer tracer(scene, bvh, camera, s);
-    for (int i = 0; i < o.spp; ++i) tracer.renderPass();
-    half.rgb = tracer.film().meanRgb();
-    half.dropped = tracer.stats().droppedNonFinite;
-  } else {
-    PhotonSettings s;
-    s.method = "sppm";
-    s.width = o.width;
-    s.height = o.height;
-    s.maxDepth = o.maxDepth;
-    s.seed = seed;
-    s.threads = o.threads;
-    s.photonsPerIteration = o.photons;
-    if (std::string problem = validatePhotonSettings(s); !problem.empty())
-      throw std::runtime_error(problem);
-    PhotonIntegrator sppm(scene, bvh, camera, s);
-    for (int i = 0; i < o.iterations; ++i) sppm.runIteration();
-    half.rgb = sppm.radiance();
-    half.dropped = sppm.stats().droppedNonFinite;
-  }
+  PhotonSettings s;
+  s.width = o.width;
+  s.height = o.height;
+  s.maxDepth = o.maxDepth;
+  s.seed = seed;
+  s.threads = o.threads;
+  s.photonsPerIteration = o.photons;
+  ProgressiveRun run(scene, bvh, camera, o.method, s);
+  const int steps = o.method == "pt" ? o.spp : o.iterations;
+  for (int i = 0; i < steps; ++i) run.step();
+  half.rgb = run.image();
+  half.dropped = run.pathTracer() ? run.pathTracer()->stats().droppedNonFinite
+                                  : run.photonIntegrator()->stats().droppedNonFinite;
   half.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return half;
 }
