@@ -72,8 +72,11 @@ void drawRenderPanel(RenderSession& session, UiState& ui) {
                 f->image.width, f->image.height);
     if (s.probing)
       ImGui::TextColored(ImVec4(0.6f, 0.8f, 1, 1),
-                         "direct light only: choosing the initial radius (%.0f%%)",
+                         "first iteration: radius probe %.0f%% (its photons shown)",
                          100.0 * s.inFlight);
+    else if (s.seeding)
+      ImGui::TextColored(ImVec4(0.6f, 0.8f, 1, 1),
+                         "first iteration: seeding the chains (uniform photons shown)");
     else if (s.directOnly)
       ImGui::TextColored(ImVec4(0.6f, 0.8f, 1, 1), "direct light only: first iteration running");
     else if (s.running)

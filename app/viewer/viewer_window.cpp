@@ -15,6 +15,7 @@
 
 #include "frame_times.h"
 #include "gl_display.h"
+#include "image_updates.h"
 #include "panels.h"
 #include "session/render_thread.h"
 
@@ -194,12 +195,14 @@ int runViewer(const SessionSettings& settings, const DisplaySettings& display,
     auto lastPresent = Clock::now();
     const Image* uploadedReference = nullptr;
     const Image* uploadedImage = nullptr;  // of ui.frame: the estimate or its chain image
+    ImageUpdates imageUpdates;
     while (!glfwWindowShouldClose(window)) {
       // Wakes on input or after a frame's time: the GUI redraws at most ~60 times a second and
       // leaves the cores to the render thread otherwise.
       glfwWaitEventsTimeout(1.0 / 60.0);
       const auto frameStart = Clock::now();
       if (auto frame = session.frames().takeIfNew()) {
+        imageUpdates.add(frameStart, !ui.frame || frame->image.rgb != ui.frame->image.rgb);
         ui.frame = std::move(frame);
         uploadedImage = nullptr;
         if (ui.frame->reference.get() != uploadedReference) {
@@ -247,6 +250,7 @@ int runViewer(const SessionSettings& settings, const DisplaySettings& display,
         log.warning("OpenGL error " + std::to_string(error));
     }
     log.info("viewer: quit after " + frameTimes.summary());
+    log.info("viewer: " + imageUpdates.summary(Clock::now()));
     // renderThread stops and joins here, before the session and GL objects go.
   }
   ImGui_ImplOpenGL3_Shutdown();

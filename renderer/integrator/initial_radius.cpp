@@ -53,17 +53,21 @@ float cappedRadius(float footprint, float scale, float clearance) {
 }
 
 InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
-                                      const MeasurementPoints& points, uint64_t paths, int minDepth,
-                                      int maxDepth, double photonsPerPoint, uint64_t seed,
-                                      tbb::task_arena& arena, const ProbePieces* pieces) {
+                                      const MeasurementPoints& points, uint64_t iterationPaths,
+                                      int minDepth, int maxDepth, double photonsPerPoint,
+                                      uint64_t seed, tbb::task_arena& arena,
+                                      const ProbePieces* pieces, const ProbeBuffers* buffers) {
   const auto start = std::chrono::steady_clock::now();
   const size_t pixels = points.size();
+  // At most kMaxProbePaths traced; the counts are scaled to an iteration's M paths.
+  const uint64_t paths = std::min(iterationPaths, kMaxProbePaths);
   const std::vector<float> clearance = tangentClearance(bvh, points, kProbeScale, arena);
   std::vector<float> radius(pixels, 0.f);
   for (size_t j = 0; j < pixels; ++j)
     if (clearance[j] > 0.f)
       radius[j] = cappedRadius(points.points[j].footprint, kProbeScale, clearance[j]);
-  HashGrid grid;
+  HashGrid ownGrid;
+  HashGrid& grid = buffers && buffers->grid ? *buffers->grid : ownGrid;
   grid.build(points, radius, arena);
 
   PhotonPassContext ctx;
@@ -79,7 +83,9 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   ctx.minDepth = minDepth;
 
   const int workers = std::max(1, arena.max_concurrency());
-  std::vector<std::unique_ptr<PhotonEvaluator>> evaluators(static_cast<size_t>(workers));
+  std::vector<std::unique_ptr<PhotonEvaluator>> owned(static_cast<size_t>(workers));
+  std::vector<PhotonEvaluator*> evaluators(static_cast<size_t>(workers), nullptr);
+  if (buffers && buffers->evaluators.size() == evaluators.size()) evaluators = buffers->evaluators;
   std::vector<Rng> rngs;
   for (int w = 0; w < workers; ++w)
     rngs.emplace_back(hashIndices(seed, kProbeStream, static_cast<uint64_t>(w)));
@@ -93,16 +99,19 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   while (done < paths || done == 0) {
     uint64_t target = paths;
     if (pieces) {
-      const double piece = pathsPerSecond > 0.0 ? pathsPerSecond * pieces->period : 2048.0;
+      const double piece = pathsPerSecond > 0.0 ? pathsPerSecond * pieces->period : 512.0;
       target = std::min<uint64_t>(paths, done + std::max<uint64_t>(256, uint64_t(piece)));
     }
     const auto pieceStart = std::chrono::steady_clock::now();
     arena.execute([&] {
       tbb::parallel_for(0, workers, 1, [&](int w) {
         enableFlushToZero();
-        auto& e = evaluators[static_cast<size_t>(w)];
-        if (!e) {
-          e = std::make_unique<PhotonEvaluator>(pixels);
+        PhotonEvaluator*& e = evaluators[static_cast<size_t>(w)];
+        if (done == 0) {
+          if (!e) {
+            owned[static_cast<size_t>(w)] = std::make_unique<PhotonEvaluator>(pixels);
+            e = owned[static_cast<size_t>(w)].get();
+          }
           e->beginIteration(&ctx);
           e->setCountingPhotons(true);
         }
@@ -111,6 +120,7 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
         for (uint64_t i = share(w, done); i < share(w, target); ++i) {
           u.resetUniform();
           e->evaluate(u, rngs[static_cast<size_t>(w)], &record);
+          if (pieces && pieces->wantImage) e->splat(record, 0, 1.0, 0.0);  // for the image
         }
       });
     });
@@ -118,15 +128,30 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - pieceStart).count();
     if (seconds > 0.0) pathsPerSecond = double(target - done) / seconds;
     done = std::max<uint64_t>(target, 1);
-    if (pieces && done < paths && pieces->between && !pieces->between(double(done) / paths)) {
+    std::vector<float> image;
+    if (pieces && done < paths && pieces->wantImage) {
+      // L_j = direct_j + Σ contributions / (π r_j² · paths so far) (method.md §2.7, one
+      // iteration, N_e = the paths traced).
+      image.assign(3 * pixels, 0.f);
+      for (size_t j = 0; j < pixels; ++j) {
+        dvec3 phi(0.0);
+        for (const auto& e : evaluators) phi += e->phi()[0][j];
+        const double area = 3.141592653589793 * double(radius[j]) * radius[j];
+        const dvec3 l = dvec3(points.direct[j]) + (area > 0.0 ? phi / (area * done) : dvec3(0.0));
+        for (int c = 0; c < 3; ++c) image[3 * j + c] = static_cast<float>(l[c]);
+      }
+    }
+    if (pieces && done < paths && pieces->between &&
+        !pieces->between(double(done) / paths, pieces->wantImage ? &image : nullptr)) {
       InitialRadiusProbe cancelled;
       cancelled.cancelled = true;
       return cancelled;
     }
   }
 
-  // Expected photons per iteration of `paths` paths at s0 = 1 (radius = footprint), per valid
-  // point: the count scales with the disc's area.
+  // Expected photons per iteration of M = iterationPaths paths at s0 = 1 (radius = footprint),
+  // per valid point: the count scales with the disc's area and with M.
+  const double perIteration = double(iterationPaths) / double(std::max<uint64_t>(paths, 1));
   std::vector<double> perPoint;
   perPoint.reserve(pixels);
   for (size_t j = 0; j < pixels; ++j) {
@@ -134,7 +159,7 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
     uint64_t count = 0;
     for (const auto& e : evaluators) count += e->photons()[j];
     const double ratio = double(points.points[j].footprint) / radius[j];
-    perPoint.push_back(double(count) * ratio * ratio);
+    perPoint.push_back(double(count) * ratio * ratio * perIteration);
   }
   InitialRadiusProbe out;
   out.probePaths = paths;

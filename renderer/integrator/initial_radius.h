@@ -4,18 +4,19 @@
 // the scene and the resolution). The rule, the same for every photon method:
 //   r_0(j) = s0 × footprint(j), with s0 chosen so that the *median* valid measurement point
 //   expects `photonsPerPoint` uniform photons per iteration of M traced paths.
-// A probe of M uniform light paths (chain L0's, whichever method runs) counts, per point, the
-// distinct paths that deposit within kProbeScale × footprint; the count at s0 is that count ×
-// (s0 / kProbeScale)² (locally constant density). The median, not the mean, because relMSE
-// weighs every pixel alike and the mean follows the brightest patch. s0 is clamped to
-// [kMinRadiusScale, kMaxRadiusScale]. The two ends are the two halves of the trade: variance
-// per pixel follows photons per *world* area (the resolution does not change it), while the
-// kernel's bias is a blur measured in *pixels* (shadow edges, the beam through a door gap,
-// light leaking round thin walls), so s0 never goes below one footprint nor above three. On
-// door-ajar at 128² s0 = 3 was best and 6 already 9× worse from leaks (docs/radius.md).
-// Each point's radius is then capped by its *tangent clearance*: kClearanceRays rays in its
-// tangent plane, lifted kClearanceLift footprints off the surface, find the nearest surface
-// that rises beside it (a wall, the door, a box standing on the floor); r_0(j) =
+// A probe of M uniform light paths (chain L0's, whichever method runs; at most kMaxProbePaths,
+// the counts scaled by M over the paths traced, so a huge M does not make the first image wait
+// for a whole extra pass) counts, per point, the distinct paths that deposit within kProbeScale
+// × footprint; the count at s0 is that count × (s0 / kProbeScale)² (locally constant density). The
+// median, not the mean, because relMSE weighs every pixel alike and the mean follows the brightest
+// patch. s0 is clamped to [kMinRadiusScale, kMaxRadiusScale]. The two ends are the two halves of
+// the trade: variance per pixel follows photons per *world* area (the resolution does not change
+// it), while the kernel's bias is a blur measured in *pixels* (shadow edges, the beam through a
+// door gap, light leaking round thin walls), so s0 never goes below one footprint nor above three.
+// On door-ajar at 128² s0 = 3 was best and 6 already 9× worse from leaks (docs/radius.md). Each
+// point's radius is then capped by its *tangent clearance*: kClearanceRays rays in its tangent
+// plane, lifted kClearanceLift footprints off the surface, find the nearest surface that rises
+// beside it (a wall, the door, a box standing on the floor); r_0(j) =
 // max(kMinClearanceScale·footprint, min(s0·footprint, clearance)). A disc that reaches past
 // such a surface gathers photons from the far side of it (light through walls) or loses area
 // off the edge (darkened corners); both are kernel bias, and at 24² door-ajar's mean was 2.5×
@@ -41,15 +42,30 @@ struct InitialRadiusProbe {
   bool cancelled = false;  // `between` said stop; the other fields are not set
 };
 
-// Called between pieces of the probe's light pass with the fraction traced; returning false
-// stops the probe (cancelled). The pieces last about `period` seconds each and do not change
-// the result: each worker traces the same paths in the same order however the pass is cut.
+// Called between pieces of the probe's light pass with the fraction traced and, when wantImage,
+// the probe's own image so far (direct light plus its uniform photons' density estimate with
+// the probe's discs: an honest SPPM image of one partial iteration, interleaved RGB); returning
+// false stops the probe (cancelled). The pieces last about `period` seconds each and do not
+// change the result: each worker traces the same paths in the same order however the pass is
+// cut.
+class HashGrid;
+class PhotonEvaluator;
+// The integrator's own grid and one evaluator per arena thread, lent to the probe so the first
+// iteration neither allocates nor first-touches a second set (~100 B per pixel per worker; at
+// 512² that was 0.4 s before the probe's first photon). Without them the probe makes its own.
+struct ProbeBuffers {
+  HashGrid* grid = nullptr;
+  std::vector<PhotonEvaluator*> evaluators;
+};
+
 struct ProbePieces {
-  std::function<bool(double fraction)> between;
+  std::function<bool(double fraction, const std::vector<float>* image)> between;
+  bool wantImage = false;
   double period = 0.5;
 };
 
 inline constexpr float kProbeScale = 4.f;
+inline constexpr uint64_t kMaxProbePaths = 100000;  // the default M: defaults probe as before
 inline constexpr float kMinRadiusScale = 1.f;
 inline constexpr float kMaxRadiusScale = 3.f;
 inline constexpr int kClearanceRays = 8;
@@ -70,6 +86,7 @@ float cappedRadius(float footprint, float scale, float clearance);
 InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
                                       const MeasurementPoints& points, uint64_t paths, int minDepth,
                                       int maxDepth, double photonsPerPoint, uint64_t seed,
-                                      tbb::task_arena& arena, const ProbePieces* pieces = nullptr);
+                                      tbb::task_arena& arena, const ProbePieces* pieces = nullptr,
+                                      const ProbeBuffers* buffers = nullptr);
 
 }  // namespace quartet

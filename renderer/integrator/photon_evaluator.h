@@ -79,6 +79,8 @@ class PhotonEvaluator {
     std::fill(photons_.begin(), photons_.end(), 0u);
     counters_ = {};
   }
+  // Zeroes chain c's flux buffer Φ_c (after seeding splatted its preview into chain 0).
+  void clearFlux(int c) { std::fill(phi_[c].begin(), phi_[c].end(), dvec3(0.0)); }
   // Light-pass paths count towards M_j; seeding and re-evaluation do not.
   void setCountingPhotons(bool on) { counting_ = on; }
 

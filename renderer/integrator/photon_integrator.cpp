@@ -32,6 +32,7 @@ struct Worker {
   ReplicaCounters counters;
   std::array<double, kChainCount> seedSums{};
   uint64_t seedCandidates = 0;
+  ReplicaSet<PhotonEvaluator>::SeedReservoir reservoir;  // of this iteration's seeding
   uint64_t rounds = 0;  // rounds of seed Alg. 1 in this iteration's light pass
   Worker(size_t pixels, const ChainConfig& config, uint64_t stream)
       : evaluator(pixels), replicas(config, stream) {}
@@ -207,24 +208,30 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
       stats_.radiusScale = s0;
       film_.initializeRadii(points_.footprints(), s0);
     } else {
-      // Watched or cancellable: the probe in pieces too, its progress shown over the direct
-      // light image (it costs about one uniform light pass).
+      // Watched or cancellable: the probe in pieces too (it costs up to one uniform light
+      // pass), showing its own photons' image as it goes.
       ProbePieces pieces;
       pieces.period = control ? control->progressPeriod : 0.5;
-      pieces.between = [&](double fraction) {
+      pieces.wantImage = control && control->onProgress;
+      pieces.between = [&](double fraction, const std::vector<float>* image) {
         if (control->cancel && control->cancel->load()) return false;
-        if (control->onProgress && since(lastProgress) >= pieces.period) {
-          directImage.fraction = fraction;
-          directImage.probing = true;
-          control->onProgress(directImage);
+        if (control->onProgress && since(lastProgress) >= 0.5 * pieces.period) {
+          IterationProgress progress;
+          progress.fraction = fraction;
+          progress.probing = true;
+          progress.radiance = image ? *image : directImage.radiance;
+          control->onProgress(progress);
           lastProgress = Clock::now();
         }
         return true;
       };
+      ProbeBuffers buffers;
+      buffers.grid = &m.grid;
+      for (auto& k : m.workers) buffers.evaluators.push_back(&k->evaluator);
       const InitialRadiusProbe probe = probeInitialRadius(
           scene_, bvh_, points_, settings_.photonsPerIteration, minPhotonDepth(settings_.direct),
           settings_.maxDepth, settings_.photonsPerPoint, settings_.seed, m.arena,
-          control ? &pieces : nullptr);
+          control ? &pieces : nullptr, &buffers);
       if (probe.cancelled) return false;
       stats_.radiusScale = probe.scale;
       stats_.radiusScaleAutomatic = true;
@@ -322,13 +329,55 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
       k.counters = {};
       k.seedSums = {};
       k.seedCandidates = 0;
+      k.reservoir = {};
       if (m.iteration > 0) k.replicas.reevaluate(k.evaluator);
-      if (needSeed) {
-        k.replicas.seed(k.evaluator, candidatesPerWorker, &k.seedSums);
-        k.seedCandidates = candidatesPerWorker;
-      }
     });
   });
+  // Seeding costs about a uniform light pass: in pieces too when watched, the candidates'
+  // uniform photons shown as a one-iteration image (then cleared from chain 0's buffer).
+  const bool previewSeeds = needSeed && control && control->onProgress;
+  double seedsPerSecond = 0.0;
+  for (int done = 0; needSeed && done < candidatesPerWorker;) {
+    int target = candidatesPerWorker;
+    if (control) {
+      const double piece =
+          seedsPerSecond > 0.0 ? seedsPerSecond * control->progressPeriod / workerCount : 64.0;
+      target = std::min(candidatesPerWorker, done + std::max(64, int(piece)));
+    }
+    const auto pieceStart = Clock::now();
+    m.arena.execute([&] {
+      tbb::parallel_for(0, workerCount, 1, [&](int w) {
+        enableFlushToZero();
+        Worker& k = *m.workers[w];
+        k.replicas.seed(k.evaluator, target - done, &k.seedSums, &k.reservoir, previewSeeds);
+        k.seedCandidates = target;
+      });
+    });
+    const double seconds = since(pieceStart);
+    if (seconds > 0.0) seedsPerSecond = double(target - done) * workerCount / seconds;
+    done = target;
+    if (control && control->cancel && control->cancel->load()) return false;
+    if (previewSeeds && done < candidatesPerWorker &&
+        since(lastProgress) >= 0.5 * control->progressPeriod) {
+      // L_j = direct_j + Σ contributions / (π r_j² · candidates so far): one SPPM iteration.
+      IterationProgress progress;
+      progress.fraction = 0.0;
+      progress.seeding = true;
+      progress.radiance.assign(3 * pixels, 0.f);
+      const double n = double(done) * workerCount;
+      for (size_t j = 0; j < pixels; ++j) {
+        dvec3 phi(0.0);
+        for (const auto& k : m.workers) phi += k->evaluator.phi()[0][j];
+        const double area = kPi * double(m.radius[j]) * m.radius[j];
+        const dvec3 l = dvec3(points_.direct[j]) + (area > 0.0 ? phi / (area * n) : dvec3(0.0));
+        for (int c = 0; c < 3; ++c) progress.radiance[3 * j + c] = static_cast<float>(l[c]);
+      }
+      control->onProgress(progress);
+      lastProgress = Clock::now();
+    }
+  }
+  if (previewSeeds)
+    for (auto& k : m.workers) k->evaluator.clearFlux(0);
   if (needSeed) {
     std::array<double, kChainCount> sums{};
     uint64_t candidates = 0;
@@ -390,7 +439,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   while (true) {
     uint64_t target = total;
     if (inPieces) {
-      const double piece = pathsPerSecond > 0.0 ? pathsPerSecond * period : 2048.0;
+      const double piece = pathsPerSecond > 0.0 ? pathsPerSecond * period : 512.0;
       target = std::min<uint64_t>(total, done + std::max<uint64_t>(256, uint64_t(piece)));
     }
     const auto pieceStart = Clock::now();
@@ -406,7 +455,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     if (pieceSeconds > 0.0) pathsPerSecond = double(target - done) / pieceSeconds;
     done = target;
     if (done >= total) break;
-    if (control->onProgress && since(lastProgress) >= period) {
+    if (control->onProgress && since(lastProgress) >= 0.5 * period) {
       control->onProgress(runningEstimate(double(done) / double(total), enabled));
       lastProgress = Clock::now();
     }

@@ -63,6 +63,7 @@ struct PhotonSettings {
 struct IterationProgress {
   double fraction = 0.0;  // of the light pass (or, probing, of the radius probe) traced
   bool probing = false;   // the first iteration's radius probe (initial_radius.h) is running
+  bool seeding = false;   // the chains' seeding (method.md §7.1): its uniform candidates shown
   // Interleaved RGB: the image as if the iteration ended now, its photons so far extrapolated
   // to the whole pass (directOnly: the first iteration's camera pass alone, direct light).
   std::vector<float> radiance;
@@ -73,10 +74,11 @@ struct IterationControl {
   // Polled between light-pass rounds: once true, runIteration returns false within a few
   // rounds, leaving the integrator unusable (a viewer stopping or resetting drops it).
   const std::atomic<bool>* cancel = nullptr;
-  // Called on the calling thread after the first iteration's camera pass and then about every
-  // progressPeriod seconds of the light pass, while the workers wait.
+  // Called on the calling thread after the first iteration's camera pass and then after each
+  // piece of the probe, the seeding and the light pass, pieces sized to last progressPeriod
+  // seconds at the last piece's rate, while the workers wait.
   std::function<void(const IterationProgress&)> onProgress;
-  double progressPeriod = 0.5;
+  double progressPeriod = 0.3;
 };
 
 // Returns an empty string when the settings can run, else one line saying what is wrong.

@@ -96,13 +96,22 @@ class ReplicaSet {
   // Seeds every chain from `candidates` uniform paths, choosing chain c's state with
   // probability ∝ T_c by reservoir sampling (method.md §7.1). sumT[c] += Σ T_c over the
   // candidates, so sumT[c]/candidates estimates b_c. Chains without a candidate of T_c > 0 stay
-  // unseeded (T_c = 0) and are retried by the next call.
-  void seed(Evaluator& e, int candidates, std::array<double, kChainCount>* sumT) {
+  // unseeded (T_c = 0) and are retried by the next call. A seeding cut into pieces passes the
+  // same reservoir to every piece (then the pieces choose exactly as one call would);
+  // splatForPreview splats each candidate into chain 0's buffer with weight 1, for a viewer's
+  // image of the uniform candidates (the caller clears that buffer before the light pass).
+  struct SeedReservoir {
     std::array<double, kChainCount> weight{};
+  };
+  void seed(Evaluator& e, int candidates, std::array<double, kChainCount>* sumT,
+            SeedReservoir* reservoir = nullptr, bool splatForPreview = false) {
+    SeedReservoir local;
+    std::array<double, kChainCount>& weight = (reservoir ? *reservoir : local).weight;
     State candidate;
     for (int k = 0; k < candidates; ++k) {
       candidate.u.resetUniform();
       candidate.T = e.evaluate(candidate.u, rng_, &candidate.record);
+      if (splatForPreview) e.splat(candidate.record, 0, 1.0, 0.0);
       for (int c : enabled_) {
         if (c == 0 || !(candidate.T.t[c] > 0.0)) continue;
         weight[c] += candidate.T.t[c];

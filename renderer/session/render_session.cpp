@@ -16,7 +16,7 @@ namespace {
 
 // Seconds between running-estimate frames of a long iteration: the viewer then refreshes at
 // least twice a second (issue 11), at the cost of the workers idling at each piece's end.
-constexpr double kRunningFramePeriod = 0.4;
+constexpr double kRunningFramePeriod = 0.3;
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) {
@@ -503,6 +503,7 @@ void RenderSession::publishRunning(const IterationProgress& progress) {
   frame->stats.running = true;
   frame->stats.directOnly = progress.directOnly;
   frame->stats.probing = progress.probing;
+  frame->stats.seeding = progress.seeding;
   frame->stats.inFlight = progress.fraction;
   fillChainView(*frame);
   frame->sequence = ++sequence_;

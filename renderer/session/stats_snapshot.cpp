@@ -53,6 +53,7 @@ nlohmann::json statsJson(const StatsSnapshot& s) {
                   {"runningEstimate", s.running},
                   {"directOnly", s.directOnly},
                   {"probing", s.probing},
+                  {"seeding", s.seeding},
                   {"inFlight", s.inFlight},
                   {"firstImageSeconds", s.firstImageSeconds},
                   {"sceneGeneration", s.sceneGeneration},

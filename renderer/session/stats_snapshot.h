@@ -53,7 +53,7 @@ struct StatsSnapshot {
   // is the running estimate of iteration `iterations` + 1, `inFlight` of its light pass traced;
   // directOnly: the first iteration's camera pass alone. The stats are those of the last
   // iteration that landed.
-  bool running = false, directOnly = false, probing = false;
+  bool running = false, directOnly = false, probing = false, seeding = false;
   double inFlight = 0.0;
   double firstImageSeconds = 0.0;  // from the start of loading the scene to its first frame
   PhotonStats photon;              // photon methods

@@ -4,6 +4,11 @@
 #     Ctrl+S, check the snapshot files; then drive every key and a mouse orbit, each followed by a
 #     snapshot whose JSON shows the key's effect (F, +, -, Space, R, drag); Esc, expect exit 0.
 #   viewer_e2e.sh no-display VIEWER: without DISPLAY the viewer says so in one line, exit 2.
+#   viewer_e2e.sh long VIEWER CHECKER SCENE: 512x512 with iterations of minutes (issue 11):
+#     an image (direct light, then running estimates) must appear, Ctrl+S must write the running
+#     estimate and Esc must quit while the first iteration is still far from done. The latencies
+#     are printed (measured, not asserted: timing claims live in the benchmarks); the bounds
+#     waited for are only there to fail a viewer that waits for the iteration.
 set -euo pipefail
 mode=$1
 viewer=$2
@@ -41,11 +46,55 @@ fi
 
 checker=$3
 scene=$4
+now() { date +%s.%N; }
+since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }'; }
+# Esc, then the viewer must be gone within 20 s and have exited 0.
+quit_with_esc() {
+  xdotool key --window "$window" Escape
+  wait_for 20 '! kill -0 "$viewer_pid" 2>/dev/null' || die "the viewer did not quit within 20 s of Esc"
+  set +e
+  wait "$viewer_pid"
+  local code=$?
+  set -e
+  viewer_pid=""
+  [[ $code -eq 0 ]] || die "viewer exit code $code after Esc, expected 0"
+}
 # -displayfd: Xvfb picks a free display number and writes it to fd 3.
 Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3>"$work/display" 2>"$work/xvfb.log" &
 xvfb_pid=$!
 wait_for 15 '[[ -s "$work/display" ]]' || die "Xvfb did not start: $(cat "$work/xvfb.log")"
 export DISPLAY=":$(head -n1 "$work/display")"
+
+if [[ $mode == long ]]; then
+  # 2·10^7 light paths per iteration: a minute or more per iteration on two cores.
+  "$viewer" "$scene" --photons 20000000 --snapshot-dir "$work/snaps" \
+    --window-width 1024 --window-height 768 >"$work/viewer.log" 2>&1 &
+  viewer_pid=$!
+  wait_for 20 'grep -q "first image" "$work/viewer.log"' || die "no image within 20 s"
+  grep -h "first image" "$work/viewer.log"
+  window=$(xdotool search --name '^Quartet' | head -n1)
+  [[ -n "$window" ]] || die "no viewer window"
+  sleep 3
+  xdotool windowfocus --sync "$window" 2>/dev/null || true
+  t0=$(now)
+  xdotool keydown --window "$window" ctrl; sleep 0.05; xdotool keydown --window "$window" s
+  sleep 0.1; xdotool keyup --window "$window" s; xdotool keyup --window "$window" ctrl
+  wait_for 20 'ls "$work/snaps"/*.json >/dev/null 2>&1' || die "no snapshot within 20 s of Ctrl+S"
+  echo "Ctrl+S to snapshot JSON: $(since "$t0") s"
+  sleep 0.5
+  json=$(ls "$work/snaps"/*.json)
+  [[ $("$checker" --get "$work/snaps" /stats/session/iterations) -eq 0 ]] \
+    || die "an iteration landed: the test's iterations are not long enough to test anything"
+  [[ $("$checker" --get "$work/snaps" /stats/session/runningEstimate) == true ]] \
+    || die "the snapshot is not of a running estimate: $json"
+  grep -q "first iteration done" "$work/viewer.log" && die "the first iteration finished: too short"
+  t0=$(now)
+  quit_with_esc
+  echo "Esc to exit: $(since "$t0") s"
+  grep -h "frames from the renderer" "$work/viewer.log" || die "no frame summary at quit"
+  echo "ok: image, Ctrl+S and Esc during a long first iteration"
+  exit 0
+fi
 
 "$viewer" "$scene" --width 128 --height 128 --photons 5000 --threads 1 --snapshot-dir "$work/snaps" \
   --window-width 1024 --window-height 768 >"$work/viewer.log" 2>&1 &
@@ -133,14 +182,7 @@ snapshot orbit
 [[ $(get orbit /stats/session/integratorGeneration) -gt $generation1 ]] || die "the camera move did not restart the estimate (generation $generation1 -> $(get orbit /stats/session/integratorGeneration), view $(get first /view/position) -> $(get orbit /view/position))"
 "$checker" "$work/orbit" 1 || die "snapshot after the orbit failed its check"
 
-xdotool key --window "$window" Escape
-wait_for 20 '! kill -0 "$viewer_pid" 2>/dev/null' || die "the viewer did not quit on Esc"
-set +e
-wait "$viewer_pid"
-code=$?
-set -e
-viewer_pid=""
-[[ $code -eq 0 ]] || die "viewer exit code $code after Esc, expected 0"
+quit_with_esc
 grep -q "viewer: quit after" "$work/viewer.log" || die "no frame-time summary at quit"
 # The render threads run at a lower priority than the GUI thread (viewer --render-nice).
 grep -q "render threads at nice +10" "$work/viewer.log" || die "render threads not deprioritised"
