@@ -54,6 +54,8 @@ struct Options {
   bool performance = true;
   double performanceTime = 60.0;
   std::vector<int> memorySizes{256, 512, 1024};
+  std::vector<std::string> gatherScenes{"assets/hard/glass-mirror-room.gltf"};
+  std::vector<int> gatherSizes{128, 512, 1024};
 };
 
 int fail(const std::string& message) {
@@ -80,6 +82,8 @@ std::string checkOptions(Options& o) {
     return "--performance-time must be in 0..1e6 seconds";
   for (int size : o.memorySizes)
     if (size < 1 || size > 16384) return "--memory-sizes must be in 1..16384";
+  for (int size : o.gatherSizes)
+    if (size < 1 || size > 16384) return "--gather-sizes must be in 1..16384";
   if (o.firstCheckpoint == 0.0) o.firstCheckpoint = doublingFirstCheckpoint(o.time, o.checkpoints);
   try {
     logSpacedCheckpoints(o.firstCheckpoint, o.time, o.checkpoints);
@@ -237,6 +241,14 @@ int main(int argc, char** argv) {
                  "on the first scene)")
       ->delimiter(',')
       ->capture_default_str();
+  app.add_option("--gather-scenes", o.gatherScenes,
+                 "scenes (paths or names in --scene-dir) of the gather-scaling runs: one sppm "
+                 "iteration's light-pass cost per path at each --gather-sizes (none: skipped)")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--gather-sizes", o.gatherSizes, "square image sizes of the gather-scaling runs")
+      ->delimiter(',')
+      ->capture_default_str();
   if (std::optional<int> code = quartet::parseCommandLine(app, argc, argv, "quartet-bench"))
     return *code;
   if (std::string problem = checkOptions(o); !problem.empty()) return fail(problem);
@@ -282,6 +294,9 @@ int main(int argc, char** argv) {
       po.seedCandidates = o.seedCandidates;
       po.budgetSeconds = o.performanceTime;
       po.memorySizes = o.memorySizes;
+      for (const std::string& scene : o.gatherScenes)
+        po.gatherScenes.push_back(scenePath(o, scene));
+      po.gatherSizes = o.gatherSizes;
       po.quiet = o.quiet;
       performance = measurePerformance(po);
     }

@@ -106,6 +106,45 @@ void measureMemory(const PerformanceOptions& o, const std::vector<std::string>& 
     }
 }
 
+// Two iterations per size (the first chooses the radius), the second's light pass timed.
+void measureGather(const PerformanceOptions& o, std::vector<PerformanceRow>& rows) {
+  for (const fs::path& path : o.gatherScenes) {
+    const Scene scene = loadGltfScene(path.string());
+    const Camera camera = selectCamera(scene, "", nullptr);
+    const EmbreeBvh bvh(scene);
+    for (int size : o.gatherSizes) {
+      RunSettings s;
+      s.method = "sppm";
+      s.width = s.height = size;
+      s.maxDepth = o.maxDepth;
+      s.threads = 2;
+      s.photons = o.photons;
+      ProgressiveRun run(scene, bvh, camera, s);
+      run.step();
+      const PhotonStats before = run.photonIntegrator()->stats();
+      run.step();
+      const PhotonStats& after = run.photonIntegrator()->stats();
+      PerformanceRow r;
+      r.kind = PerformanceKind::Gather;
+      r.scene = path.stem().string();
+      r.method = "sppm";
+      r.threads = 2;
+      r.width = r.height = size;
+      r.steps = 1;
+      r.count = after.lightPaths - before.lightPaths;
+      r.deposits = after.deposits - before.deposits;
+      r.unit = "light_paths";
+      r.wallSeconds = after.phaseIteration.lightPass;
+      rows.push_back(r);
+      note(o, "gather " + r.scene + " " + std::to_string(size) + "²: " +
+                  fixed("%.2f", r.wallSeconds / double(std::max<uint64_t>(r.count, 1)) * 1e6) +
+                  " µs per path, " +
+                  fixed("%.1f", double(r.deposits) / double(std::max<uint64_t>(r.count, 1))) +
+                  " deposits per path");
+    }
+  }
+}
+
 void measureScene(const PerformanceOptions& o, const fs::path& path,
                   const std::vector<std::string>& methods, double seconds,
                   std::vector<PerformanceRow>& rows) {
@@ -164,6 +203,7 @@ PerformanceOutcome measurePerformance(const PerformanceOptions& o) {
   std::vector<std::string> methods = o.methods;
   if (std::find(methods.begin(), methods.end(), "pt") == methods.end()) methods.push_back("pt");
   measureMemory(o, methods, out.rows);
+  measureGather(o, out.rows);
   // Memory runs on a loaded machine can take most of the budget; the timed measurements keep at
   // least half of it, or their few rounds would say little. What each scene overran or left is
   // passed on to the scenes after it.

@@ -20,7 +20,10 @@ struct PerformanceOptions {
   int seedCandidates = 100000;
   double budgetSeconds = 60.0;                   // the whole section (see measurePerformance)
   std::vector<int> memorySizes{256, 512, 1024};  // square images, on the first scene
-  std::filesystem::path renderExecutable;        // quartet-render, for the memory runs
+  // Light-pass cost per path against image size (square), sppm, 2 threads, on these scenes.
+  std::vector<std::filesystem::path> gatherScenes;
+  std::vector<int> gatherSizes{128, 512, 1024};
+  std::filesystem::path renderExecutable;  // quartet-render, for the memory runs
   bool quiet = false;
 };
 
@@ -29,9 +32,9 @@ struct PerformanceOutcome {
   PerformanceContext context;
 };
 
-// Memory runs first (a fixed amount of work), then what they left of the budget, but at least
-// half of it, split evenly over the scenes: a third to rays per second and two thirds to paths
-// per second. The section thus takes max(budget, memory runs + budget / 2). Each timed
+// Memory and gather runs first (a fixed amount of work), then what they left of the budget, but at
+// least half of it, split evenly over the scenes: a third to rays per second and two thirds to
+// paths per second. The section thus takes max(budget, memory runs + budget / 2). Each timed
 // measurement runs at least one round, so a tiny budget is overrun rather than left without
 // figures.
 // Throws std::runtime_error (one line) when a measurement cannot run.

@@ -201,6 +201,41 @@ std::string memorySection(const std::vector<const PerformanceRow*>& rows) {
   return md;
 }
 
+std::string gatherSection(const std::vector<const PerformanceRow*>& rows) {
+  std::string md =
+      "\n### Gather cost against image size\n\nOne sppm iteration's light pass per size (2 "
+      "threads unless said): µs per light path, deposits per path, and the growth of the cost "
+      "per path from the smallest size over the growth of the deposits per path (issue 11 "
+      "asks ≤ 1.5: a photon's gather should cost what it deposits, not what the image size "
+      "is).\n\n| scene | size | µs per path | deposits per path | cost growth ÷ deposit "
+      "growth |\n|---|---|---|---|---|\n";
+  std::map<std::string, const PerformanceRow*> smallest;
+  for (const PerformanceRow* r : rows) {
+    const PerformanceRow*& s = smallest[r->scene];
+    if (!s || r->width * r->height < s->width * s->height) s = r;
+  }
+  auto perPath = [](const PerformanceRow& r) {
+    return r.count ? r.wallSeconds / static_cast<double>(r.count) : 0.0;
+  };
+  auto depositsPerPath = [](const PerformanceRow& r) {
+    return r.count ? static_cast<double>(r.deposits) / static_cast<double>(r.count) : 0.0;
+  };
+  for (const PerformanceRow* r : rows) {
+    const PerformanceRow& base = *smallest[r->scene];
+    md += "| " + r->scene + " |";
+    addCell(md, sizeLabel(r->width, r->height));
+    addCell(md, format("%.2f", perPath(*r) * 1e6));
+    addCell(md, format("%.1f", depositsPerPath(*r)));
+    const double growth =
+        perPath(base) > 0.0 && depositsPerPath(base) > 0.0 && depositsPerPath(*r) > 0.0
+            ? (perPath(*r) / perPath(base)) / (depositsPerPath(*r) / depositsPerPath(base))
+            : 0.0;
+    addCell(md, growth > 0.0 ? format("%.2f", growth) : std::string("–"));
+    md += '\n';
+  }
+  return md;
+}
+
 }  // namespace
 
 std::string formatPerformanceReport(const std::vector<PerformanceRow>& rows,
@@ -220,6 +255,8 @@ std::string formatPerformanceReport(const std::vector<PerformanceRow>& rows,
     md += throughputSection(paths);
     md += scalingSection(paths);
   }
+  if (const auto gather = ofKind(rows, PerformanceKind::Gather); !gather.empty())
+    md += gatherSection(gather);
   if (const auto memory = ofKind(rows, PerformanceKind::Memory); !memory.empty())
     md += memorySection(memory);
   return md;

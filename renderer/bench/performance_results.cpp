@@ -11,6 +11,10 @@ namespace quartet {
 
 const char* const kPerformanceCsvHeader =
     "kind,scene,method,threads,width,height,steps,count,unit,wall_seconds,cpu_seconds,"
+    "peak_rss_bytes,deposits";
+// Before the gather rows: read, with deposits 0.
+constexpr const char* kPerformanceCsvHeader12 =
+    "kind,scene,method,threads,width,height,steps,count,unit,wall_seconds,cpu_seconds,"
     "peak_rss_bytes";
 
 const char* performanceKindName(PerformanceKind kind) {
@@ -21,6 +25,8 @@ const char* performanceKindName(PerformanceKind kind) {
       return "throughput";
     case PerformanceKind::Memory:
       return "memory";
+    case PerformanceKind::Gather:
+      return "gather";
   }
   return "?";
 }
@@ -45,8 +51,8 @@ T parseNumber(const std::string& field, const char* column, const std::string& w
 }
 
 PerformanceKind parseKind(const std::string& field, const std::string& where) {
-  for (PerformanceKind k :
-       {PerformanceKind::Rays, PerformanceKind::Throughput, PerformanceKind::Memory})
+  for (PerformanceKind k : {PerformanceKind::Rays, PerformanceKind::Throughput,
+                            PerformanceKind::Memory, PerformanceKind::Gather})
     if (field == performanceKindName(k)) return k;
   throw std::runtime_error(where + ": unknown kind '" + field + "'");
 }
@@ -60,7 +66,8 @@ std::string formatPerformanceCsv(const std::vector<PerformanceRow>& rows) {
            csvEscape(r.method) + ',' + std::to_string(r.threads) + ',' + std::to_string(r.width) +
            ',' + std::to_string(r.height) + ',' + std::to_string(r.steps) + ',' +
            std::to_string(r.count) + ',' + csvEscape(r.unit) + ',' + number(r.wallSeconds) + ',' +
-           number(r.cpuSeconds) + ',' + std::to_string(r.peakRssBytes) + '\n';
+           number(r.cpuSeconds) + ',' + std::to_string(r.peakRssBytes) + ',' +
+           std::to_string(r.deposits) + '\n';
   return csv;
 }
 
@@ -93,15 +100,17 @@ std::vector<PerformanceRow> parsePerformanceCsv(const std::string& text,
                                                 const std::string& source) {
   std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line) || line != kPerformanceCsvHeader)
+  if (!std::getline(in, line) || (line != kPerformanceCsvHeader && line != kPerformanceCsvHeader12))
     throw std::runtime_error(source + ": line 1: not a performance.csv header");
+  const size_t columns = line == kPerformanceCsvHeader ? 13 : 12;
   std::vector<PerformanceRow> rows;
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.empty()) continue;
     const std::string where = source + ": line " + std::to_string(number);
     const std::vector<std::string> f = splitCsvRecord(line);
-    if (f.size() != 12)
-      throw std::runtime_error(where + ": " + std::to_string(f.size()) + " fields, expected 12");
+    if (f.size() != columns)
+      throw std::runtime_error(where + ": " + std::to_string(f.size()) + " fields, expected " +
+                               std::to_string(columns));
     PerformanceRow r;
     r.kind = parseKind(f[0], where);
     r.scene = f[1];
@@ -115,6 +124,7 @@ std::vector<PerformanceRow> parsePerformanceCsv(const std::string& text,
     r.wallSeconds = parseNumber<double>(f[9], "wall_seconds", where);
     r.cpuSeconds = parseNumber<double>(f[10], "cpu_seconds", where);
     r.peakRssBytes = parseNumber<uint64_t>(f[11], "peak_rss_bytes", where);
+    if (columns == 13) r.deposits = parseNumber<uint64_t>(f[12], "deposits", where);
     rows.push_back(r);
   }
   return rows;

@@ -8,7 +8,10 @@
 
 namespace quartet {
 
-enum class PerformanceKind { Rays, Throughput, Memory };
+// Gather: one sppm iteration's light pass at one image size (issue 11: its cost per path must
+// follow the deposits per path, not the image size); count = light paths, deposits = their
+// deposits, wallSeconds = the light pass.
+enum class PerformanceKind { Rays, Throughput, Memory, Gather };
 
 struct PerformanceRow {
   PerformanceKind kind = PerformanceKind::Throughput;
@@ -22,6 +25,7 @@ struct PerformanceRow {
   double wallSeconds = 0.0;
   double cpuSeconds = 0.0;    // memory rows: 0 (the child's CPU time is not taken)
   uint64_t peakRssBytes = 0;  // memory rows only
+  uint64_t deposits = 0;      // gather rows only
 };
 
 const char* performanceKindName(PerformanceKind kind);

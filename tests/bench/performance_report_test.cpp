@@ -102,3 +102,30 @@ TEST(PerformanceReport, ZeroTimesGiveNoInfiniteRates) {
 
 }  // namespace
 }  // namespace quartet
+
+namespace quartet {
+namespace {
+
+PerformanceRow gather(int size, uint64_t paths, uint64_t deposits, double seconds) {
+  PerformanceRow r{PerformanceKind::Gather, "room",  "sppm", 2, size, size, 1, paths,
+                   "light_paths",           seconds, 0.0,    0};
+  r.deposits = deposits;
+  return r;
+}
+
+// The growth column: (cost per path ÷ the smallest size's) ÷ (deposits per path ÷ the
+// smallest size's). 128²: 2 µs, 6 deposits; 1024²: 16 µs, 48 deposits → 8 ÷ 8 = 1.00; 512²:
+// 12 µs, 24 deposits → 6 ÷ 4 = 1.50.
+TEST(PerformanceReport, GatherGrowthIsCostGrowthOverDepositGrowth) {
+  const std::string md =
+      formatPerformanceReport({gather(128, 1000, 6000, 0.002), gather(512, 1000, 24000, 0.012),
+                               gather(1024, 1000, 48000, 0.016)},
+                              {});
+  EXPECT_TRUE(contains(md, "### Gather cost against image size")) << md;
+  EXPECT_TRUE(contains(md, "| room | 128² | 2.00 | 6.0 | 1.00 |")) << md;
+  EXPECT_TRUE(contains(md, "| room | 512² | 12.00 | 24.0 | 1.50 |")) << md;
+  EXPECT_TRUE(contains(md, "| room | 1024² | 16.00 | 48.0 | 1.00 |")) << md;
+}
+
+}  // namespace
+}  // namespace quartet

@@ -27,6 +27,8 @@ std::vector<PerformanceRow> sampleRows() {
        1e-9, 1e300, 0},
       {PerformanceKind::Memory, "cornell-box", "sppm", 0, 1024, 1024, 1, 0, "", 14.57, 0.0,
        1135599616},
+      {PerformanceKind::Gather, "glass-mirror-room", "sppm", 2, 1024, 1024, 1, 100000,
+       "light_paths", 1.4, 0.0, 0, 5244000},
   };
 }
 
@@ -34,8 +36,8 @@ TEST(PerformanceCsv, HeaderAndOneLinePerRow) {
   const std::string csv = formatPerformanceCsv(sampleRows());
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "kind,scene,method,threads,width,height,steps,count,unit,wall_seconds,cpu_seconds,"
-            "peak_rss_bytes");
-  EXPECT_NE(csv.find("\nmemory,cornell-box,sppm,0,1024,1024,1,0,,14.57,0,1135599616\n"),
+            "peak_rss_bytes,deposits");
+  EXPECT_NE(csv.find("\nmemory,cornell-box,sppm,0,1024,1024,1,0,,14.57,0,1135599616,0\n"),
             std::string::npos)
       << csv;
   EXPECT_NE(csv.find("\nthroughput,\"odd, \"\"quoted\"\" name\",fourchain,2,128,96,12,"),
@@ -64,7 +66,23 @@ TEST(PerformanceCsv, RoundTripsEveryField) {
     EXPECT_EQ(back[k].wallSeconds, rows[k].wallSeconds);
     EXPECT_EQ(back[k].cpuSeconds, rows[k].cpuSeconds);
     EXPECT_EQ(back[k].peakRssBytes, rows[k].peakRssBytes);
+    EXPECT_EQ(back[k].deposits, rows[k].deposits);
   }
+}
+
+// A performance.csv written before the deposits column still reads, with deposits 0.
+TEST(PerformanceCsv, ReadsTheTwelveColumnFormat) {
+  const std::string old =
+      "kind,scene,method,threads,width,height,steps,count,unit,wall_seconds,cpu_seconds,"
+      "peak_rss_bytes\nmemory,cornell-box,sppm,0,256,256,1,0,,1.5,0,68000000\n";
+  const std::vector<PerformanceRow> rows = parsePerformanceCsv(old, "old.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].peakRssBytes, 68000000u);
+  EXPECT_EQ(rows[0].deposits, 0u);
+  EXPECT_NE(errorOf([&] {
+              parsePerformanceCsv(old + "rays,a,b,1,2,3,4,5,rays,0.5,0.5,0,7\n", "o");
+            }).find("13 fields, expected 12"),
+            std::string::npos);
 }
 
 TEST(PerformanceCsv, MalformedInputNamesFileAndLine) {
@@ -73,11 +91,12 @@ TEST(PerformanceCsv, MalformedInputNamesFileAndLine) {
     std::string text, expected;
   } cases[] = {
       {"kind,scene\n", "p.csv: line 1: "},
-      {header + "rays,a,b,1,2,3,4,5,rays,0.5,0.5\n", "p.csv: line 2: 11 fields, expected 12"},
-      {header + "\nrays,a,b,x,2,3,4,5,rays,0.5,0.5,0\n", "p.csv: line 3: threads 'x'"},
-      {header + "rays,a,b,1,2,3,4,5,rays,0.5s,0.5,0\n", "p.csv: line 2: wall_seconds '0.5s'"},
-      {header + "rays,a,b,1,2,3,-4,5,rays,0.5,0.5,0\n", "p.csv: line 2: steps '-4'"},
-      {header + "speed,a,b,1,2,3,4,5,rays,0.5,0.5,0\n", "p.csv: line 2: unknown kind 'speed'"},
+      {header + "rays,a,b,1,2,3,4,5,rays,0.5,0.5,0\n", "p.csv: line 2: 12 fields, expected 13"},
+      {header + "\nrays,a,b,x,2,3,4,5,rays,0.5,0.5,0,0\n", "p.csv: line 3: threads 'x'"},
+      {header + "rays,a,b,1,2,3,4,5,rays,0.5s,0.5,0,0\n", "p.csv: line 2: wall_seconds '0.5s'"},
+      {header + "rays,a,b,1,2,3,-4,5,rays,0.5,0.5,0,0\n", "p.csv: line 2: steps '-4'"},
+      {header + "speed,a,b,1,2,3,4,5,rays,0.5,0.5,0,0\n", "p.csv: line 2: unknown kind 'speed'"},
+      {header + "rays,a,b,1,2,3,4,5,rays,0.5,0.5,0,x\n", "p.csv: line 2: deposits 'x'"},
   };
   for (const auto& c : cases) {
     const std::string e = errorOf([&] { parsePerformanceCsv(c.text, "p.csv"); });

@@ -16,12 +16,13 @@ add_test(NAME cli.bench_run COMMAND ${CMAKE_COMMAND}
 set_tests_properties(cli.bench_run PROPERTIES FIXTURES_REQUIRED bench_reference LABELS cli)
 
 # The Performance section on a tiny budget: memory runs of sppm and pt (added by the bench) at two
-# sizes, three ray-probe kernels, two methods at 1 and 2 threads: 11 rows and the header. Checks
-# the wiring (quartet-render spawned, its JSON read back), never the figures.
+# sizes, gather runs at two sizes, three ray-probe kernels, two methods at 1 and 2 threads: 13
+# rows and the header. Checks the wiring (quartet-render spawned, its JSON read back), never the
+# figures.
 add_test(NAME cli.bench_performance COMMAND ${CMAKE_COMMAND}
-         "-DCOMMAND=${bench};--scenes;${scenes}/cornell-box.gltf;--methods;sppm;--time;0.2;--checkpoints;1;--width;16;--height;16;--photons;2000;--seed-candidates;2000;--performance-time;1;--memory-sizes;16,32;--references;${bench_out}/refs;--out;${bench_out}/performance;--overwrite;--quiet"
+         "-DCOMMAND=${bench};--scenes;${scenes}/cornell-box.gltf;--methods;sppm;--time;0.2;--checkpoints;1;--width;16;--height;16;--photons;2000;--seed-candidates;2000;--performance-time;1;--memory-sizes;16,32;--gather-scenes;${scenes}/cornell-box.gltf;--gather-sizes;16,32;--references;${bench_out}/refs;--out;${bench_out}/performance;--overwrite;--quiet"
          -DEXPECT_CODE=0 "-DFILES=${bench_out}/performance/performance.csv;${bench_out}/performance/report.md"
-         -DCSV=${bench_out}/performance/performance.csv -DCSV_LINES=12 -P ${expect})
+         -DCSV=${bench_out}/performance/performance.csv -DCSV_LINES=14 -P ${expect})
 set_tests_properties(cli.bench_performance PROPERTIES FIXTURES_REQUIRED bench_reference LABELS cli)
 
 quartet_cli_test(bench_missing_reference 2 "door-ajar.exr: no reference"
