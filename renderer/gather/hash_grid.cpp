@@ -66,15 +66,15 @@ int levelOf(double rr, double c0) {
   return std::min(k, HashGrid::kMaxLevels - 1);
 }
 
-// Exclusive prefix sum of v[0..n): calls write(i, Σ_{i' < i} v[i']) for every i, returns the
-// total. Integer sums: the same result for any split, hence any thread count.
-template <class Write>
-uint64_t exclusiveScan(const std::vector<uint32_t>& v, size_t n, Write&& write) {
+// Exclusive prefix sum of count(0..n): calls write(i, Σ_{i' < i} count(i')) for every i, returns
+// the total. Integer sums: the same result for any split, hence any thread count.
+template <class Count, class Write>
+uint64_t exclusiveScan(size_t n, Count&& count, Write&& write) {
   return tbb::parallel_scan(
       tbb::blocked_range<size_t>(0, n, 4 * kGrain), uint64_t{0},
       [&](const tbb::blocked_range<size_t>& r, uint64_t sum, bool final) {
         for (size_t i = r.begin(); i != r.end(); ++i) {
-          const uint64_t c = v[i];
+          const uint64_t c = count(i);
           if (final) write(i, static_cast<uint32_t>(sum));
           sum += c;
         }
@@ -175,27 +175,21 @@ void HashGrid::build(const MeasurementPoints& mps, std::span<const float> radius
       all[k].index = static_cast<uint32_t>(k);
     }
 
-    // Counting sort, pass 1: each point's level and cell count; per level the points, the
-    // insertions and the bounds.
+    // Counting sort, pass 1: each point's level; per level the points, the insertions (cells
+    // overlapped) and the bounds.
     pointLevel_.resize(n);
-    pointFirst_.resize(n + 1);
     const LevelSummary perLevel = tbb::parallel_reduce(
         tbb::blocked_range<size_t>(0, n, kGrain), LevelSummary{},
         [&](const tbb::blocked_range<size_t>& r, LevelSummary s) {
           for (size_t j = r.begin(); j != r.end(); ++j) {
             const float rj = radius[j];
-            if (!inserted(pts[j], rj)) {
-              pointFirst_[j] = 0;
-              continue;
-            }
+            if (!inserted(pts[j], rj)) continue;
             const double rr = static_cast<double>(rj) * (1.0 + kRadiusMargin);
             const int k = levelOf(rr, c0);
-            const uint64_t cells = countOverlappedCells(all[k], pts[j].hit.p, rj);
             pointLevel_[j] = static_cast<uint8_t>(k);
-            pointFirst_[j] = static_cast<uint32_t>(std::min<uint64_t>(cells, ~0u));
             const dvec3 p(pts[j].hit.p);
             ++s.points[k];
-            s.insertions[k] += cells;
+            s.insertions[k] += countOverlappedCells(all[k], pts[j].hit.p, rj);
             s.lo[k] = glm::min(s.lo[k], p - rr);
             s.hi[k] = glm::max(s.hi[k], p + rr);
           }
@@ -205,10 +199,9 @@ void HashGrid::build(const MeasurementPoints& mps, std::span<const float> radius
           a.join(b);
           return a;
         });
-    const uint64_t total =
-        exclusiveScan(pointFirst_, n, [&](size_t i, uint32_t sum) { pointFirst_[i] = sum; });
+    uint64_t total = 0;
+    for (uint64_t ins : perLevel.insertions) total += ins;
     if (total >= (1ull << 32) - 1) throw std::length_error("HashGrid: too many insertions");
-    pointFirst_[n] = static_cast<uint32_t>(total);
     stats_.insertions = total;
 
     // Each non-empty level's table: the power of two nearest above 1.5 × its insertions (1.5–3×
@@ -238,47 +231,42 @@ void HashGrid::build(const MeasurementPoints& mps, std::span<const float> radius
     std::array<int, kMaxLevels> levelSlot{};
     for (size_t i = 0; i < levels_.size(); ++i) levelSlot[levels_[i].index] = static_cast<int>(i);
 
-    buckets_.resize(tableSize);
-    bucketCount_.resize(tableSize);
-    entryBucket_.resize(total);
+    // Pass 2: the count per bucket, kept in each bucket's end; pass 3: prefix sums into begin
+    // (and end, the scatter's cursor); pass 4: scatter, each point's cells found again rather
+    // than stored (a few cells per point; the stored buckets cost 4 B per insertion).
+    buckets_.assign(tableSize, BucketRange{0, 0});
     entries_.resize(total);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, tableSize, 4 * kGrain),
-                      [&](const tbb::blocked_range<size_t>& r) {
-                        std::fill(bucketCount_.begin() + r.begin(), bucketCount_.begin() + r.end(),
-                                  0u);
-                      });
-
-    // Pass 2: the bucket of every insertion, and the count per bucket.
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kGrain),
-                      [&](const tbb::blocked_range<size_t>& r) {
-                        for (size_t j = r.begin(); j != r.end(); ++j) {
-                          uint32_t e = pointFirst_[j];
-                          if (e == pointFirst_[j + 1]) continue;
-                          const Level& level = levels_[levelSlot[pointLevel_[j]]];
-                          forEachOverlappedCell(level, pts[j].hit.p, radius[j],
-                                                [&](int64_t x, int64_t y, int64_t z) {
-                                                  const uint64_t b = bucketOf(level, x, y, z);
-                                                  entryBucket_[e++] = static_cast<uint32_t>(b);
-                                                  std::atomic_ref<uint32_t>(bucketCount_[b])
-                                                      .fetch_add(1, std::memory_order_relaxed);
-                                                });
-                        }
-                      });
-    // Pass 3: scatter, with each bucket's end (starting at its begin) as its cursor.
-    exclusiveScan(bucketCount_, tableSize, [&](size_t b, uint32_t sum) {
-      buckets_[b] = BucketRange{sum, sum};
-    });
+    auto forEachBucket = [&](size_t j, auto&& onBucket) {
+      const float rj = radius[j];
+      if (!inserted(pts[j], rj)) return;
+      const Level& level = levels_[levelSlot[pointLevel_[j]]];
+      forEachOverlappedCell(level, pts[j].hit.p, rj, [&](int64_t x, int64_t y, int64_t z) {
+        onBucket(bucketOf(level, x, y, z));
+      });
+    };
     tbb::parallel_for(
         tbb::blocked_range<size_t>(0, n, kGrain), [&](const tbb::blocked_range<size_t>& r) {
           for (size_t j = r.begin(); j != r.end(); ++j)
-            for (uint32_t e = pointFirst_[j]; e < pointFirst_[j + 1]; ++e) {
-              const uint32_t slot = std::atomic_ref<uint32_t>(buckets_[entryBucket_[e]].end)
-                                        .fetch_add(1, std::memory_order_relaxed);
-              entries_[slot] = static_cast<uint32_t>(j);
-            }
+            forEachBucket(j, [&](uint64_t b) {
+              std::atomic_ref<uint32_t>(buckets_[b].end).fetch_add(1, std::memory_order_relaxed);
+            });
         });
+    exclusiveScan(
+        tableSize, [&](size_t b) { return buckets_[b].end; },
+        [&](size_t b, uint32_t sum) {
+          buckets_[b] = BucketRange{sum, sum};
+        });
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kGrain),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                        for (size_t j = r.begin(); j != r.end(); ++j)
+                          forEachBucket(j, [&](uint64_t b) {
+                            const uint32_t slot = std::atomic_ref<uint32_t>(buckets_[b].end)
+                                                      .fetch_add(1, std::memory_order_relaxed);
+                            entries_[slot] = static_cast<uint32_t>(j);
+                          });
+                      });
 
-    // Pass 4: the scatter's order within a bucket depends on scheduling; sorting restores a
+    // Pass 5: the scatter's order within a bucket depends on scheduling; sorting restores a
     // deterministic order, and unique drops a point whose cells collided in one bucket.
     tbb::parallel_for(tbb::blocked_range<size_t>(0, tableSize, 4 * kGrain),
                       [&](const tbb::blocked_range<size_t>& r) {

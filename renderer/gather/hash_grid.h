@@ -112,10 +112,7 @@ class HashGrid {
   std::vector<uint32_t> entries_;
   std::vector<HitKey> keys_;  // indexed like the points
   // Build scratch, kept for reuse across iterations.
-  std::vector<uint8_t> pointLevel_;    // level index k of each point (unused if not inserted)
-  std::vector<uint32_t> pointFirst_;   // exclusive prefix sum of each point's cell count
-  std::vector<uint32_t> entryBucket_;  // bucket of each (point, cell) insertion
-  std::vector<uint32_t> bucketCount_;  // insertions per bucket
+  std::vector<uint8_t> pointLevel_;  // level index k of each point (unused if not inserted)
 };
 
 }  // namespace quartet
