@@ -35,7 +35,10 @@ void drawChainViewControl(UiState& ui) {
     ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "%s does not run that chain: showing the estimate",
                        std::string(method->name).c_str());
   } else if (d.chainView != kEstimateView) {
-    ImGui::TextDisabled("chain %d's share of the photon term (no direct light)", d.chainView);
+    ImGui::TextDisabled(
+        "chain %d's share of the photon term (no direct light), from the "
+        "iterations since a chain view was chosen",
+        d.chainView);
   }
 }
 

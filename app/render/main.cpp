@@ -167,6 +167,7 @@ int main(int argc, char** argv) {
     // One progressive loop for every method (bench/progressive_run.h): a step is a path-tracer
     // pass (1 spp) or a photon iteration; the budget is steps or seconds. Ctrl+C cancels an
     // iteration in flight, so a long one does not hold the process for its remaining time.
+    o.photon.chainImages = false;  // nothing here shows them
     ProgressiveRun run(scene, bvh, camera, o.method, o.photon);
     const PathTracer* tracer = run.pathTracer();
     const PhotonIntegrator* photons = run.photonIntegrator();

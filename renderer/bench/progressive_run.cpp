@@ -14,6 +14,7 @@ PhotonSettings photonSettingsOf(const RunSettings& s) {
   ps.maxDepth = s.maxDepth;
   ps.photonsPerIteration = s.photons;
   ps.seedCandidates = s.seedCandidates;
+  ps.chainImages = false;  // the benches read the estimate only
   return ps;
 }
 }  // namespace

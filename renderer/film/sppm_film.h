@@ -96,8 +96,12 @@ class SppmFilm {
     return out;
   }
 
+  // Frees the per-chain τ (the viewer's per-chain view is off).
+  void dropChainImages() { chainTau_ = {}; }
+
   // Chain c's share of the photon term τ_c/(π r² N_e) (no direct term), interleaved float RGB;
-  // all zeros when the film was not given per-chain fluxes or c is out of range.
+  // all zeros when the film was not given per-chain fluxes or c is out of range. When the
+  // per-chain fluxes started after the first iteration, τ_c holds the iterations since then.
   std::vector<float> chainRadiance(size_t c) const {
     std::vector<float> out(pixels_.size() * 3, 0.f);
     if (c >= chainTau_.size() || emitted_ <= 0.0) return out;

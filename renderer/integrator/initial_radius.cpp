@@ -135,7 +135,7 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
       image.assign(3 * pixels, 0.f);
       for (size_t j = 0; j < pixels; ++j) {
         dvec3 phi(0.0);
-        for (const auto& e : evaluators) phi += e->phi()[0][j];
+        for (const auto& e : evaluators) phi += dvec3(e->phi()[0][j]);
         const double area = 3.141592653589793 * double(radius[j]) * radius[j];
         const dvec3 l = dvec3(points.direct[j]) + (area > 0.0 ? phi / (area * done) : dvec3(0.0));
         for (int c = 0; c < 3; ++c) image[3 * j + c] = static_cast<float>(l[c]);

@@ -62,9 +62,9 @@ class PhotonEvaluator {
   using Record = PhotonRecord;
 
   explicit PhotonEvaluator(size_t pixels) {
-    for (auto& p : phi_) p.assign(pixels, dvec3(0.0));
+    for (auto& p : phi_) p.assign(pixels, vec3(0.f));
     for (auto& c : psi_)
-      for (auto& p : c) p.assign(pixels, 0.0);
+      for (auto& p : c) p.assign(pixels, 0.f);
     splats_.assign(pixels, 0);
     photons_.assign(pixels, 0);
     stamp_.assign(pixels, 0);
@@ -72,15 +72,15 @@ class PhotonEvaluator {
 
   void beginIteration(const PhotonPassContext* ctx) {
     ctx_ = ctx;
-    for (auto& p : phi_) std::fill(p.begin(), p.end(), dvec3(0.0));
+    for (auto& p : phi_) std::fill(p.begin(), p.end(), vec3(0.f));
     for (auto& c : psi_)
-      for (auto& p : c) std::fill(p.begin(), p.end(), 0.0);
+      for (auto& p : c) std::fill(p.begin(), p.end(), 0.f);
     std::fill(splats_.begin(), splats_.end(), 0u);
     std::fill(photons_.begin(), photons_.end(), 0u);
     counters_ = {};
   }
   // Zeroes chain c's flux buffer Φ_c (after seeding splatted its preview into chain 0).
-  void clearFlux(int c) { std::fill(phi_[c].begin(), phi_[c].end(), dvec3(0.0)); }
+  void clearFlux(int c) { std::fill(phi_[c].begin(), phi_[c].end(), vec3(0.f)); }
   // Light-pass paths count towards M_j; seeding and re-evaluation do not.
   void setCountingPhotons(bool on) { counting_ = on; }
 
@@ -130,29 +130,34 @@ class PhotonEvaluator {
   // goes to one of two halves at random, for the clusters' agreement test.
   void splat(const Record& r, int chain, double weight, double densityWeight) {
     if (weight > 0.0) {
-      std::vector<dvec3>& phi = phi_[chain];
-      for (const PhotonDeposit& d : r.deposits) phi[d.pixel] += dvec3(d.value) * weight;
+      std::vector<vec3>& phi = phi_[chain];
+      const float w = static_cast<float>(weight);
+      for (const PhotonDeposit& d : r.deposits) phi[d.pixel] += d.value * w;
     }
     if (chain < kDensityChains && densityWeight > 0.0) {
       auto& psi = psi_[chain];
+      const float w = static_cast<float>(densityWeight);
       for (const PhotonDeposit& d : r.deposits) {
-        psi[nextHalf()][d.pixel] += densityWeight;
+        psi[nextHalf()][d.pixel] += w;
         ++splats_[d.pixel];
       }
     }
   }
   static constexpr int kDensityChains = 3;
 
-  const std::array<std::vector<dvec3>, kChainCount>& phi() const { return phi_; }
+  const std::array<std::vector<vec3>, kChainCount>& phi() const { return phi_; }
   // psi()[c][h][j]: chain c's Ψ at pixel j, half h; splats()[j]: deposits splatted into Ψ.
-  const std::array<std::array<std::vector<double>, 2>, kDensityChains>& psi() const { return psi_; }
+  const std::array<std::array<std::vector<float>, 2>, kDensityChains>& psi() const { return psi_; }
   const std::vector<uint32_t>& splats() const { return splats_; }
   const std::vector<uint32_t>& photons() const { return photons_; }
   const PhotonPassCounters& counters() const { return counters_; }
 
  private:
   const PhotonPassContext* ctx_ = nullptr;
-  std::array<std::vector<dvec3>, kChainCount> phi_;
+  // Float: one iteration's sums (issue 11's ≤ 300 B per pixel; per worker, 72 B less than
+  // double). The per-iteration totals are merged into doubles (photon_integrator.cpp), where the
+  // film's rescaling over thousands of iterations needs them.
+  std::array<std::vector<vec3>, kChainCount> phi_;
   // One random bit per deposit from a 64-bit word (splitmix64 of a counter): cheap, and
   // independent of the chains' random streams so it cannot change any chain's path.
   int nextHalf() {
@@ -169,7 +174,7 @@ class PhotonEvaluator {
     return h;
   }
 
-  std::array<std::array<std::vector<double>, 2>, kDensityChains> psi_;
+  std::array<std::array<std::vector<float>, 2>, kDensityChains> psi_;
   std::vector<uint32_t> splats_;
   uint64_t halfBits_ = 0, halfCounter_ = 0;
   int halfBitsLeft_ = 0;

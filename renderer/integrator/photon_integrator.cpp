@@ -367,7 +367,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
       const double n = double(done) * workerCount;
       for (size_t j = 0; j < pixels; ++j) {
         dvec3 phi(0.0);
-        for (const auto& k : m.workers) phi += k->evaluator.phi()[0][j];
+        for (const auto& k : m.workers) phi += dvec3(k->evaluator.phi()[0][j]);
         const double area = kPi * double(m.radius[j]) * m.radius[j];
         const dvec3 l = dvec3(points_.direct[j]) + (area > 0.0 ? phi / (area * n) : dvec3(0.0));
         for (int c = 0; c < 3; ++c) progress.radiance[3 * j + c] = static_cast<float>(l[c]);
@@ -481,16 +481,22 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   const std::array<double, kChainCount>& b = scales.b;
   const std::array<double, kChainCount>& scale = scales.scale;
   m.phiHat.assign(pixels, dvec3(0.0));
-  m.phiChain.resize(kChainCount);
-  for (auto& p : m.phiChain) p.assign(pixels, dvec3(0.0));
+  const bool chainImages = settings_.chainImages;
+  if (chainImages) {
+    m.phiChain.resize(kChainCount);
+    for (auto& p : m.phiChain) p.assign(pixels, dvec3(0.0));
+  } else {
+    m.phiChain = {};
+    film_.dropChainImages();
+  }
   m.photons.assign(pixels, 0);
   for (auto& h : m.psiHalf) h.assign(pixels, 0.0);
   m.splats.assign(pixels, 0);
   forEachWorkerPixel(m.arena, m.workers, pixels, [&](const PhotonEvaluator& e, size_t j) {
     dvec3 phi(0.0);
     for (int c : enabled) {
-      const dvec3 share = scale[c] * e.phi()[c][j];
-      m.phiChain[c][j] += share;
+      const dvec3 share = scale[c] * dvec3(e.phi()[c][j]);
+      if (chainImages) m.phiChain[c][j] += share;
       phi += share;
     }
     m.phiHat[j] += phi;
@@ -504,7 +510,9 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   });
 
   // 7. SPPM update (method.md §2.7) with N_ref = M; 8. the D_uni estimate for the next iteration.
-  film_.update(m.phiHat, m.photons, M, settings_.alpha, points_.direct, m.phiChain);
+  film_.update(m.phiHat, m.photons, M, settings_.alpha, points_.direct,
+               chainImages ? std::span<const std::vector<dvec3>>(m.phiChain)
+                           : std::span<const std::vector<dvec3>>());
   if (method_->chains[3]) m.clusters.accumulate(m.psiHalf[0], m.psiHalf[1], m.splats, m.area);
   for (int c = 1; c < kChainCount; ++c)
     if (b[c] > 0.0 && std::isfinite(b[c])) m.previousNorm[c] = b[c];
@@ -584,7 +592,7 @@ IterationProgress PhotonIntegrator::runningEstimate(double fraction,
   std::vector<double> photons(pixels, 0.0);
   const double toWhole = fraction > 0.0 ? 1.0 / fraction : 0.0;
   forEachWorkerPixel(m.arena, m.workers, pixels, [&](const PhotonEvaluator& e, size_t j) {
-    for (int c : enabled) phiHat[j] += scales.scale[c] * e.phi()[c][j];
+    for (int c : enabled) phiHat[j] += scales.scale[c] * dvec3(e.phi()[c][j]);
     photons[j] += double(e.photons()[j]) * toWhole;
   });
   IterationProgress p;

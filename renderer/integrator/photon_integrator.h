@@ -56,6 +56,9 @@ struct PhotonSettings {
   float epsilonS = 1e-4f, epsilonD = 1e-4f;
   int seedCandidates = 100000;                      // method.md §7.1
   ClusterSpace clusterSpace = ClusterSpace::World;  // D_uni clusters (density_clusters.h)
+  // Each chain's share of τ for chainRadiance (2 × 96 B per pixel): the viewer keeps it only
+  // while its per-chain view is on (setChainImages), quartet-render and the benches never.
+  bool chainImages = true;
 };
 
 // What a viewer sees of an iteration before it lands (issue 11: a first image within a second, a
@@ -100,6 +103,9 @@ class PhotonIntegrator {
   std::vector<float> radiance() const { return film_.radiance(); }
   // Chain c's contribution to the photon term (seed Eq. 2 share, MIS-weighted), for the
   // viewer's per-chain view; the chains' images sum to radiance() minus the direct term.
+  // From the next iteration on; turned on, the chain images hold the iterations since then
+  // (SppmFilm::chainRadiance), turned off, their memory is freed.
+  void setChainImages(bool keep) { settings_.chainImages = keep; }
   std::vector<float> chainRadiance(int c) const {
     return film_.chainRadiance(static_cast<size_t>(c));
   }

@@ -13,15 +13,15 @@
 namespace quartet {
 namespace {
 
-// Peak RSS (ru_maxrss) of quartet-render on the Cornell box, photons 1000 and 100000 per
-// iteration, 1-2 iterations, 1024² and 2048², threads 1/2/4 (Debian 12, g++ 12, Release):
-// every photon method (sppm, rapt, fourchain and the ablations) peaks at ~970 B per pixel
-// with one worker (measurement points with their hit records, SPPM state for four chains, the
-// hash grid, the output images) plus ~132 B per pixel for each further worker (its per-chain
-// accumulators); the path tracer at ~72 B per pixel whatever the thread count (double film,
-// float image, PNG). Rounded up, so the estimate stays above the measurement.
-constexpr double kPhotonBytesPerPixel = 1024.0;
-constexpr double kPhotonBytesPerPixelPerExtraWorker = 144.0;
+// Peak RSS (ru_maxrss) of quartet-render on the Cornell box, fourchain, 1024² and 2048², threads
+// 1 and 2 (Debian 12, g++ 12, Release; 2026-12-17, after issue 11's cuts: per-chain images only
+// while viewed, float per-worker accumulators, no stored grid scratch): ~590 B per pixel with one
+// worker (measurement points with their hit records, the SPPM film, the iteration's per-pixel
+// sums, the hash grid, the output images) plus ~90 B per pixel for each further worker (its
+// per-chain accumulators); the path tracer at ~72 B per pixel whatever the thread count (double
+// film, float image, PNG). Rounded up, so the estimate stays above the measurement.
+constexpr double kPhotonBytesPerPixel = 640.0;
+constexpr double kPhotonBytesPerPixelPerExtraWorker = 112.0;
 constexpr double kPathTracerBytesPerPixel = 96.0;
 // A RenderSession keeps up to three frames alive (published, held by the GUI, being built),
 // each with the image, a chain image, radius and sample count: 3 x 32 B per pixel.

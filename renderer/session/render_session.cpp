@@ -389,6 +389,7 @@ bool RenderSession::iterate() {
     control.cancel = &cancel_;
     control.progressPeriod = kRunningFramePeriod;
     control.onProgress = [this](const IterationProgress& p) { publishRunning(p); };
+    photon_->setChainImages(chainView_.load(std::memory_order_relaxed) != kEstimateView);
     if (!photon_->runIteration(&control)) {
       integratorStale_ = true;
       return false;

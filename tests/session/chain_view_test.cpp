@@ -64,8 +64,12 @@ TEST(ChainView, PausedSessionRepublishesAndChainsSumToThePhotonTerm) {
   SessionSettings settings = tinySettings();
   settings.photon.direct = DirectLight::Photons;
   RenderSession session(settings, {}, &log);
+  // Chain images are kept only while a chain view is on (issue 11's memory): on from the start.
+  session.setChainView(0);
   for (int i = 0; i < 3; ++i) ASSERT_TRUE(session.runOnce());
   session.setPaused(true);
+  session.setChainView(kEstimateView);
+  EXPECT_FALSE(session.runOnce());
   const auto estimate = session.frames().takeIfNew();
   ASSERT_TRUE(estimate);
   std::vector<double> sum(estimate->image.rgb.size(), 0.0);
