@@ -119,6 +119,9 @@ void RenderSession::post(SessionEdit edit) {
 // postedDisplay_ at once; estimator and scene edits rebuild the integrator (applyEdits), so the
 // iteration in flight is wasted work and is cancelled, unless the edit will be refused.
 bool RenderSession::resetsIntegrator(const SessionEdit& edit) {
+  // Camera moves and resets change no setting: nothing to validate (validation reads the
+  // cgroup's memory limit, I/O the GUI thread should not do per mouse move under mutex_).
+  if (!edit.apply) return edit.tier >= EditTier::Estimator;
   SessionSettings trial = appliedSettings_;
   DisplaySettings display = postedDisplay_;
   if (edit.apply) edit.apply(trial, display);
