@@ -51,8 +51,10 @@ struct InitialRadiusProbe {
 class HashGrid;
 class PhotonEvaluator;
 // The integrator's own grid and one evaluator per arena thread, lent to the probe so the first
-// iteration neither allocates nor first-touches a second set (~100 B per pixel per worker; at
-// 512² that was 0.4 s before the probe's first photon). Without them the probe makes its own.
+// iteration does not hold a second set at its peak (~85 B per pixel per worker plus the grid).
+// The first touch of that memory still happens once, in the probe: the viewer's wait before
+// the probe's first photons (~0.6–0.7 s at 512²) did not measurably shorten. Without them the
+// probe makes its own.
 struct ProbeBuffers {
   HashGrid* grid = nullptr;
   std::vector<PhotonEvaluator*> evaluators;
