@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "../cli_support.h"
+#include "../environment_options.h"
 #include "../photon_options.h"
 #include "integrator/path_depth.h"
 
@@ -55,6 +56,7 @@ struct Options {
   std::string tonemap = "clamp";
   bool overwrite = false;
   bool quiet = false;
+  EnvironmentOptions environment;
 };
 
 int fail(const std::string& message) {
@@ -94,6 +96,8 @@ std::string checkSettings(Options& o) {
   if (!std::isfinite(o.exposure) || std::fabs(o.exposure) > 64.f)
     return "--exposure must be a finite number of stops in -64..64";
   if (!parseToneCurve(o.tonemap)) return "unknown --tonemap '" + o.tonemap + "' (clamp, aces)";
+  if (std::string problem = validateEnvironmentSettings(o.environment.settings()); !problem.empty())
+    return problem;
   // The path tracer takes its size, depth, seed and threads from here too (ProgressiveRun).
   o.photon.width = o.width;
   o.photon.height = o.height;
@@ -141,6 +145,7 @@ int main(int argc, char** argv) {
   app.add_option("--tonemap", o.tonemap, "PNG tone curve: clamp or aces")->capture_default_str();
   app.add_flag("--overwrite", o.overwrite, "replace existing output files (default: refuse)");
   app.add_flag("--quiet", o.quiet, "no progress output");
+  addEnvironmentOptions(app, o.environment);
   if (std::optional<int> code = quartet::parseCommandLine(app, argc, argv, "quartet-render"))
     return *code;
   if (std::string problem = checkSettings(o); !problem.empty()) return fail(problem);
@@ -151,7 +156,7 @@ int main(int argc, char** argv) {
     for (const char* ext : {".exr", ".png", ".json"})
       requireWritableDestination(o.out + ext, overwrite);
     const auto t0 = Clock::now();
-    Scene scene = loadGltfScene(o.scene);
+    Scene scene = loadGltfScene(o.scene, o.environment.settings());
     const double loadSeconds = secondsSince(t0);
     std::vector<std::string> warnings = scene.warnings;
     const Camera camera = selectCamera(scene, o.camera, &warnings);
@@ -201,6 +206,9 @@ int main(int argc, char** argv) {
     j["camera"] = camera.name;
     j["effects"] = scene.effects.names();
     j["lightUnits"] = kLightUnitsNote;
+    j["environment"] = o.environment.settings().enabled()
+                           ? nlohmann::json(o.environment.settings().describe())
+                           : nlohmann::json(nullptr);
     j["ignoredExtensions"] = scene.effects.ignoredExtensions;
     j["warnings"] = warnings;
     j["settings"] = {

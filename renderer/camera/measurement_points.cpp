@@ -65,7 +65,13 @@ struct CameraTracer {
       ++counters.shadowRays;
       RayHit rh;
       const Ray ray = spawnRay(hit, bs.wi);
-      if (bvh.intersect(ray, &rh)) {
+      if (!bvh.intersect(ray, &rh)) {
+        if (scene.environment) {
+          const float w =
+              bs.isDelta() ? 1.f : powerHeuristic(bs.pdf, environmentLiPdf(scene, bs.wi));
+          L += bs.weight * environmentLe(scene, bs.wi) * w;
+        }
+      } else {
         const SurfaceHit lightHit = makeSurfaceHit(scene, ray, rh);
         if (lightHit.light >= 0) {
           const vec3 le = areaLightLe(scene, lightHit, -bs.wi);
@@ -97,6 +103,8 @@ struct CameraTracer {
       ++counters.rays;
       if (!bvh.intersect(ray, &rh)) {
         ++counters.escaped;
+        // Seen directly or through delta bounces: no other technique finds these paths.
+        if (scene.environment) L += beta * environmentLe(scene, ray.d);
         break;
       }
       const SurfaceHit hit = makeSurfaceHit(scene, ray, rh);

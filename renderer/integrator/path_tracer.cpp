@@ -42,7 +42,15 @@ struct Tracer {
     for (int depth = 0;; ++depth) {
       RayHit rh;
       ++counters.rays;
-      if (!bvh.intersect(ray, &rh)) break;
+      if (!bvh.intersect(ray, &rh)) {
+        // The environment, weighted against its own light samples as an area light is.
+        if (scene.environment) {
+          const vec3 le = environmentLe(scene, ray.d);
+          const float w = lastDelta ? 1.f : powerHeuristic(lastPdf, environmentLiPdf(scene, ray.d));
+          L += beta * le * w;
+        }
+        break;
+      }
       const SurfaceHit hit = makeSurfaceHit(scene, ray, rh);
       if constexpr (kAbsorption) {
         if (medium) beta *= glm::exp(-medium->sigmaA() * rh.t);

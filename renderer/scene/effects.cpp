@@ -8,7 +8,7 @@ constexpr Effect kAllEffects[] = {
     Effect::DeltaRefraction, Effect::RoughRefraction,  Effect::Absorption,
     Effect::Textures,        Effect::EmissiveTextures, Effect::AreaLights,
     Effect::PointLights,     Effect::SpotLights,       Effect::DirectionalLights,
-    Effect::VertexColors,    Effect::NormalMaps,
+    Effect::VertexColors,    Effect::NormalMaps,       Effect::EnvironmentLight,
 };
 
 }  // namespace
@@ -43,6 +43,8 @@ const char* effectName(Effect e) {
       return "vertex-colors";
     case Effect::NormalMaps:
       return "normal-maps";
+    case Effect::EnvironmentLight:
+      return "environment-light";
   }
   return "unknown";
 }

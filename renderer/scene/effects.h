@@ -21,8 +21,9 @@ enum class Effect : uint32_t {
   PointLights = 1u << 9,
   SpotLights = 1u << 10,
   DirectionalLights = 1u << 11,
-  VertexColors = 1u << 12,  // COLOR_0 on some mesh (makeSurfaceHit interpolates it)
-  NormalMaps = 1u << 13,    // a normal texture (makeSurfaceHit perturbs the shading normal)
+  VertexColors = 1u << 12,      // COLOR_0 on some mesh (makeSurfaceHit interpolates it)
+  NormalMaps = 1u << 13,        // a normal texture (makeSurfaceHit perturbs the shading normal)
+  EnvironmentLight = 1u << 14,  // an environment map or colour (rays that escape see it)
 };
 
 struct Effects {

@@ -65,6 +65,9 @@ void collectEffects(Scene& scene) {
       case LightKind::Directional:
         fx.add(Effect::DirectionalLights);
         break;
+      case LightKind::Environment:
+        fx.add(Effect::EnvironmentLight);
+        break;
     }
   }
 }

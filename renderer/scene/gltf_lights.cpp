@@ -98,6 +98,17 @@ void addPunctualLights(Context& ctx, const std::vector<PunctualLightNode>& nodes
   }
 }
 
+void addEnvironmentLight(Scene& scene, const EnvironmentSettings& settings) {
+  auto map = std::make_shared<const EnvironmentMap>(settings);
+  const float radius = 0.5f * glm::length(scene.bounds.diagonal());
+  Light l;
+  l.kind = LightKind::Environment;
+  l.power = kPi * radius * radius * map->luminanceIntegral();
+  scene.environment = std::move(map);
+  scene.environmentLight = static_cast<int32_t>(scene.lights.size());
+  scene.lights.push_back(l);
+}
+
 void buildLightDistribution(Scene& scene) {
   std::vector<float> power(scene.lights.size());
   for (size_t i = 0; i < power.size(); ++i) power[i] = scene.lights[i].power;

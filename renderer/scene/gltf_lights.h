@@ -20,6 +20,9 @@ struct PunctualLightNode {
 void addAreaLights(Context& ctx);
 // Needs Scene::bounds (a directional light's power is over the scene's bounding disc).
 void addPunctualLights(Context& ctx, const std::vector<PunctualLightNode>& nodes);
+// The environment (scene/environment.h) as one more emitter; needs Scene::bounds. Throws
+// SceneError naming the map's file when it cannot be read.
+void addEnvironmentLight(Scene& scene, const EnvironmentSettings& settings);
 // Scene::lightPower over Light::power.
 void buildLightDistribution(Scene& scene);
 

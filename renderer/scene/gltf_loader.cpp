@@ -153,7 +153,7 @@ struct CameraNode {
   glm::dmat4 world;
 };
 
-void buildScene(gltf::Context& ctx) {
+void buildScene(gltf::Context& ctx, const EnvironmentSettings& environment) {
   Scene& scene = ctx.scene;
   const auto& model = ctx.model;
   checkExtensions(ctx);
@@ -188,8 +188,11 @@ void buildScene(gltf::Context& ctx) {
 
   gltf::addAreaLights(ctx);
   gltf::addPunctualLights(ctx, lightNodes);
+  if (environment.enabled()) gltf::addEnvironmentLight(scene, environment);
   if (scene.lights.empty())
-    ctx.fail("scene has no lights (no emissive triangle and no KHR_lights_punctual light)");
+    ctx.fail(
+        "scene has no lights (no emissive triangle, no KHR_lights_punctual light and no "
+        "environment given)");
   gltf::buildLightDistribution(scene);
   if (!(scene.lightPower.total() > 0.0))
     ctx.fail("scene has no lights with positive power (every emitter is black)");
@@ -198,17 +201,18 @@ void buildScene(gltf::Context& ctx) {
 
 }  // namespace
 
-Scene loadGltfScene(const std::string& path) {
+Scene loadGltfScene(const std::string& path, const EnvironmentSettings& environment) {
   std::vector<unsigned char> bytes;
   try {
     bytes = readWholeFile(path);
   } catch (const std::bad_alloc&) {
     throw SceneError(path, "out of memory while loading (scene too large)");
   }
-  return loadGltfSceneFromMemory(path, bytes);
+  return loadGltfSceneFromMemory(path, bytes, environment);
 }
 
-Scene loadGltfSceneFromMemory(const std::string& path, const std::vector<unsigned char>& bytes) {
+Scene loadGltfSceneFromMemory(const std::string& path, const std::vector<unsigned char>& bytes,
+                              const EnvironmentSettings& environment) {
   Scene scene;
   scene.path = path;
   try {
@@ -217,7 +221,7 @@ Scene loadGltfSceneFromMemory(const std::string& path, const std::vector<unsigne
       throw SceneError(path, "file is larger than 4 GB");
     const tinygltf::Model model = parseModel(path, bytes, scene.warnings);
     gltf::Context ctx(path, model, scene);
-    buildScene(ctx);
+    buildScene(ctx, environment);
   } catch (const std::bad_alloc&) {
     throw SceneError(path, "out of memory while loading (scene too large)");
   } catch (const std::length_error&) {

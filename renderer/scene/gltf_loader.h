@@ -16,11 +16,14 @@ inline constexpr const char* kSupportedExtensions[] = {
     "KHR_texture_transform",
 };
 
-Scene loadGltfScene(const std::string& path);
+// environment, when enabled, lights the scene too (scene/environment.h); a scene lit only by it
+// needs no light of its own.
+Scene loadGltfScene(const std::string& path, const EnvironmentSettings& environment = {});
 
 // The same from the file's bytes already in memory (the fuzz target, tools/fuzz/): path names the
 // file in errors, picks GLB by its extension when the magic is absent, and is the base that
 // relative buffer and image URIs resolve against.
-Scene loadGltfSceneFromMemory(const std::string& path, const std::vector<unsigned char>& bytes);
+Scene loadGltfSceneFromMemory(const std::string& path, const std::vector<unsigned char>& bytes,
+                              const EnvironmentSettings& environment = {});
 
 }  // namespace quartet

@@ -21,7 +21,9 @@ inline constexpr const char* kLightUnitsNote =
     "lm/W into W/sr and W/m2; emissive: emissiveFactor x KHR_materials_emissive_strength as "
     "radiance W/(m2 sr)";
 
-enum class LightKind : uint8_t { Area, Point, Spot, Directional };
+// Environment: Scene::environment, infinitely far; its power is πR²∫L dω (R the scene's bounding
+// radius: the flux through the disc its photons leave from, light_sampler.cpp).
+enum class LightKind : uint8_t { Area, Point, Spot, Directional, Environment };
 
 struct Light {
   LightKind kind = LightKind::Area;

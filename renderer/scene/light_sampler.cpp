@@ -93,8 +93,30 @@ bool sampleLightLi(const Scene& scene, vec3 ref, float uLight, vec2 u, LightLiSa
       out->delta = true;
       return true;
     }
+    case LightKind::Environment: {
+      float pdfDir = 0.f;
+      out->wi = scene.environment->sample(u, &pdfDir);
+      if (!(pdfDir > 0.f)) return false;
+      // A point beyond the scene along wi: the shadow ray then tests the whole way out.
+      out->pLight =
+          ref + out->wi * (4.f * sceneRadius(scene) + glm::length(ref - scene.bounds.center()));
+      out->Li = scene.environment->radiance(out->wi);
+      out->pdf = pmf * pdfDir;
+      out->delta = false;
+      return std::isfinite(out->pdf);
+    }
   }
   return false;
+}
+
+vec3 environmentLe(const Scene& scene, vec3 w) {
+  return scene.environment ? scene.environment->radiance(w) : vec3(0.f);
+}
+
+float environmentLiPdf(const Scene& scene, vec3 w) {
+  if (!scene.environment) return 0.f;
+  return scene.lightPower.pmf(static_cast<size_t>(scene.environmentLight)) *
+         scene.environment->pdf(w);
 }
 
 float areaLightLiPdf(const Scene& scene, int light, vec3 ref, vec3 pl, vec3 nl) {
@@ -165,6 +187,24 @@ bool sampleLightLe(const Scene& scene, float uLight, vec2 uPos, vec2 uDir, Light
       out->pdfDir = 1.f;
       out->beta = l.intensity * (kPi * radius * radius / pmf);
       return radius > 0.f;
+    }
+    case LightKind::Environment: {
+      // As a directional light from every direction: ω_sky drawn from the map's density, the
+      // photon leaves a disc of the bounding radius R perpendicular to it, upstream of the scene,
+      // travelling along −ω_sky; β = L(ω) / (pmf · p(ω) · 1/(πR²)) (Pharr et al. §16.1.5).
+      const float radius = sceneRadius(scene);
+      float pdfDir = 0.f;
+      const vec3 sky = scene.environment->sample(uDir, &pdfDir);
+      if (!(pdfDir > 0.f) || !(radius > 0.f)) return false;
+      const Frame f = Frame::fromNormal(sky);
+      const vec2 d = sampleConcentricDisk(uPos) * radius;
+      out->dir = -sky;
+      out->p = scene.bounds.center() + sky * radius + f.s * d.x + f.t * d.y;
+      out->n = out->dir;
+      out->pdfPos = 1.f / (kPi * radius * radius);
+      out->pdfDir = pdfDir;
+      out->beta = scene.environment->radiance(sky) * (kPi * radius * radius / (pmf * pdfDir));
+      return isFinite(out->beta);
     }
   }
   return false;

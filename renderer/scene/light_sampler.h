@@ -23,6 +23,12 @@ bool sampleLightLi(const Scene& scene, vec3 ref, float uLight, vec2 u, LightLiSa
 float areaLightLiPdf(const Scene& scene, int light, vec3 ref, vec3 pl, vec3 nl);
 // Radiance leaving an emissive triangle at hit towards w: one-sided, front face only (glTF).
 vec3 areaLightLe(const Scene& scene, const SurfaceHit& hit, vec3 w);
+// Radiance of the environment seen along w (a ray that left the scene in direction w); 0 when
+// the scene has none.
+vec3 environmentLe(const Scene& scene, vec3 w);
+// Solid-angle density with which sampleLightLi picks direction w on the environment, the choice
+// of light included: the MIS weight of a BSDF-sampled ray that escapes.
+float environmentLiPdf(const Scene& scene, vec3 w);
 
 struct LightLeSample {
   vec3 p{0.f};         // origin of the emitted ray

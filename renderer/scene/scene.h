@@ -2,6 +2,7 @@
 // A scene flattened to world space: one triangle soup (per-vertex attributes, per-triangle
 // material and emitter), materials, textures, emitters with their power distribution, cameras.
 // Flat arrays keep the per-hit path to a few indexed loads.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "sampling/distribution1d.h"
 #include "scene/camera.h"
 #include "scene/effects.h"
+#include "scene/environment.h"
 #include "scene/light.h"
 #include "scene/texture.h"
 
@@ -34,6 +36,10 @@ struct Scene {
 
   std::vector<Light> lights;
   Distribution1D lightPower;  // pmf over lights ∝ Light::power
+  // The environment (scene/environment.h), when one was given: lights[environmentLight] is its
+  // entry in the choice of emitter. Shared so that a scene reloaded with the same map keeps it.
+  std::shared_ptr<const EnvironmentMap> environment;
+  int32_t environmentLight = -1;
 
   std::vector<Camera> cameras;  // in glTF node order; may be empty
   Bounds3 bounds;

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <string>
@@ -17,22 +18,37 @@
 #include "integrator/path_tracer.h"
 #include "integrator/photon_integrator.h"
 #include "io/exr_io.h"
+#include "io/json_io.h"
 #include "scene/camera_select.h"
 #include "scene/embree_bvh.h"
 #include "scene/gltf_loader.h"
+#include "scene/scene_error.h"
 
 namespace quartet {
 namespace {
 
 constexpr int kWidth = 160, kHeight = 90;  // the Cycles references' size (16:9)
 
+// The world the script lit a scene with (scenes.json "environment"), in Quartet's terms: glTF
+// cannot carry it, so the test passes it as a user passes --environment.
+EnvironmentSettings blenderWorld(const std::string& name) {
+  const nlohmann::json scenes = readJson(std::string(QUARTET_ASSETS_DIR) + "/blender/scenes.json");
+  EnvironmentSettings e;
+  if (!scenes.contains(name) || !scenes[name].contains("environment")) return e;
+  const nlohmann::json& w = scenes[name]["environment"];
+  e.file = std::string(QUARTET_ASSETS_DIR) + "/blender/" + w.at("file").get<std::string>();
+  e.strength = w.at("strength").get<float>();
+  e.rotationDegrees = w.at("rotationDegrees").get<float>();
+  return e;
+}
+
 struct BlenderScene {
   Scene scene;
   std::unique_ptr<EmbreeBvh> bvh;
   Camera camera;
   Image cycles;
-  explicit BlenderScene(const std::string& name)
-      : scene(loadGltfScene(std::string(QUARTET_ASSETS_DIR) + "/blender/" + name + ".glb")),
+  explicit BlenderScene(const std::string& name, const EnvironmentSettings& world)
+      : scene(loadGltfScene(std::string(QUARTET_ASSETS_DIR) + "/blender/" + name + ".glb", world)),
         bvh(std::make_unique<EmbreeBvh>(scene)),
         camera(selectCamera(scene, "", nullptr)),
         cycles(readExr(std::string(QUARTET_ASSETS_DIR) + "/blender/" + name + ".cycles.exr")) {}
@@ -41,7 +57,7 @@ struct BlenderScene {
 const BlenderScene& blenderScene(const std::string& name) {
   static std::map<std::string, std::unique_ptr<BlenderScene>> loaded;
   auto& slot = loaded[name];
-  if (!slot) slot = std::make_unique<BlenderScene>(name);
+  if (!slot) slot = std::make_unique<BlenderScene>(name, blenderWorld(name));
   return *slot;
 }
 
@@ -79,18 +95,32 @@ std::vector<int> firstHitMaterials(const BlenderScene& bs) {
 // across an object's silhouette: the glass spheres, the cubes). 5% for the image and 10% per object
 // (≥ 100 pixels) therefore fail on a model or unit error (a light 683× too bright, absorption
 // ignored — the tinted sphere then reads 1.5–1.6× Cycles — a mirrored camera) and on nothing else.
-void expectMatchesCycles(const BlenderScene& bs, const std::vector<float>& rgb,
+//
+// The photon methods' figures are medians over three independent runs: one run of an MCMC method
+// after 20 iterations can hold a rare outlier — on blender-environment, fourchain with seed 12
+// put 23 (Cycles: 0.46) into one sphere pixel, +21% on the sphere's mean, while seeds 13–15 read
+// within 2% and the same run after 200 iterations within 1% — which says nothing about the model.
+// A median of three fails on a systematic error all the same.
+void expectMatchesCycles(const BlenderScene& bs, const std::vector<std::vector<float>>& runs,
                          const std::string& what) {
   ASSERT_EQ(bs.cycles.width, kWidth);
   ASSERT_EQ(bs.cycles.height, kHeight);
-  ASSERT_EQ(rgb.size(), bs.cycles.rgb.size());
-  for (float v : rgb) ASSERT_TRUE(std::isfinite(v) && v >= 0.f) << what;
+  for (const std::vector<float>& rgb : runs) {
+    ASSERT_EQ(rgb.size(), bs.cycles.rgb.size());
+    for (float v : rgb) ASSERT_TRUE(std::isfinite(v) && v >= 0.f) << what;
+  }
   const std::vector<int> label = firstHitMaterials(bs);
-  const double mean = maskedMean(rgb, label, -1), ref = maskedMean(bs.cycles.rgb, label, -1);
+  auto median = [&](int which) {
+    std::vector<double> v;
+    for (const std::vector<float>& rgb : runs) v.push_back(maskedMean(rgb, label, which));
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  const double mean = median(-1), ref = maskedMean(bs.cycles.rgb, label, -1);
   EXPECT_NEAR(mean / ref, 1.0, 0.05) << what << ": image mean " << mean << ", Cycles " << ref;
   for (size_t m = 0; m < bs.scene.materials.size(); ++m) {
     if (std::count(label.begin(), label.end(), int(m)) < 100) continue;
-    const double q = maskedMean(rgb, label, int(m)), r = maskedMean(bs.cycles.rgb, label, int(m));
+    const double q = median(int(m)), r = maskedMean(bs.cycles.rgb, label, int(m));
     EXPECT_NEAR(q / r, 1.0, 0.10) << what << ": pixels of '" << bs.scene.materials[m].name << "' "
                                   << q << ", Cycles " << r;
   }
@@ -133,14 +163,14 @@ std::vector<float> renderPt(const BlenderScene& bs) {
   return pt.film().meanRgb();
 }
 
-std::vector<float> renderPhotons(const BlenderScene& bs, const std::string& method) {
+std::vector<float> renderPhotons(const BlenderScene& bs, const std::string& method, uint64_t seed) {
   PhotonSettings s;
   s.method = method;
   s.width = kWidth;
   s.height = kHeight;
   s.photonsPerIteration = 20000;
   s.seedCandidates = 2000;
-  s.seed = 12;
+  s.seed = seed;
   s.threads = 2;
   PhotonIntegrator integrator(bs.scene, *bs.bvh, bs.camera, s);
   for (int i = 0; i < 20; ++i) integrator.runIteration();
@@ -152,7 +182,7 @@ class BlenderScenes : public ::testing::TestWithParam<const char*> {};
 TEST_P(BlenderScenes, PathTracerMatchesCycles) {
   const BlenderScene& bs = blenderScene(GetParam());
   const std::vector<float> rgb = renderPt(bs);
-  expectMatchesCycles(bs, rgb, "pt");
+  expectMatchesCycles(bs, {rgb}, "pt");
   // The lights scene's small bright spot and sun patches make it the noisiest at 64 spp.
   const double bound = std::string(GetParam()) == "blender-lights" ? 0.02 : 0.002;
   EXPECT_LT(boxedRelMse(rgb, bs.cycles.rgb), bound);
@@ -160,12 +190,16 @@ TEST_P(BlenderScenes, PathTracerMatchesCycles) {
 
 TEST_P(BlenderScenes, PhotonMethodsMatchCycles) {
   const BlenderScene& bs = blenderScene(GetParam());
-  for (const char* method : {"sppm", "fourchain"})
-    expectMatchesCycles(bs, renderPhotons(bs, method), method);
+  for (const char* method : {"sppm", "fourchain"}) {
+    std::vector<std::vector<float>> runs;
+    for (uint64_t seed : {12, 13, 14}) runs.push_back(renderPhotons(bs, method, seed));
+    expectMatchesCycles(bs, runs, method);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, BlenderScenes,
-                         ::testing::Values("blender-lights", "blender-glass", "blender-textures"),
+                         ::testing::Values("blender-lights", "blender-glass", "blender-textures",
+                                           "blender-environment"),
                          [](const auto& info) {
                            std::string n = info.param;
                            for (char& c : n)
@@ -220,6 +254,30 @@ TEST(BlenderTextures, TextureTransformVertexColoursAndNormalMapAreRead) {
   for (const Material& m : s.materials) transformed |= m.baseColorTexture.transformed;
   EXPECT_TRUE(transformed);
   EXPECT_EQ(s.colors.size(), s.positions.size());
+}
+
+// Lit by its world alone: the .glb has no light (it loads only with the environment given, and
+// says so otherwise), and the mapping's orientation is Blender's — the same map turned the other
+// way round (−30° instead of +30°) puts the sun and the magenta band elsewhere.
+TEST(BlenderEnvironment, TheWorldAloneLightsItInBlendersOrientation) {
+  const BlenderScene& bs = blenderScene("blender-environment");
+  EXPECT_TRUE(bs.scene.effects.has(Effect::EnvironmentLight));
+  ASSERT_EQ(bs.scene.lights.size(), 1u);
+  EXPECT_EQ(bs.scene.lights[0].kind, LightKind::Environment);
+  const std::string glb = std::string(QUARTET_ASSETS_DIR) + "/blender/blender-environment.glb";
+  try {
+    loadGltfScene(glb);
+    ADD_FAILURE() << "a scene without lights loaded";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("no environment given"), std::string::npos) << e.what();
+  }
+  EnvironmentSettings turned = blenderWorld("blender-environment");
+  turned.rotationDegrees = -turned.rotationDegrees;
+  const BlenderScene wrong("blender-environment", turned);
+  const double right = boxedRelMse(renderPt(bs), bs.cycles.rgb);
+  const double mirrored = boxedRelMse(renderPt(wrong), bs.cycles.rgb);
+  std::printf("boxed relMSE: +30 deg %.5f, -30 deg %.5f\n", right, mirrored);
+  EXPECT_GT(mirrored, 5 * right);
 }
 
 }  // namespace

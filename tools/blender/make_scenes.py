@@ -2,9 +2,13 @@
 # its Cycles reference (issue 12). Blender is needed only to regenerate them; the .glb files and
 # references in assets/blender/ are committed and the tests read those.
 #
-#   blender -b --factory-startup --python tools/blender/make_scenes.py -- assets/blender [SAMPLES]
+#   blender -b --factory-startup --python tools/blender/make_scenes.py -- assets/blender [SCENE...] [SAMPLES]
 #
-# (Debian's blender 3.4.1; about 2 minutes on two cores for the three scenes at 4096 samples.)
+# (Debian's blender 3.4.1; at 4096 samples on two cores about 2 minutes for the first three
+# scenes, 2 more for blender-environment.) Scene names after the directory rebuild only those scenes and update only their
+# entries in scenes.json, so the others' committed files are not churned, e.g.
+#
+#   blender -b --factory-startup --python tools/blender/make_scenes.py -- assets/blender blender-environment
 #
 # Where Cycles and Quartet agree, and how the script makes them agree:
 # - Surfaces are built with the Principled BSDF, which is what the exporter understands. For the
@@ -22,6 +26,14 @@
 #   makes the two coefficients equal.
 # - Light reaching the camera only through glass from a delta light (a caustic of a point light)
 #   cannot be found by a path tracer, Cycles included: the glass scene is lit by an emitter.
+# - The environment scene's world is an equirectangular EXR the script writes itself (linear
+#   float RGB; Image.save() would write a generated float image sRGB-encoded, save_render does
+#   not). Cycles' Environment Texture, measured with a map whose texels hold their own column and
+#   row: a direction d = (x, y, z) in Blender axes is looked up at u = 0.5 − atan2(y, x)/2π (the
+#   column fraction, 0 = left edge) and t = acos(z)/π (the row fraction, 0 = the file's top row),
+#   i.e. in glTF axes u = 0.5 + atan2(Z, X)/2π, t = acos(Y)/π. A Mapping node (Point, rotation
+#   φ about Z) between Texture Coordinate "Generated" and the texture looks up Rz(φ)·d, which is
+#   Ry(φ)·d in glTF axes, the same sign.
 import json
 import math
 import os
@@ -32,7 +44,8 @@ from mathutils import Euler, Vector
 
 argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
 OUT = os.path.abspath(argv[0] if argv else "assets/blender")
-SAMPLES = int(argv[1]) if len(argv) > 1 else 4096
+SAMPLES = next((int(a) for a in argv[1:] if a.isdigit()), 4096)
+ONLY = [a for a in argv[1:] if not a.isdigit()]  # scene names; none = all of them
 WIDTH, HEIGHT = 160, 90  # a non-square camera (16:9)
 
 
@@ -270,6 +283,86 @@ def render(name):
     bpy.data.images["Render Result"].save_render(filepath=os.path.join(OUT, name + ".cycles.png"))
 
 
+def save_linear_exr(img, path):
+    """Writes a float image as a linear 32-bit float RGB EXR (ZIP)."""
+    settings = bpy.context.scene.render.image_settings
+    settings.file_format = "OPEN_EXR"
+    settings.color_depth = "32"
+    settings.exr_codec = "ZIP"
+    settings.color_mode = "RGB"
+    img.save_render(filepath=path, scene=bpy.context.scene)
+
+
+def direction_of_texel(col, row, width, height):
+    """The Blender-axes direction Cycles' Environment Texture looks up at the centre of the texel
+    (col, row), row 0 being the file's top row (the inverse of the mapping at the top)."""
+    phi = math.pi * (1.0 - 2.0 * (col + 0.5) / width)  # atan2(y, x)
+    theta = math.pi * (row + 0.5) / height             # acos(z)
+    return Vector((math.sin(theta) * math.cos(phi), math.sin(theta) * math.sin(phi), math.cos(theta)))
+
+
+def sky_image(name, path, width=256, height=128, sun_azimuth=60.0, sun_elevation=35.0,
+              sun_sigma=2.0, sun_peak=200.0):
+    """An equirectangular sky in the map's own frame (azimuth from +X towards +Y): blue above the
+    horizon, brighter towards it, a dim warm ground below, a Gaussian sun (σ in degrees, peak
+    radiance sun_peak) and a magenta band at azimuth 150°–200°, 0°–20° up, so that a mirrored
+    or turned lookup is wrong. Written to path; returns the image loaded back from the file."""
+    sa, se = math.radians(sun_azimuth), math.radians(sun_elevation)
+    sun = Vector((math.cos(se) * math.cos(sa), math.cos(se) * math.sin(sa), math.sin(se)))
+    zenith, horizon, ground = (0.08, 0.14, 0.32), (0.38, 0.42, 0.50), (0.12, 0.08, 0.05)
+    band = (0.9, 0.15, 0.55)
+    img = bpy.data.images.new(name + "-generated", width, height, alpha=False, float_buffer=True)
+    px = [0.0] * (4 * width * height)
+    for y in range(height):  # Blender's rows run bottom-up: buffer row y is the file's row h−1−y
+        row = height - 1 - y
+        for x in range(width):
+            d = direction_of_texel(x, row, width, height)
+            elevation = math.degrees(math.asin(max(-1.0, min(1.0, d.z))))
+            azimuth = math.degrees(math.atan2(d.y, d.x)) % 360.0
+            if d.z >= 0.0:
+                w = d.z ** 0.5
+                c = [h * (1.0 - w) + z * w for h, z in zip(horizon, zenith)]
+                if 150.0 <= azimuth <= 200.0 and elevation <= 20.0:
+                    c = list(band)
+            else:
+                c = list(ground)
+            angle = math.degrees(d.angle(sun)) if d.length > 0 else 180.0
+            g = sun_peak * math.exp(-0.5 * (angle / sun_sigma) ** 2)
+            c = [v + g * k for v, k in zip(c, (1.0, 0.95, 0.85))]
+            i = 4 * (y * width + x)
+            px[i:i + 4] = [*c, 1.0]
+    img.pixels = px
+    save_linear_exr(img, path)
+    bpy.data.images.remove(img)
+    loaded = bpy.data.images.load(path)
+    loaded.name = name
+    loaded.colorspace_settings.name = "Linear"
+    return loaded
+
+
+def environment_world(image, strength, rotation_degrees):
+    """World = Environment Texture (equirectangular, linear interpolation) × strength, the map
+    turned by a Mapping node (Point, rotation about Z) fed by the view direction."""
+    world = bpy.data.worlds.new("environment")
+    world.use_nodes = True
+    nodes, links = world.node_tree.nodes, world.node_tree.links
+    background = nodes["Background"]
+    background.inputs["Strength"].default_value = strength
+    coords = nodes.new("ShaderNodeTexCoord")
+    mapping = nodes.new("ShaderNodeMapping")
+    mapping.vector_type = "POINT"
+    mapping.inputs["Rotation"].default_value = (0.0, 0.0, math.radians(rotation_degrees))
+    env = nodes.new("ShaderNodeTexEnvironment")
+    env.image = image
+    env.projection = "EQUIRECTANGULAR"
+    env.interpolation = "Linear"
+    links.new(coords.outputs["Generated"], mapping.inputs["Vector"])
+    links.new(mapping.outputs["Vector"], env.inputs["Vector"])
+    links.new(env.outputs["Color"], background.inputs["Color"])
+    bpy.context.scene.world = world
+    return world
+
+
 # --- the scenes -------------------------------------------------------------------------------
 
 def floor_and_wall(texture=None):
@@ -375,18 +468,51 @@ def textures_scene():
     camera((0.0, -4.5, 2.4), (0.0, 0.6, 0.4))
 
 
+def environment_scene():
+    """Lit only by the world: an equirectangular EXR sky (gradient, warm ground, a Gaussian sun of
+    peak radiance 200, a magenta band on one side) at strength 1.5, turned 30 degrees about the up
+    axis by a Mapping node; a grey floor, a smooth sphere and a box, all diffuse; no lamps and no
+    emitters."""
+    reset()
+    name, strength, rotation = "blender-environment", 1.5, 30.0
+    image = sky_image(name + ".world", os.path.join(OUT, name + ".world.exr"))
+    environment_world(image, strength, rotation)
+    floor = principled("floor", base=(0.6, 0.6, 0.6), roughness=1.0)
+    mesh_object("floor", floor, lambda: bpy.ops.mesh.primitive_plane_add(size=20.0))
+    sphere = principled("sphere", base=(0.25, 0.6, 0.3), roughness=1.0)
+    mesh_object("sphere", sphere, lambda: bpy.ops.mesh.primitive_uv_sphere_add(
+        radius=0.6, segments=48, ring_count=24), location=(-0.7, 0.6, 0.6), smooth=True)
+    box = principled("box", base=(0.8, 0.55, 0.2), roughness=1.0)
+    mesh_object("box", box, lambda: bpy.ops.mesh.primitive_cube_add(size=0.8),
+                location=(0.8, -0.2, 0.4), rotation=(0.0, 0.0, math.radians(20)))
+    camera((3.0, -5.2, 2.0), (0.0, 0.3, 0.5))
+    # In glTF axes the Mapping node's Rz(+30°) is Ry(+30°): Quartet's --environment-rotation 30.
+    return {"environment": {"file": name + ".world.exr", "strength": strength,
+                            "rotationDegrees": rotation}}
+
+
 SCENES = {"blender-lights": lights_scene, "blender-glass": glass_scene,
-          "blender-textures": textures_scene}
+          "blender-textures": textures_scene, "blender-environment": environment_scene}
+unknown = [n for n in ONLY if n not in SCENES]
+if unknown:
+    sys.exit("unknown scene(s) %s; the scenes are %s" % (", ".join(unknown), ", ".join(SCENES)))
 
 os.makedirs(OUT, exist_ok=True)
+manifest_path = os.path.join(OUT, "scenes.json")
 manifest = {}
+if ONLY and os.path.exists(manifest_path):  # keep the other scenes' entries as they are
+    with open(manifest_path) as f:
+        manifest = json.load(f)
 for name, build in SCENES.items():
-    build()
+    if ONLY and name not in ONLY:
+        continue
+    extra = build() or {}
     export(name)
     cycles_closures_for_render()
     render(name)
     manifest[name] = {"cyclesSamples": SAMPLES, "width": WIDTH, "height": HEIGHT,
-                      "blender": bpy.app.version_string, "what": " ".join(build.__doc__.split())}
-with open(os.path.join(OUT, "scenes.json"), "w") as f:
+                      "blender": bpy.app.version_string, "what": " ".join(build.__doc__.split()),
+                      **extra}
+with open(manifest_path, "w") as f:
     json.dump(manifest, f, indent=2)
     f.write("\n")
