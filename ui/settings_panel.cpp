@@ -17,6 +17,56 @@ std::string number(double v) {
   return text;
 }
 
+// The environment (scene/environment.h): a map file or a constant colour, strength and rotation.
+// Each change re-lights the loaded scene (scene tier, without reading the glTF again).
+void drawEnvironmentControls(RenderSession& session, UiState& ui) {
+  EnvironmentSettings& e = ui.settings.environment;
+  auto post = [&](const std::string& what) {
+    const EnvironmentSettings value = e;
+    postSetting(session, EditTier::Scene, what,
+                [value](SessionSettings& t) { t.environment = value; });
+  };
+  ImGui::InputText("map (.exr, .hdr)", &ui.environmentPathInput);
+  tierLabel(EditTier::Scene);
+  if (ImGui::Button("Load map")) {
+    e.file = ui.environmentPathInput;
+    post("environment map " + ui.environmentPathInput);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("None")) {
+    e = EnvironmentSettings{};
+    post("no environment");
+  }
+  ImGui::SameLine();
+  ImGui::TextDisabled("or drop an .exr/.hdr on the window");
+  bool constant = e.file.empty() && e.color.has_value();
+  vec3 color = e.color.value_or(vec3(1.f));
+  if (ImGui::Checkbox("constant colour", &constant)) {
+    if (constant) {
+      e.file.clear();
+      e.color = color;
+    } else {
+      e.color.reset();
+    }
+    post(constant ? "constant environment" : "no constant environment");
+  }
+  if (constant) {
+    ImGui::SameLine();
+    if (ImGui::ColorEdit3("##sky", &color.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR))
+      e.color = color;
+    if (ImGui::IsItemDeactivatedAfterEdit()) post("environment colour");
+  }
+  if (!e.enabled()) return ImGui::TextDisabled("(no environment: the scene's own lights only)");
+  ImGui::DragFloat("strength", &e.strength, 0.01f, 1e-4f, 1e6f, "%.4g",
+                   ImGuiSliderFlags_Logarithmic);
+  if (ImGui::IsItemDeactivatedAfterEdit()) post("environment strength = " + number(e.strength));
+  tierLabel(EditTier::Scene);
+  ImGui::DragFloat("rotation (deg)", &e.rotationDegrees, 0.5f, -360.f, 360.f, "%.1f");
+  if (ImGui::IsItemDeactivatedAfterEdit())
+    post("environment rotation = " + number(e.rotationDegrees));
+  tierLabel(EditTier::Scene);
+}
+
 }  // namespace
 
 void drawSettingsPanel(RenderSession& session, UiState& ui) {
@@ -33,10 +83,12 @@ void drawSettingsPanel(RenderSession& session, UiState& ui) {
     session.post(makeEdit(tier, what, [value](SessionSettings& target, DisplaySettings&) {
       const std::string scene = target.scenePath, camera = target.cameraSpec,
                         folder = target.snapshotFolder;
+      const EnvironmentSettings environment = target.environment;
       const uint64_t bi = target.budgetIterations, ai = target.autosaveIterations;
       const double bs = target.budgetSeconds, as = target.autosaveSeconds;
       target = value;
       target.scenePath = scene, target.cameraSpec = camera, target.snapshotFolder = folder;
+      target.environment = environment;
       target.budgetIterations = bi, target.budgetSeconds = bs, target.autosaveIterations = ai,
       target.autosaveSeconds = as;
     }));
@@ -157,6 +209,8 @@ void drawSettingsPanel(RenderSession& session, UiState& ui) {
     ImGui::SameLine();
     ImGui::TextDisabled("or drop a .gltf on the window");
   }
+  if (ImGui::CollapsingHeader("Environment light", ImGuiTreeNodeFlags_DefaultOpen))
+    drawEnvironmentControls(session, ui);
   ImGui::End();
 }
 

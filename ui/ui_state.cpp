@@ -10,6 +10,7 @@ UiState makeUiState(const SessionSettings& settings, const DisplaySettings& disp
   ui.display = display;
   ui.postedDisplay = display;
   ui.scenePathInput = settings.scenePath;
+  ui.environmentPathInput = settings.environment.file.string();
   ui.snapshotFolderInput = settings.snapshotFolder;
   return ui;
 }

@@ -33,7 +33,7 @@ struct UiState {
   float panX = 0.f, panY = 0.f;            // in framebuffer pixels
   double guiFrameMilliseconds = 0.0;       // CPU time of the last GUI frame
   double frameIntervalMilliseconds = 0.0;  // between the last two presents
-  std::string scenePathInput, referencePathInput, snapshotFolderInput;
+  std::string scenePathInput, referencePathInput, snapshotFolderInput, environmentPathInput;
   std::vector<LogLine> log;
   uint64_t logCursor = 0;
   bool scrollLogToBottom = false;

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "../cli_support.h"
+#include "../environment_options.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -56,6 +57,7 @@ struct Options {
   std::vector<int> memorySizes{256, 512, 1024};
   std::vector<std::string> gatherScenes{"assets/hard/glass-mirror-room.gltf"};
   std::vector<int> gatherSizes{128, 512, 1024};
+  EnvironmentOptions environment;  // lights every scene of the run (references must match)
 };
 
 int fail(const std::string& message) {
@@ -246,6 +248,7 @@ int main(int argc, char** argv) {
                  "iteration's light-pass cost per path at each --gather-sizes (none: skipped)")
       ->delimiter(',')
       ->capture_default_str();
+  addEnvironmentOptions(app, o.environment);
   app.add_option("--gather-sizes", o.gatherSizes, "square image sizes of the gather-scaling runs")
       ->delimiter(',')
       ->capture_default_str();
@@ -294,6 +297,7 @@ int main(int argc, char** argv) {
       po.seedCandidates = o.seedCandidates;
       po.budgetSeconds = o.performanceTime;
       po.memorySizes = o.memorySizes;
+      po.environment = o.environment.settings();
       for (const std::string& scene : o.gatherScenes)
         po.gatherScenes.push_back(scenePath(o, scene));
       po.gatherSizes = o.gatherSizes;
@@ -305,7 +309,7 @@ int main(int argc, char** argv) {
     for (std::size_t s = 0; s < o.scenes.size(); ++s) {
       const fs::path path = scenePath(o, o.scenes[s]);
       const std::string name = path.stem().string();
-      Scene scene = loadGltfScene(path.string());
+      Scene scene = loadGltfScene(path.string(), o.environment.settings());
       std::vector<std::string> warnings = scene.warnings;
       const Camera camera = selectCamera(scene, "", &warnings);
       for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());

@@ -109,7 +109,7 @@ void measureMemory(const PerformanceOptions& o, const std::vector<std::string>& 
 // Two iterations per size (the first chooses the radius), the second's light pass timed.
 void measureGather(const PerformanceOptions& o, std::vector<PerformanceRow>& rows) {
   for (const fs::path& path : o.gatherScenes) {
-    const Scene scene = loadGltfScene(path.string());
+    const Scene scene = loadGltfScene(path.string(), o.environment);
     const Camera camera = selectCamera(scene, "", nullptr);
     const EmbreeBvh bvh(scene);
     for (int size : o.gatherSizes) {
@@ -149,7 +149,7 @@ void measureScene(const PerformanceOptions& o, const fs::path& path,
                   const std::vector<std::string>& methods, double seconds,
                   std::vector<PerformanceRow>& rows) {
   const std::string name = path.stem().string();
-  const Scene scene = loadGltfScene(path.string());
+  const Scene scene = loadGltfScene(path.string(), o.environment);
   const Camera camera = selectCamera(scene, "", nullptr);
   const EmbreeBvh bvh(scene);
 

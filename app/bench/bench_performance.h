@@ -7,10 +7,12 @@
 #include "bench/performance_report.h"
 #include "bench/performance_results.h"
 #include "integrator/path_depth.h"
+#include "scene/environment.h"
 
 namespace quartet {
 
 struct PerformanceOptions {
+  EnvironmentSettings environment;            // lights the timed scenes (not the memory runs)
   std::vector<std::filesystem::path> scenes;  // rays and paths per second for each
   std::vector<std::string> methods;           // the bench's; pt is added when missing
   int width = 128, height = 128;              // the bench's size, for the timed measurements

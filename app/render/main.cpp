@@ -21,6 +21,7 @@
 #include "progress.h"
 #include "scene/camera_select.h"
 #include "scene/embree_bvh.h"
+#include "scene/environment_json.h"
 #include "scene/gltf_loader.h"
 #include "scene/scene_error.h"
 
@@ -206,9 +207,7 @@ int main(int argc, char** argv) {
     j["camera"] = camera.name;
     j["effects"] = scene.effects.names();
     j["lightUnits"] = kLightUnitsNote;
-    j["environment"] = o.environment.settings().enabled()
-                           ? nlohmann::json(o.environment.settings().describe())
-                           : nlohmann::json(nullptr);
+    j["environment"] = environmentJson(o.environment.settings());
     j["ignoredExtensions"] = scene.effects.ignoredExtensions;
     j["warnings"] = warnings;
     j["settings"] = {

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "../cli_support.h"
+#include "../environment_options.h"
 #include "../photon_options.h"
 
 #include <cstdio>
@@ -45,6 +46,8 @@ int main(int argc, char** argv) {
   app.add_option("--width", p.width, "image width")->capture_default_str();
   app.add_option("--height", p.height, "image height")->capture_default_str();
   addPhotonOptions(app, p, words);
+  EnvironmentOptions environment;
+  addEnvironmentOptions(app, environment);
   app.add_option("--seed", p.seed, "random seed")->capture_default_str();
   app.add_option("--threads", p.threads, "worker threads, 0 = all cores")->capture_default_str();
   app.add_option("--max-depth", p.maxDepth, "maximum scattering events")->capture_default_str();
@@ -72,11 +75,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   if (std::optional<int> code = quartet::parseCommandLine(app, argc, argv, "quartet")) return *code;
   if (std::string problem = applyPhotonWords(words, p); !problem.empty()) return fail(problem);
+  s.environment = environment.settings();
   if (auto curve = parseToneCurve(tonemap))
     display.curve = *curve;
   else
     return fail("unknown --tonemap '" + tonemap + "' (clamp, aces)");
   if (std::string problem = validateSessionSettings(s); !problem.empty()) return fail(problem);
+  if (std::string problem = environmentFileProblem(s.environment); !problem.empty())
+    return fail(problem);
   if (viewer.windowWidth < 64 || viewer.windowHeight < 64)
     return fail("the window must be at least 64x64");
 

@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -78,6 +79,17 @@ void handleKeys(WindowEvents& events, GLFWwindow* window, RenderSession& session
   }
   events.keys.clear();
   for (const std::string& path : events.drops) {
+    // An .exr or .hdr lights the scene as its environment; anything else opens as a scene.
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".exr" || ext == ".hdr") {
+      EnvironmentSettings& e = ui.settings.environment;
+      e.file = ui.environmentPathInput = path;
+      const EnvironmentSettings value = e;
+      ui::postSetting(session, EditTier::Scene, "environment map " + path,
+                      [value](SessionSettings& s) { s.environment = value; });
+      continue;
+    }
     ui.settings.scenePath = ui.scenePathInput = path;
     ui::postSetting(session, EditTier::Scene, "open " + path,
                     [path](SessionSettings& s) { s.scenePath = path; });

@@ -39,12 +39,21 @@ struct Texels {
   std::vector<vec3> rgb;
 };
 
+std::string fileProblem(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return "environment map not found";
+  if (std::filesystem::is_directory(path, ec))
+    return "environment map is a directory, not an image";
+  const std::string ext = lowerExtension(path);
+  if (ext != ".exr" && ext != ".hdr" && ext != ".pic")
+    return "environment map must be OpenEXR (.exr) or Radiance HDR (.hdr), not '" +
+           path.extension().string() + "'";
+  return {};
+}
+
 Texels readMap(const std::filesystem::path& path) {
   const std::string file = path.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw SceneError(file, "environment map not found");
-  if (std::filesystem::is_directory(path, ec))
-    throw SceneError(file, "environment map is a directory, not an image");
+  if (std::string problem = fileProblem(path); !problem.empty()) throw SceneError(file, problem);
   const std::string ext = lowerExtension(path);
   Texels t;
   if (ext == ".exr") {
@@ -71,9 +80,6 @@ Texels readMap(const std::filesystem::path& path) {
     t.rgb.resize(static_cast<size_t>(w) * h);
     for (size_t i = 0; i < t.rgb.size(); ++i)
       t.rgb[i] = vec3(pixels.get()[3 * i], pixels.get()[3 * i + 1], pixels.get()[3 * i + 2]);
-  } else {
-    throw SceneError(file, "environment map must be OpenEXR (.exr) or Radiance HDR (.hdr), not '" +
-                               path.extension().string() + "'");
   }
   if (t.width < 1 || t.height < 1) throw SceneError(file, "environment map is empty");
   if (t.width > kMaxMapSide || t.height > kMaxMapSide)
@@ -96,6 +102,12 @@ std::string EnvironmentSettings::describe() const {
     return text;
   }
   return "none";
+}
+
+std::string environmentFileProblem(const EnvironmentSettings& s) {
+  if (s.file.empty()) return {};
+  const std::string problem = fileProblem(s.file);
+  return problem.empty() ? problem : s.file.string() + ": " + problem;
 }
 
 std::string validateEnvironmentSettings(const EnvironmentSettings& s) {

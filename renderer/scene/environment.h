@@ -27,6 +27,7 @@ struct EnvironmentSettings {
   float rotationDegrees = 0.f;  // about +Y, d' = R_y(φ) d as above
 
   bool enabled() const { return !file.empty() || color.has_value(); }
+  bool operator==(const EnvironmentSettings&) const = default;
   // One line, e.g. "sky.exr (strength 1.5, rotation 30°)" or "constant (0.5, 0.5, 0.5)".
   std::string describe() const;
 };
@@ -34,6 +35,10 @@ struct EnvironmentSettings {
 // An empty string, or one line saying what is wrong (negative or non-finite strength, rotation or
 // colour), for the settings' validation before anything is loaded.
 std::string validateEnvironmentSettings(const EnvironmentSettings& s);
+
+// "FILE: problem" when the map file is missing, a directory or not .exr/.hdr; empty otherwise (or
+// without a file). A check before a window opens; reading the file may still fail later.
+std::string environmentFileProblem(const EnvironmentSettings& s);
 
 class EnvironmentMap {
  public:

@@ -201,6 +201,21 @@ void buildScene(gltf::Context& ctx, const EnvironmentSettings& environment) {
 
 }  // namespace
 
+void setEnvironment(Scene& scene, const EnvironmentSettings& environment) {
+  Scene next;  // only the lighting is rebuilt; geometry and materials stay where they are
+  next.lights = scene.lights;
+  if (scene.environmentLight >= 0) next.lights.erase(next.lights.begin() + scene.environmentLight);
+  next.bounds = scene.bounds;
+  if (environment.enabled()) gltf::addEnvironmentLight(next, environment);
+  if (next.lights.empty())
+    throw SceneError(scene.path, "scene has no lights without an environment");
+  scene.lights = std::move(next.lights);
+  scene.environment = std::move(next.environment);
+  scene.environmentLight = next.environmentLight;
+  gltf::buildLightDistribution(scene);
+  gltf::collectEffects(scene);
+}
+
 Scene loadGltfScene(const std::string& path, const EnvironmentSettings& environment) {
   std::vector<unsigned char> bytes;
   try {

@@ -20,6 +20,11 @@ inline constexpr const char* kSupportedExtensions[] = {
 // needs no light of its own.
 Scene loadGltfScene(const std::string& path, const EnvironmentSettings& environment = {});
 
+// Replaces the scene's environment (none when !environment.enabled()) without reloading its file:
+// the emitters' power distribution and the effects follow. Throws SceneError (the scene left as it
+// was) when the map cannot be read or the scene would be left without light.
+void setEnvironment(Scene& scene, const EnvironmentSettings& environment);
+
 // The same from the file's bytes already in memory (the fuzz target, tools/fuzz/): path names the
 // file in errors, picks GLB by its extension when the magic is absent, and is the base that
 // relative buffer and image URIs resolve against.

@@ -62,6 +62,8 @@ SessionEdit makeCameraEdit(CameraMove move) {
 
 std::string validateSessionSettings(const SessionSettings& s) {
   if (s.scenePath.empty()) return "no scene given";
+  if (std::string problem = validateEnvironmentSettings(s.environment); !problem.empty())
+    return problem;
   if (!s.pathTracer() && !findPhotonMethod(s.method)) return "unknown method '" + s.method + "'";
   const PhotonSettings& p = s.photon;
   if (p.width < 1 || p.height < 1 || p.width > 16384 || p.height > 16384)
@@ -291,9 +293,12 @@ void RenderSession::applyEdits(std::vector<SessionEdit>& edits) {
       // Keep what was there, with the new non-scene settings.
       next.scenePath = settings_.scenePath;
       next.cameraSpec = settings_.cameraSpec;
+      next.environment = settings_.environment;
     }
   } else if (*highest == EditTier::Scene) {
     rig_ = nextRig;
+    if (next.environment != settings_.environment && !relight(next.environment))
+      next.environment = settings_.environment;
   }
   settings_ = std::move(next);
   if (nextDisplay.chainView != display_.chainView) {
@@ -320,7 +325,7 @@ bool RenderSession::loadScene(const SessionSettings& next) {
   loadStart_ = t0;
   firstImageSeconds_ = -1.0;
   try {
-    auto scene = std::make_unique<Scene>(loadGltfScene(next.scenePath));
+    auto scene = std::make_unique<Scene>(loadGltfScene(next.scenePath, next.environment));
     std::vector<std::string> warnings = scene->warnings;
     const Camera camera = selectCamera(*scene, next.cameraSpec, &warnings);
     // The integrators reference the old scene: drop them before it goes.
@@ -347,6 +352,21 @@ bool RenderSession::loadScene(const SessionSettings& next) {
     return true;
   } catch (const std::exception& e) {
     log_->error(std::string("cannot load scene: ") + e.what());
+    return false;
+  }
+}
+
+bool RenderSession::relight(const EnvironmentSettings& environment) {
+  // The integrators hold the scene's lights by reference: drop them first (rebuilt after).
+  photon_.reset();
+  tracer_.reset();
+  try {
+    setEnvironment(*scene_, environment);
+    log_->info("environment: " + environment.describe() +
+               "; effects: " + scene_->effects.describe());
+    return true;
+  } catch (const std::exception& e) {
+    log_->error(std::string("cannot set the environment: ") + e.what());
     return false;
   }
 }
@@ -476,6 +496,7 @@ std::shared_ptr<SessionFrame> RenderSession::makeFrame() {
   }
   s.settings = settings_;
   s.sceneName = settings_.scenePath;
+  s.environment = settings_.environment.enabled() ? settings_.environment.describe() : "";
   s.cameraName = rig_.camera.name;
   s.view = rig_.camera;
   s.effects = scene_->effects.describe();

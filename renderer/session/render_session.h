@@ -102,6 +102,8 @@ class RenderSession {
   void drainRequests();
   void applyEdits(std::vector<SessionEdit>& edits);
   bool loadScene(const SessionSettings& next);
+  // A new environment for the loaded scene (settings' scene tier); false, logged, when refused.
+  bool relight(const EnvironmentSettings& environment);
   bool buildIntegrator();
   bool iterate();
   std::shared_ptr<SessionFrame> makeFrame();

@@ -7,6 +7,7 @@
 
 #include "integrator/photon_integrator.h"
 #include "io/tonemap.h"
+#include "scene/environment.h"
 
 namespace quartet {
 
@@ -47,7 +48,9 @@ inline constexpr int kEstimateView = -1;
 
 struct SessionSettings {
   std::string scenePath;
-  std::string cameraSpec;            // as quartet-render --camera
+  std::string cameraSpec;  // as quartet-render --camera
+  // Scene tier: a change re-lights the loaded scene (setEnvironment), without reading its file.
+  EnvironmentSettings environment;
   std::string method = "fourchain";  // "pt" or a photon method (photon_methods.h)
   PhotonSettings photon;             // width, height, seed, threads and maxDepth serve "pt" too
   // Budget (0 = none): the session pauses when it is reached. Display tier: it does not touch

@@ -1,4 +1,5 @@
 #include "session/stats_snapshot.h"
+#include "scene/environment_json.h"
 
 namespace quartet {
 
@@ -12,7 +13,8 @@ nlohmann::json settingsJson(const SessionSettings& s) {
                       {"maxDepth", p.maxDepth},
                       {"camera", s.cameraSpec},
                       {"budgetIterations", s.budgetIterations},
-                      {"budgetSeconds", s.budgetSeconds}};
+                      {"budgetSeconds", s.budgetSeconds},
+                      {"environment", environmentJson(s.environment)}};
   if (!s.pathTracer()) {
     j.update({{"photonsPerIteration", p.photonsPerIteration},
               {"alpha", p.alpha},

@@ -40,6 +40,7 @@ struct StatsHistory {
 struct StatsSnapshot {
   SessionSettings settings;
   std::string sceneName, cameraName, effects;
+  std::string environment;  // EnvironmentSettings::describe(), empty when there is none
   Camera view;  // the camera this frame was rendered from (after any orbit, pan or dolly)
   uint64_t integratorGeneration = 0;                    // builds of the integrator (every reset)
   uint64_t sceneGeneration = 0;                         // scene loads

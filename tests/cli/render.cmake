@@ -41,3 +41,19 @@ quartet_cli_test(unknown_camera 2 "no camera named 'side'" ${render} ${scenes}/c
 quartet_cli_test(no_lights 2 "no_lights.gltf.*no lights" ${render} ${bad}/no_lights.gltf --spp 1 --out ${out}/x)
 quartet_cli_test(truncated_json 2 "not_json.gltf" ${render} ${bad}/not_json.gltf --spp 1 --out ${out}/x)
 quartet_cli_test(nan_position 2 "nan_position.gltf" ${render} ${bad}/nan_position.gltf --spp 1 --out ${out}/x)
+
+# The environment light (issue 12): the lights-free scene renders lit by a constant sky (the JSON
+# records it), and every bad environment is one line naming the file or the setting.
+set(blender ${PROJECT_SOURCE_DIR}/assets/blender)
+add_test(NAME cli.render_environment COMMAND ${CMAKE_COMMAND}
+         "-DCOMMAND=${render};${bad}/no_lights.gltf;--spp;2;--width;16;--height;16;--environment-color;0.5;0.5;0.5;--out;${out}/env;--overwrite;--quiet"
+         -DEXPECT_CODE=0 "-DFILES=${out}/env.exr;${out}/env.png;${out}/env.json"
+         -DFILE_TO_MATCH=${out}/env.json "-DFILE_MATCHES=\"environment-light\""
+         -P ${expect})
+set_tests_properties(cli.render_environment PROPERTIES LABELS cli)
+quartet_cli_test(environment_missing 2 "nope.exr: environment map not found" ${render} ${scenes}/cornell-box.gltf --spp 1 --environment ${out}/nope.exr --out ${out}/x)
+quartet_cli_test(environment_not_an_image 2 "cornell-box.gltf: environment map must be OpenEXR" ${render} ${scenes}/cornell-box.gltf --spp 1 --environment ${scenes}/cornell-box.gltf --out ${out}/x)
+quartet_cli_test(environment_not_exr 2 "not_json.gltf: environment map must be OpenEXR" ${render} ${scenes}/cornell-box.gltf --spp 1 --environment ${bad}/not_json.gltf --out ${out}/x)
+quartet_cli_test(environment_strength 2 "environment strength must be a positive number" ${render} ${scenes}/cornell-box.gltf --spp 1 --environment-color 1 1 1 --environment-strength -2 --out ${out}/x)
+quartet_cli_test(environment_black 2 "environment colour is black" ${render} ${bad}/no_lights.gltf --spp 1 --environment-color 0 0 0 --out ${out}/x)
+quartet_cli_test(environment_color_count 2 "see --help" ${render} ${scenes}/cornell-box.gltf --spp 1 --environment-color 1 1 --out ${out}/x)

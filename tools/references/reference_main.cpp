@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli_support.h"
+#include "environment_options.h"
 #include "integrator/path_depth.h"
 
 #include <chrono>
@@ -24,6 +25,7 @@
 #include "metrics/error_metrics.h"
 #include "scene/camera_select.h"
 #include "scene/embree_bvh.h"
+#include "scene/environment_json.h"
 #include "scene/gltf_loader.h"
 
 namespace {
@@ -42,6 +44,7 @@ struct Options {
   int threads = 0;
   std::string out;
   bool overwrite = false;
+  EnvironmentOptions environment;
 };
 
 struct Half {
@@ -90,6 +93,7 @@ int main(int argc, char** argv) {
   app.add_option("--max-depth", o.maxDepth)->check(CLI::Range(1, 1024))->capture_default_str();
   app.add_option("--threads", o.threads, "0 = all cores")->check(CLI::Range(0, 1024));
   app.add_option("--out", o.out, "output directory")->required();
+  addEnvironmentOptions(app, o.environment);
   app.add_flag("--overwrite", o.overwrite, "replace an existing reference");
   if (auto code = parseCommandLine(app, argc, argv, "quartet-reference")) return *code;
   if ((o.method == "pt") != (o.spp > 0) || (o.method == "sppm") != (o.iterations > 0))
@@ -104,7 +108,7 @@ int main(int argc, char** argv) {
       std::filesystem::path p = base;
       requireWritableDestination(p += ext, overwrite);
     }
-    const Scene scene = loadGltfScene(o.scene);
+    const Scene scene = loadGltfScene(o.scene, o.environment.settings());
     std::vector<std::string> warnings = scene.warnings;
     const Camera camera = selectCamera(scene, "", &warnings);
     const EmbreeBvh bvh(scene);
@@ -117,6 +121,7 @@ int main(int argc, char** argv) {
     nlohmann::json j;
     j["scene"] = std::filesystem::path(o.scene).filename().string();
     j["method"] = o.method;
+    j["environment"] = environmentJson(o.environment.settings());
     j["width"] = o.width;
     j["height"] = o.height;
     j["maxDepth"] = o.maxDepth;
