@@ -60,6 +60,11 @@ struct Material {
   TextureSlot normalTexture;             // linear; tangent-space normals (scene/normal_map.h)
   float normalScale = 1.f;               // scales the map's x and y
   bool doubleSided = false;
+  // alphaMode MASK: the surface is absent where baseColorFactor.a × the texture's alpha falls
+  // below alphaCutoff (the ray passes through, embree_bvh.cpp's filter). BLEND is opaque.
+  bool alphaMask = false;
+  float alphaCutoff = 0.5f;
+  float baseAlpha = 1.f;  // baseColorFactor's alpha
 
   float alpha() const { return roughness * roughness; }
   bool emissive() const { return emission.x > 0.f || emission.y > 0.f || emission.z > 0.f; }

@@ -9,6 +9,7 @@ constexpr Effect kAllEffects[] = {
     Effect::Textures,        Effect::EmissiveTextures, Effect::AreaLights,
     Effect::PointLights,     Effect::SpotLights,       Effect::DirectionalLights,
     Effect::VertexColors,    Effect::NormalMaps,       Effect::EnvironmentLight,
+    Effect::AlphaMask,
 };
 
 }  // namespace
@@ -45,6 +46,8 @@ const char* effectName(Effect e) {
       return "normal-maps";
     case Effect::EnvironmentLight:
       return "environment-light";
+    case Effect::AlphaMask:
+      return "alpha-mask";
   }
   return "unknown";
 }

@@ -24,6 +24,7 @@ enum class Effect : uint32_t {
   VertexColors = 1u << 12,      // COLOR_0 on some mesh (makeSurfaceHit interpolates it)
   NormalMaps = 1u << 13,        // a normal texture (makeSurfaceHit perturbs the shading normal)
   EnvironmentLight = 1u << 14,  // an environment map or colour (rays that escape see it)
+  AlphaMask = 1u << 15,         // alphaMode MASK cut-outs (an Embree filter on every hit)
 };
 
 struct Effects {

@@ -43,7 +43,32 @@ RTCRay toRtcRay(const Ray& r) {
   return q;
 }
 
+// alphaMode MASK (material.h): hits where the base colour's alpha is below the cutoff are not
+// hits. One filter for closest-hit and shadow queries, so cut-outs are consistent everywhere.
+void alphaMaskFilter(const RTCFilterFunctionNArguments* args) {
+  const Scene& scene = *static_cast<const Scene*>(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const uint32_t t = RTCHitN_primID(args->hit, args->N, i);
+    const Material& m = scene.materials[scene.triMaterial[t]];
+    if (!m.alphaMask) continue;
+    const float b1 = RTCHitN_u(args->hit, args->N, i), b2 = RTCHitN_v(args->hit, args->N, i);
+    if (maskedAlpha(scene, m, scene.triangles[t], b1, b2) < m.alphaCutoff) args->valid[i] = 0;
+  }
+}
+
 }  // namespace
+
+float maskedAlpha(const Scene& scene, const Material& m, uvec3 tri, float b1, float b2) {
+  float a = m.baseAlpha;
+  if (m.baseColorTexture.present()) {
+    const float b0 = 1.f - b1 - b2;
+    const vec2 uv0 = b0 * scene.uv0[tri.x] + b1 * scene.uv0[tri.y] + b2 * scene.uv0[tri.z];
+    const vec2 uv1 = b0 * scene.uv1[tri.x] + b1 * scene.uv1[tri.y] + b2 * scene.uv1[tri.z];
+    a *= scene.textures[m.baseColorTexture.texture].alphaLookup(m.baseColorTexture.uv(uv0, uv1));
+  }
+  return a;
+}
 
 void enableFlushToZero() {
   _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
@@ -69,6 +94,12 @@ EmbreeBvh::EmbreeBvh(const Scene& scene) {
                                                              RTC_FORMAT_UINT3, 3 * sizeof(uint32_t),
                                                              scene.triangles.size()));
   std::memcpy(idx, scene.triangles.data(), scene.triangles.size() * sizeof(uvec3));
+  // Only a scene with cut-outs pays for a filter call per candidate hit.
+  if (scene.effects.has(Effect::AlphaMask)) {
+    rtcSetGeometryUserData(geom, const_cast<Scene*>(&scene));
+    rtcSetGeometryIntersectFilterFunction(geom, alphaMaskFilter);
+    rtcSetGeometryOccludedFilterFunction(geom, alphaMaskFilter);
+  }
   rtcCommitGeometry(geom);
   rtcAttachGeometryByID(scene_, geom, 0);
   rtcReleaseGeometry(geom);

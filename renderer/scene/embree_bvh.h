@@ -1,5 +1,6 @@
 #pragma once
-// The scene's triangles in one Embree 3 BVH, built once; closest-hit and any-hit queries.
+// The scene's triangles in one Embree 3 BVH, built once; closest-hit and any-hit queries. The BVH
+// keeps a pointer to the scene when it has alpha-masked materials (its filter reads them).
 // Only rtcIntersect1/rtcOccluded1 are used: Debian's Embree has internal assertions on and its
 // stream API aborts on large streams (deps.md pitfall 1). Rays are validated here, because an
 // invalid ray asserts inside the library.
@@ -48,6 +49,10 @@ inline Ray spawnRayTo(const SurfaceHit& h, vec3 to) {
   float dist = glm::length(d);
   return Ray{o, d / dist, 0.f, dist * (1.f - kShadowEpsilon)};
 }
+
+// The alpha that alphaMode MASK compares with the cutoff at barycentrics (b1, b2) of triangle
+// tri: baseColorFactor.a × the base colour texture's alpha.
+float maskedAlpha(const Scene& scene, const Material& m, uvec3 tri, float b1, float b2);
 
 // Flush denormals to zero on the calling thread, as Embree recommends for speed.
 void enableFlushToZero();

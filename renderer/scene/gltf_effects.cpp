@@ -37,6 +37,7 @@ void addMaterialEffects(const Material& m, Effects& fx) {
   if (m.baseColorTexture.present() || m.metallicRoughnessTexture.present())
     fx.add(Effect::Textures);
   if (m.normalTexture.present()) fx.add(Effect::NormalMaps);
+  if (m.alphaMask) fx.add(Effect::AlphaMask);
 }
 
 }  // namespace

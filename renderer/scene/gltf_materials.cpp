@@ -136,8 +136,14 @@ Material convertMaterial(Context& ctx, const tinygltf::Material& gm, int index) 
           "tangent frame");
   }
   if (gm.occlusionTexture.index >= 0) ctx.warnOnce("occlusionTexture is ignored");
-  if (gm.alphaMode != "OPAQUE")
-    ctx.warnOnce("alphaMode " + gm.alphaMode + " is ignored; surfaces are opaque");
+  if (gm.alphaMode == "MASK") {
+    m.alphaMask = true;
+    m.alphaCutoff = static_cast<float>(gm.alphaCutoff);
+    requireFinite(ctx, m.alphaCutoff, what, "alphaCutoff");
+    if (pbr.baseColorFactor.size() == 4) m.baseAlpha = static_cast<float>(pbr.baseColorFactor[3]);
+  } else if (gm.alphaMode != "OPAQUE") {
+    ctx.warnOnce("alphaMode " + gm.alphaMode + " is not supported; such surfaces are opaque");
+  }
 
   m.kind = chooseKind(ctx, m, what);
   return m;

@@ -47,13 +47,26 @@ Texture decodeImage(const Context& ctx, const tinygltf::Image& image, int index,
   };
   glm::dvec3 sum(0.0);
   for (size_t p = 0; p < pixels; ++p) {
-    // Grey (+alpha) images replicate their one colour channel; alpha is never used.
+    // Grey (+alpha) images replicate their one colour channel.
     vec3 rgb =
         channels >= 3 ? vec3(channel(p, 0), channel(p, 1), channel(p, 2)) : vec3(channel(p, 0));
     tex.texels[p] = rgb;
     sum += glm::dvec3(rgb);
   }
   tex.average = vec3(sum / static_cast<double>(pixels));
+  // Alpha is linear whatever the colour encoding (glTF: "the alpha channel is linear").
+  if (channels == 2 || channels == 4) {
+    std::vector<float> alpha(pixels);
+    bool opaque = true;
+    for (size_t p = 0; p < pixels; ++p) {
+      const size_t at = (p * channels + channels - 1) * bytesPerChannel;
+      uint16_t v = src[at];
+      if (bytesPerChannel == 2) std::memcpy(&v, src + at, 2);
+      alpha[p] = bytesPerChannel == 1 ? v / 255.f : v / 65535.f;
+      opaque = opaque && alpha[p] >= 1.f;
+    }
+    if (!opaque) tex.alpha = std::move(alpha);
+  }
   return tex;
 }
 

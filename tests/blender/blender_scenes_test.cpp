@@ -199,7 +199,7 @@ TEST_P(BlenderScenes, PhotonMethodsMatchCycles) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, BlenderScenes,
                          ::testing::Values("blender-lights", "blender-glass", "blender-textures",
-                                           "blender-environment"),
+                                           "blender-environment", "blender-materials"),
                          [](const auto& info) {
                            std::string n = info.param;
                            for (char& c : n)
@@ -254,6 +254,31 @@ TEST(BlenderTextures, TextureTransformVertexColoursAndNormalMapAreRead) {
   for (const Material& m : s.materials) transformed |= m.baseColorTexture.transformed;
   EXPECT_TRUE(transformed);
   EXPECT_EQ(s.colors.size(), s.positions.size());
+}
+
+// The exporter's alphaMode MASK (blend mode "Alpha Clip") and metallicRoughnessTexture reach
+// Quartet, and the cut-outs are where Cycles has them: with the mask ignored the plane is a
+// solid wall (no holes, no light pattern on the floor behind it) and the image is far off.
+TEST(BlenderMaterials, AlphaMaskAndMetallicRoughnessTextureAreRead) {
+  const BlenderScene& bs = blenderScene("blender-materials");
+  EXPECT_TRUE(bs.scene.effects.has(Effect::AlphaMask));
+  EXPECT_TRUE(bs.scene.effects.ignoredExtensions.empty());
+  int masked = 0, metallicRoughness = 0;
+  for (const Material& m : bs.scene.materials) {
+    masked += m.alphaMask && m.baseColorTexture.present() &&
+              !bs.scene.textures[m.baseColorTexture.texture].alpha.empty();
+    metallicRoughness += m.metallicRoughnessTexture.present();
+  }
+  EXPECT_EQ(masked, 1);
+  EXPECT_EQ(metallicRoughness, 1);
+  BlenderScene opaque("blender-materials", {});
+  for (Material& m : opaque.scene.materials) m.alphaMask = false;
+  opaque.scene.effects.mask &= ~static_cast<uint32_t>(Effect::AlphaMask);
+  opaque.bvh = std::make_unique<EmbreeBvh>(opaque.scene);
+  const double right = boxedRelMse(renderPt(bs), bs.cycles.rgb);
+  const double solid = boxedRelMse(renderPt(opaque), bs.cycles.rgb);
+  std::printf("boxed relMSE: mask %.5f, mask ignored %.5f\n", right, solid);
+  EXPECT_GT(solid, 5 * right);
 }
 
 // Lit by its world alone: the .glb has no light (it loads only with the environment given, and

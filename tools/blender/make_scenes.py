@@ -5,8 +5,9 @@
 #   blender -b --factory-startup --python tools/blender/make_scenes.py -- assets/blender [SCENE...] [SAMPLES]
 #
 # (Debian's blender 3.4.1; at 4096 samples on two cores about 2 minutes for the first three
-# scenes, 2 more for blender-environment.) Scene names after the directory rebuild only those scenes and update only their
-# entries in scenes.json, so the others' committed files are not churned, e.g.
+# scenes, 2 more for blender-environment, 1 for blender-materials.) Scene names after the
+# directory rebuild only those scenes and update only their entries in scenes.json, so the
+# others' committed files are not churned, e.g.
 #
 #   blender -b --factory-startup --python tools/blender/make_scenes.py -- assets/blender blender-environment
 #
@@ -24,6 +25,11 @@
 #   colour, D its distance), Cycles' Volume Absorption by exp(−density·(1 − C)·d); the exporter
 #   writes C and D = 1/density unchanged, so for the render C becomes 1 + ln C (C > 1/e), which
 #   makes the two coefficients equal.
+# - Alpha mask (blender-materials): the exporter writes blend mode Clip as alphaMode MASK with
+#   the alpha threshold as alphaCutoff; for the render a Principled node whose Alpha is linked
+#   becomes Mix(alpha; Transparent BSDF, the Diffuse BSDF), which with a binary alpha and Closest
+#   interpolation is the clip. A material marked "keep_principled" (the metallic-roughness
+#   textured sphere) keeps its Principled BSDF: the models differ there, the test checks less.
 # - Light reaching the camera only through glass from a delta light (a caustic of a point light)
 #   cannot be found by a path tracer, Cycles included: the glass scene is lit by an emitter.
 # - The environment scene's world is an equirectangular EXR the script writes itself (linear
@@ -132,6 +138,43 @@ def checker_image(name, n=8, size=64, a=(0.9, 0.9, 0.9), b=(0.1, 0.1, 0.1)):
     return img
 
 
+def holes_image(name, size=64, n=4, radius=5.5, a=(0.85, 0.25, 0.15), b=(0.15, 0.55, 0.75)):
+    """An RGBA base-colour texture: n × n cells of two colours, each with a circular hole of the
+    given radius in texels at its centre. The alpha is strictly binary: 0 in the holes, 1
+    elsewhere (hole texels keep their cell's colour, so no lookup mixes in a stray colour)."""
+    img = bpy.data.images.new(name, size, size, alpha=True)
+    img.alpha_mode = "STRAIGHT"
+    px = []
+    cell = size // n
+    for y in range(size):
+        for x in range(size):
+            c = a if ((x // cell) + (y // cell)) % 2 == 0 else b
+            dx, dy = x % cell + 0.5 - 0.5 * cell, y % cell + 0.5 - 0.5 * cell
+            px += [*c, 0.0 if dx * dx + dy * dy < radius * radius else 1.0]
+    img.pixels = px
+    img.file_format = "PNG"
+    img.pack()
+    return img
+
+
+def metallic_roughness_image(name, size=64, n=8):
+    """A glTF metallic-roughness texture (Non-Color): metallic (B) a checker of n × n cells of 0
+    and 1, roughness (G) 0.3 in the left half and 0.7 in the right, R (occlusion) 1."""
+    img = bpy.data.images.new(name, size, size, alpha=False)
+    img.colorspace_settings.name = "Non-Color"
+    px = []
+    cell = size // n
+    for y in range(size):
+        for x in range(size):
+            metallic = 1.0 if ((x // cell) + (y // cell)) % 2 == 0 else 0.0
+            roughness = 0.3 if x < size // 2 else 0.7
+            px += [1.0, roughness, metallic, 1.0]
+    img.pixels = px
+    img.file_format = "PNG"
+    img.pack()
+    return img
+
+
 def mesh_object(name, material, maker, location=(0, 0, 0), rotation=(0, 0, 0), scale=(1, 1, 1),
                 smooth=False):
     maker()
@@ -211,7 +254,7 @@ def cycles_closures_for_render():
             continue
         nodes, links = m.node_tree.nodes, m.node_tree.links
         p = nodes.get("Principled BSDF")
-        if p is None:
+        if p is None or m.get("keep_principled"):
             continue
         out = nodes["Material Output"]
         base_link = p.inputs["Base Color"].links[0].from_socket if p.inputs["Base Color"].links else None
@@ -239,6 +282,14 @@ def cycles_closures_for_render():
             links.new(bsdf.outputs["BSDF"], add.inputs[0])
             links.new(e.outputs["Emission"], add.inputs[1])
             shader = add.outputs["Shader"]
+        if p.inputs["Alpha"].links:  # alpha mask (binary alpha): transparent where alpha is 0
+            transparent = nodes.new("ShaderNodeBsdfTransparent")
+            transparent.inputs["Color"].default_value = (1.0, 1.0, 1.0, 1.0)
+            mix = nodes.new("ShaderNodeMixShader")
+            links.new(p.inputs["Alpha"].links[0].from_socket, mix.inputs["Fac"])
+            links.new(transparent.outputs["BSDF"], mix.inputs[1])
+            links.new(shader, mix.inputs[2])
+            shader = mix.outputs["Shader"]
         links.new(shader, out.inputs["Surface"])
         nodes.remove(p)
         for absorb in [n for n in nodes if n.bl_idname == "ShaderNodeVolumeAbsorption"]:
@@ -491,8 +542,51 @@ def environment_scene():
                             "rotationDegrees": rotation}}
 
 
+def materials_scene():
+    """An alpha-masked plane (alphaMode MASK, cutoff 0.5, double-sided) with a binary-alpha RGBA
+    texture of circular holes, standing on a diffuse floor before a diffuse wall, its holes
+    throwing a pattern of light into its shadow from a point light behind it; a small sphere
+    whose metallic and roughness come from a metallic-roughness texture (kept as Cycles'
+    Principled BSDF); an emitting box lights the front."""
+    reset()
+    floor_and_wall()
+    # The alpha mask: Principled with the texture's colour and alpha, blend mode Clip at 0.5,
+    # which the exporter writes as alphaMode MASK, alphaCutoff 0.5 and (backface culling off)
+    # doubleSided. For Cycles the closure replacement makes it Mix(alpha; Transparent, Diffuse).
+    cutout = principled("cutout", base=(1.0, 1.0, 1.0), roughness=1.0, texture=holes_image("holes"))
+    cutout.blend_method = "CLIP"
+    cutout.alpha_threshold = 0.5
+    cutout.use_backface_culling = False
+    cutout.shadow_method = "CLIP"
+    nodes = cutout.node_tree.nodes
+    tex = [n for n in nodes if n.bl_idname == "ShaderNodeTexImage"][0]  # Closest interpolation
+    cutout.node_tree.links.new(tex.outputs["Alpha"], nodes["Principled BSDF"].inputs["Alpha"])
+    mesh_object("cutout", cutout, lambda: bpy.ops.mesh.primitive_plane_add(size=1.5),
+                location=(-0.3, 0.5, 0.75), rotation=(math.radians(90), 0, 0))
+    # The metallic-roughness texture: Separate Color (RGB) of a Non-Color image, G → Roughness,
+    # B → Metallic, which the exporter writes as metallicRoughnessTexture. Cycles renders the
+    # Principled BSDF itself (multiscatter GGX, Burley diffuse): Quartet's model differs there.
+    metal = principled("textured-metal", base=(0.9, 0.65, 0.3), roughness=1.0, metallic=1.0)
+    metal["keep_principled"] = True
+    nodes, links = metal.node_tree.nodes, metal.node_tree.links
+    mr = nodes.new("ShaderNodeTexImage")
+    mr.image = metallic_roughness_image("metallic-roughness")
+    mr.interpolation = "Closest"
+    separate = nodes.new("ShaderNodeSeparateColor")
+    separate.mode = "RGB"
+    links.new(mr.outputs["Color"], separate.inputs["Color"])
+    links.new(separate.outputs["Green"], nodes["Principled BSDF"].inputs["Roughness"])
+    links.new(separate.outputs["Blue"], nodes["Principled BSDF"].inputs["Metallic"])
+    mesh_object("metal-sphere", metal, lambda: bpy.ops.mesh.primitive_uv_sphere_add(
+        radius=0.35, segments=48, ring_count=24), location=(1.5, -0.3, 0.35), smooth=True)
+    emitter_box("panel", location=(0.3, -1.2, 3.0), size=(1.0, 0.5, 0.05), strength=20.0)
+    point_light("point", (-1.2, 1.6, 3.5), 300.0)
+    camera((0.0, -5.0, 2.2), (0.0, 0.5, 0.6))
+
+
 SCENES = {"blender-lights": lights_scene, "blender-glass": glass_scene,
-          "blender-textures": textures_scene, "blender-environment": environment_scene}
+          "blender-textures": textures_scene, "blender-environment": environment_scene,
+          "blender-materials": materials_scene}
 unknown = [n for n in ONLY if n not in SCENES]
 if unknown:
     sys.exit("unknown scene(s) %s; the scenes are %s" % (", ".join(unknown), ", ".join(SCENES)))
