@@ -58,6 +58,7 @@ struct Options {
   std::vector<std::string> gatherScenes{"assets/hard/glass-mirror-room.gltf"};
   std::vector<int> gatherSizes{128, 512, 1024};
   EnvironmentOptions environment;  // lights every scene of the run (references must match)
+  std::string effectScenes = "assets/blender";
 };
 
 int fail(const std::string& message) {
@@ -248,10 +249,14 @@ int main(int argc, char** argv) {
                  "iteration's light-pass cost per path at each --gather-sizes (none: skipped)")
       ->delimiter(',')
       ->capture_default_str();
-  addEnvironmentOptions(app, o.environment);
   app.add_option("--gather-sizes", o.gatherSizes, "square image sizes of the gather-scaling runs")
       ->delimiter(',')
       ->capture_default_str();
+  app.add_option("--effect-scenes", o.effectScenes,
+                 "folder of the Blender scenes whose effects' costs are measured (each with and "
+                 "without its effect, pt and sppm; empty: skipped)")
+      ->capture_default_str();
+  addEnvironmentOptions(app, o.environment);
   if (std::optional<int> code = quartet::parseCommandLine(app, argc, argv, "quartet-bench"))
     return *code;
   if (std::string problem = checkOptions(o); !problem.empty()) return fail(problem);
@@ -301,6 +306,7 @@ int main(int argc, char** argv) {
       for (const std::string& scene : o.gatherScenes)
         po.gatherScenes.push_back(scenePath(o, scene));
       po.gatherSizes = o.gatherSizes;
+      po.effectScenes = o.effectScenes;
       po.quiet = o.quiet;
       performance = measurePerformance(po);
     }

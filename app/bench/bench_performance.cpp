@@ -72,6 +72,17 @@ std::string fixed(const char* pattern, double v) {
   return buffer;
 }
 
+// The timed runs' settings: the bench's size, depth, photons and seeding, for every method.
+RunSettings runSettingsOf(const PerformanceOptions& o) {
+  RunSettings base;
+  base.width = o.width;
+  base.height = o.height;
+  base.maxDepth = o.maxDepth;
+  base.photons = o.photons;
+  base.seedCandidates = o.seedCandidates;
+  return base;
+}
+
 void measureMemory(const PerformanceOptions& o, const std::vector<std::string>& methods,
                    std::vector<PerformanceRow>& rows) {
   if (o.memorySizes.empty()) return;
@@ -162,30 +173,135 @@ void measureScene(const PerformanceOptions& o, const fs::path& path,
   for (const auto& [method, t] :
        {std::pair{"embree-raw", rays.rawEmbree}, std::pair{"pt", rays.pathTracer},
         std::pair{"pt-generic", rays.genericKernel}})
-    rows.push_back({PerformanceKind::Rays, name, method, 1, o.width, o.height, t.steps, t.count,
-                    "rays", t.wallSeconds, t.cpuSeconds, 0});
+    rows.push_back({PerformanceKind::Rays,
+                    name,
+                    method,
+                    1,
+                    o.width,
+                    o.height,
+                    t.steps,
+                    t.count,
+                    "rays",
+                    t.wallSeconds,
+                    t.cpuSeconds,
+                    0,
+                    0,
+                    {}});
   note(o, name + " rays: path tracer " + fixed("%.2f", rays.pathTracer.perCpuSecond() * 1e-6) +
               " Mrays/s, raw Embree " + fixed("%.2f", rays.rawEmbree.perCpuSecond() * 1e-6) +
               " Mrays/s per CPU-second");
 
-  RunSettings base;
-  base.width = o.width;
-  base.height = o.height;
-  base.maxDepth = o.maxDepth;
-  base.photons = o.photons;
-  base.seedCandidates = o.seedCandidates;
+  const RunSettings base = runSettingsOf(o);
   std::vector<MethodProbe> probes;
   for (const std::string& m : methods)
     for (int t : kScalingThreads) probes.push_back({m, t});
   for (const MethodThroughput& m :
        measureMethodThroughput(scene, bvh, camera, base, probes, share(seconds * 2.0 / 3.0))) {
     const ProbeTiming& t = m.timing;
-    rows.push_back({PerformanceKind::Throughput, name, m.probe.method, m.probe.threads, o.width,
-                    o.height, t.steps, t.count,
-                    m.probe.method == "pt" ? "camera_paths" : "light_paths", t.wallSeconds,
-                    t.cpuSeconds, 0});
+    rows.push_back({PerformanceKind::Throughput,
+                    name,
+                    m.probe.method,
+                    m.probe.threads,
+                    o.width,
+                    o.height,
+                    t.steps,
+                    t.count,
+                    m.probe.method == "pt" ? "camera_paths" : "light_paths",
+                    t.wallSeconds,
+                    t.cpuSeconds,
+                    0,
+                    0,
+                    {}});
     note(o, name + " " + m.probe.method + " " + std::to_string(m.probe.threads) +
                 " thread(s): " + fixed("%.3g", t.perWallSecond() * 1e-6) + " Mpaths/s");
+  }
+}
+
+// One effect, a Blender scene that calls for it, and how to strip it from a copy of the scene
+// (the stripped copy renders another image; what is compared is the cost of a path).
+struct EffectCase {
+  Effect effect;
+  const char* scene;
+  bool environment;  // lit by blender-environment's map too (the effect is the environment)
+  void (*strip)(Scene&);
+};
+
+void stripEffectBit(Scene& s, Effect e) {
+  s.effects.mask &= ~static_cast<uint32_t>(e);
+}
+
+const EffectCase kEffectCases[] = {
+    {Effect::AlphaMask, "blender-materials.glb", false,
+     [](Scene& s) {
+       for (Material& m : s.materials) m.alphaMask = false;
+       stripEffectBit(s, Effect::AlphaMask);
+     }},
+    {Effect::Textures, "blender-textures.glb", false,
+     [](Scene& s) {
+       for (Material& m : s.materials) m.baseColorTexture.texture = -1;
+       for (Material& m : s.materials) m.metallicRoughnessTexture.texture = -1;
+       stripEffectBit(s, Effect::Textures);
+     }},
+    {Effect::NormalMaps, "blender-textures.glb", false,
+     [](Scene& s) {
+       for (Material& m : s.materials) m.normalTexture.texture = -1;
+       stripEffectBit(s, Effect::NormalMaps);
+     }},
+    {Effect::VertexColors, "blender-textures.glb", false,
+     [](Scene& s) {
+       s.colors.clear();
+       stripEffectBit(s, Effect::VertexColors);
+     }},
+    {Effect::Absorption, "blender-glass.glb", false,
+     [](Scene& s) {
+       for (Material& m : s.materials) m.attenuationDistance = kInfinity;
+       stripEffectBit(s, Effect::Absorption);
+     }},
+    {Effect::EnvironmentLight, "blender-lights.glb", true,
+     [](Scene& s) { setEnvironment(s, EnvironmentSettings{}); }},
+};
+
+void measureEffects(const PerformanceOptions& o, double seconds,
+                    std::vector<PerformanceRow>& rows) {
+  if (o.effectScenes.empty()) return;
+  std::vector<const EffectCase*> cases;
+  for (const EffectCase& c : kEffectCases)
+    if (fs::exists(o.effectScenes / c.scene))
+      cases.push_back(&c);
+    else
+      note(o,
+           (o.effectScenes / c.scene).string() + " not found: no cost for " + effectName(c.effect));
+  const RunSettings base = runSettingsOf(o);
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const EffectCase& c = *cases[k];
+    EnvironmentSettings world;
+    if (c.environment) world.file = o.effectScenes / "blender-environment.world.exr";
+    const Scene with = loadGltfScene((o.effectScenes / c.scene).string(), world);
+    if (!with.effects.has(c.effect))
+      throw std::runtime_error((o.effectScenes / c.scene).string() + " does not use " +
+                               effectName(c.effect));
+    Scene without = with;
+    c.strip(without);
+    const Camera camera = selectCamera(with, "", nullptr);
+    const EmbreeBvh bvhWith(with), bvhWithout(without);
+    std::vector<SceneProbe> sides;
+    for (const char* method : {"pt", "sppm"}) {
+      sides.push_back({&with, &bvhWith, &camera, {method, 1}});
+      sides.push_back({&without, &bvhWithout, &camera, {method, 1}});
+    }
+    const double left = seconds / static_cast<double>(cases.size());
+    const std::vector<ProbeTiming> t = measureSceneThroughput(base, sides, share(left));
+    const std::string scene = fs::path(c.scene).stem().string();
+    for (std::size_t i = 0; i < sides.size(); ++i) {
+      const std::string& method = sides[i].probe.method;
+      rows.push_back({i % 2 == 0 ? PerformanceKind::EffectOn : PerformanceKind::EffectOff, scene,
+                      method, 1, o.width, o.height, t[i].steps, t[i].count,
+                      method == "pt" ? "camera_paths" : "light_paths", t[i].wallSeconds,
+                      t[i].cpuSeconds, 0, 0, effectName(c.effect)});
+    }
+    note(o, std::string(effectName(c.effect)) + " on " + scene + ": pt " +
+                fixed("%.3g", t[0].perCpuSecond()) + " vs " + fixed("%.3g", t[1].perCpuSecond()) +
+                " paths per CPU-second without it");
   }
 }
 
@@ -208,6 +324,7 @@ PerformanceOutcome measurePerformance(const PerformanceOptions& o) {
   // least half of it, or their few rounds would say little. What each scene overran or left is
   // passed on to the scenes after it.
   const double end = std::max(o.budgetSeconds, wallSeconds() - start + o.budgetSeconds / 2.0);
+  measureEffects(o, (end - (wallSeconds() - start)) / 6.0, out.rows);
   for (std::size_t k = 0; k < o.scenes.size(); ++k) {
     const double left = end - (wallSeconds() - start);
     measureScene(o, o.scenes[k], methods, left / static_cast<double>(o.scenes.size() - k),

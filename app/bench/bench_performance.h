@@ -25,6 +25,9 @@ struct PerformanceOptions {
   // Light-pass cost per path against image size (square), sppm, 2 threads, on these scenes.
   std::vector<std::filesystem::path> gatherScenes;
   std::vector<int> gatherSizes{128, 512, 1024};
+  // Cost of each effect (issue 12): scenes of this folder (the Blender scenes) with one effect and
+  // without it; empty: not measured. Missing files are skipped with a note.
+  std::filesystem::path effectScenes = "assets/blender";
   std::filesystem::path renderExecutable;  // quartet-render, for the memory runs
   bool quiet = false;
 };
@@ -35,11 +38,11 @@ struct PerformanceOutcome {
 };
 
 // Memory and gather runs first (a fixed amount of work), then what they left of the budget, but at
-// least half of it, split evenly over the scenes: a third to rays per second and two thirds to
-// paths per second. The section thus takes max(budget, memory runs + budget / 2). Each timed
-// measurement runs at least one round, so a tiny budget is overrun rather than left without
-// figures.
-// Throws std::runtime_error (one line) when a measurement cannot run.
+// least half of it: a sixth to the effects' costs, the rest split evenly over the scenes, a third
+// to rays per second and two thirds to paths per second. The section thus takes max(budget, memory
+// runs + budget / 2). Each timed measurement runs at least one round, so a tiny budget is overrun
+// rather than left without figures. Throws std::runtime_error (one line) when a measurement cannot
+// run.
 PerformanceOutcome measurePerformance(const PerformanceOptions& options);
 
 }  // namespace quartet

@@ -1,5 +1,7 @@
 #include "bench/performance_report.h"
 
+#include <cmath>
+
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -236,6 +238,40 @@ std::string gatherSection(const std::vector<const PerformanceRow*>& rows) {
   return md;
 }
 
+// Paths per CPU-second with each effect and without it (the same scene, that effect stripped),
+// interleaved: the ratio is what a scene pays for calling for the effect.
+std::string effectSection(const std::vector<const PerformanceRow*>& on,
+                          const std::vector<const PerformanceRow*>& off) {
+  std::string md =
+      "\n### Cost of each effect\n\nPaths per CPU-second on a scene that uses the effect and "
+      "on the same scene with it stripped (1 thread, interleaved); cost = how much longer a "
+      "path takes with it (noise on shared cores is a few percent either way, and the stripped "
+      "scene's paths differ — other albedo, no holes — so a small negative cost is no gain). "
+      "A scene without "
+      "the effect pays at most a branch for it: absorption is compiled out of the kernels, the "
+      "alpha-mask filter is not installed, an environment is a null pointer.\n\n| effect | scene | "
+      "method | paths/s with | "
+      "paths/s without | cost |\n|---|---|---|---|---|---|\n";
+  auto rate = [](const PerformanceRow& r) {
+    const double seconds = r.cpuSeconds > 0.0 ? r.cpuSeconds : r.wallSeconds;
+    return seconds > 0.0 ? static_cast<double>(r.count) / seconds : 0.0;
+  };
+  for (const PerformanceRow* with : on) {
+    const PerformanceRow* without = nullptr;
+    for (const PerformanceRow* r : off)
+      if (r->effect == with->effect && r->scene == with->scene && r->method == with->method)
+        without = r;
+    md += "| " + with->effect + " | " + with->scene + " | " + with->method + " |";
+    addCell(md, format("%.3g", rate(*with)));
+    addCell(md, without ? format("%.3g", rate(*without)) : std::string("–"));
+    const double cost =
+        without && rate(*with) > 0.0 ? rate(*without) / rate(*with) - 1.0 : std::nan("");
+    addCell(md, std::isfinite(cost) ? format("%+.0f%%", 100.0 * cost) : std::string("–"));
+    md += '\n';
+  }
+  return md;
+}
+
 }  // namespace
 
 std::string formatPerformanceReport(const std::vector<PerformanceRow>& rows,
@@ -257,6 +293,8 @@ std::string formatPerformanceReport(const std::vector<PerformanceRow>& rows,
   }
   if (const auto gather = ofKind(rows, PerformanceKind::Gather); !gather.empty())
     md += gatherSection(gather);
+  if (const auto on = ofKind(rows, PerformanceKind::EffectOn); !on.empty())
+    md += effectSection(on, ofKind(rows, PerformanceKind::EffectOff));
   if (const auto memory = ofKind(rows, PerformanceKind::Memory); !memory.empty())
     md += memorySection(memory);
   return md;

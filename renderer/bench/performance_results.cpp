@@ -11,6 +11,10 @@ namespace quartet {
 
 const char* const kPerformanceCsvHeader =
     "kind,scene,method,threads,width,height,steps,count,unit,wall_seconds,cpu_seconds,"
+    "peak_rss_bytes,deposits,effect";
+// Before the effect rows: read, with no effect.
+constexpr const char* kPerformanceCsvHeader13 =
+    "kind,scene,method,threads,width,height,steps,count,unit,wall_seconds,cpu_seconds,"
     "peak_rss_bytes,deposits";
 // Before the gather rows: read, with deposits 0.
 constexpr const char* kPerformanceCsvHeader12 =
@@ -27,6 +31,10 @@ const char* performanceKindName(PerformanceKind kind) {
       return "memory";
     case PerformanceKind::Gather:
       return "gather";
+    case PerformanceKind::EffectOn:
+      return "effect_on";
+    case PerformanceKind::EffectOff:
+      return "effect_off";
   }
   return "?";
 }
@@ -51,8 +59,9 @@ T parseNumber(const std::string& field, const char* column, const std::string& w
 }
 
 PerformanceKind parseKind(const std::string& field, const std::string& where) {
-  for (PerformanceKind k : {PerformanceKind::Rays, PerformanceKind::Throughput,
-                            PerformanceKind::Memory, PerformanceKind::Gather})
+  for (PerformanceKind k :
+       {PerformanceKind::Rays, PerformanceKind::Throughput, PerformanceKind::Memory,
+        PerformanceKind::Gather, PerformanceKind::EffectOn, PerformanceKind::EffectOff})
     if (field == performanceKindName(k)) return k;
   throw std::runtime_error(where + ": unknown kind '" + field + "'");
 }
@@ -67,7 +76,7 @@ std::string formatPerformanceCsv(const std::vector<PerformanceRow>& rows) {
            ',' + std::to_string(r.height) + ',' + std::to_string(r.steps) + ',' +
            std::to_string(r.count) + ',' + csvEscape(r.unit) + ',' + number(r.wallSeconds) + ',' +
            number(r.cpuSeconds) + ',' + std::to_string(r.peakRssBytes) + ',' +
-           std::to_string(r.deposits) + '\n';
+           std::to_string(r.deposits) + ',' + csvEscape(r.effect) + '\n';
   return csv;
 }
 
@@ -100,9 +109,13 @@ std::vector<PerformanceRow> parsePerformanceCsv(const std::string& text,
                                                 const std::string& source) {
   std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line) || (line != kPerformanceCsvHeader && line != kPerformanceCsvHeader12))
+  if (!std::getline(in, line) ||
+      (line != kPerformanceCsvHeader && line != kPerformanceCsvHeader13 &&
+       line != kPerformanceCsvHeader12))
     throw std::runtime_error(source + ": line 1: not a performance.csv header");
-  const size_t columns = line == kPerformanceCsvHeader ? 13 : 12;
+  const size_t columns = line == kPerformanceCsvHeader     ? 14
+                         : line == kPerformanceCsvHeader13 ? 13
+                                                           : 12;
   std::vector<PerformanceRow> rows;
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.empty()) continue;
@@ -124,7 +137,8 @@ std::vector<PerformanceRow> parsePerformanceCsv(const std::string& text,
     r.wallSeconds = parseNumber<double>(f[9], "wall_seconds", where);
     r.cpuSeconds = parseNumber<double>(f[10], "cpu_seconds", where);
     r.peakRssBytes = parseNumber<uint64_t>(f[11], "peak_rss_bytes", where);
-    if (columns == 13) r.deposits = parseNumber<uint64_t>(f[12], "deposits", where);
+    if (columns >= 13) r.deposits = parseNumber<uint64_t>(f[12], "deposits", where);
+    if (columns >= 14) r.effect = f[13];
     rows.push_back(r);
   }
   return rows;

@@ -11,7 +11,9 @@ namespace quartet {
 // Gather: one sppm iteration's light pass at one image size (issue 11: its cost per path must
 // follow the deposits per path, not the image size); count = light paths, deposits = their
 // deposits, wallSeconds = the light pass.
-enum class PerformanceKind { Rays, Throughput, Memory, Gather };
+// EffectOn / EffectOff: one method's paths on a scene that uses `effect` and on the same scene
+// with that effect stripped (issue 12: what each effect costs the scenes that call for it).
+enum class PerformanceKind { Rays, Throughput, Memory, Gather, EffectOn, EffectOff };
 
 struct PerformanceRow {
   PerformanceKind kind = PerformanceKind::Throughput;
@@ -26,6 +28,7 @@ struct PerformanceRow {
   double cpuSeconds = 0.0;    // memory rows: 0 (the child's CPU time is not taken)
   uint64_t peakRssBytes = 0;  // memory rows only
   uint64_t deposits = 0;      // gather rows only
+  std::string effect;         // effect rows only: Effects' name ("alpha-mask", ...)
 };
 
 const char* performanceKindName(PerformanceKind kind);

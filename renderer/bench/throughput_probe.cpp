@@ -153,24 +153,32 @@ RayThroughput measureRayThroughput(const Scene& scene, const EmbreeBvh& bvh, con
   return RayThroughput{t[0], t[1], t[2]};
 }
 
-std::vector<MethodThroughput> measureMethodThroughput(const Scene& scene, const EmbreeBvh& bvh,
-                                                      const Camera& camera, const RunSettings& base,
-                                                      const std::vector<MethodProbe>& probes,
-                                                      const InterleaveBudget& budget) {
+std::vector<ProbeTiming> measureSceneThroughput(const RunSettings& base,
+                                                const std::vector<SceneProbe>& probes,
+                                                const InterleaveBudget& budget) {
   std::vector<std::unique_ptr<ProgressiveRun>> runs;
   std::vector<Side> sides;
-  for (const MethodProbe& p : probes) {
+  for (const SceneProbe& p : probes) {
     RunSettings s = base;
-    s.method = p.method;
-    s.threads = p.threads;
-    runs.push_back(std::make_unique<ProgressiveRun>(scene, bvh, camera, s));
+    s.method = p.probe.method;
+    s.threads = p.probe.threads;
+    runs.push_back(std::make_unique<ProgressiveRun>(*p.scene, *p.bvh, *p.camera, s));
     sides.push_back([run = runs.back().get()] {
       const uint64_t before = run->paths();
       run->step();
       return run->paths() - before;
     });
   }
-  const std::vector<ProbeTiming> t = interleave(sides, budget);
+  return interleave(sides, budget);
+}
+
+std::vector<MethodThroughput> measureMethodThroughput(const Scene& scene, const EmbreeBvh& bvh,
+                                                      const Camera& camera, const RunSettings& base,
+                                                      const std::vector<MethodProbe>& probes,
+                                                      const InterleaveBudget& budget) {
+  std::vector<SceneProbe> sides;
+  for (const MethodProbe& p : probes) sides.push_back({&scene, &bvh, &camera, p});
+  const std::vector<ProbeTiming> t = measureSceneThroughput(base, sides, budget);
   std::vector<MethodThroughput> out;
   for (std::size_t k = 0; k < probes.size(); ++k) out.push_back({probes[k], t[k]});
   return out;

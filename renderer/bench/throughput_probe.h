@@ -72,4 +72,16 @@ std::vector<MethodThroughput> measureMethodThroughput(const Scene& scene, const 
                                                       const std::vector<MethodProbe>& probes,
                                                       const InterleaveBudget& budget);
 
+// The same for sides that may each render another scene (the bench's effect costs: a scene and
+// its copy with one effect stripped), interleaved alike; timings in the order of `sides`.
+struct SceneProbe {
+  const Scene* scene = nullptr;
+  const EmbreeBvh* bvh = nullptr;
+  const Camera* camera = nullptr;
+  MethodProbe probe;
+};
+std::vector<ProbeTiming> measureSceneThroughput(const RunSettings& base,
+                                                const std::vector<SceneProbe>& sides,
+                                                const InterleaveBudget& budget);
+
 }  // namespace quartet

@@ -130,10 +130,6 @@ Material convertMaterial(Context& ctx, const tinygltf::Material& gm, int index) 
     m.normalTexture = textureSlotFor(ctx, normal, what + " normalTexture", false);
     m.normalScale = static_cast<float>(gm.normalTexture.scale);
     requireFinite(ctx, m.normalScale, what, "normalTexture.scale");
-    if (m.normalTexture.present() && m.normalTexture.transformed)
-      ctx.warnOnce(
-          "KHR_texture_transform on a normal texture moves its lookup but does not rotate its "
-          "tangent frame");
   }
   if (gm.occlusionTexture.index >= 0) ctx.warnOnce("occlusionTexture is ignored");
   if (gm.alphaMode == "MASK") {

@@ -1,9 +1,10 @@
 #pragma once
 // glTF normal textures: a tangent-space normal per texel (RGB = (n + 1)/2, +X along increasing
 // u, +Y towards decreasing v — "up" in the image, glTF's v running down — and +Z the surface
-// normal). The tangent frame comes from the triangle's texture coordinates (dp/du and −dp/dv,
-// made orthonormal to the interpolated normal), which agrees with MikkTSpace on the flat and
-// smoothly parameterized surfaces exporters write and keeps mirrored UVs the right way round.
+// normal). The tangent frame comes from the triangle's texture coordinates as the map reads them
+// (after KHR_texture_transform: dp/du' and −dp/dv', made orthonormal to the interpolated normal),
+// which agrees with MikkTSpace on the flat and smoothly parameterized surfaces exporters write and
+// keeps mirrored UVs the right way round.
 #include <cmath>
 
 #include "material/material.h"
@@ -22,7 +23,14 @@ inline vec3 normalMapped(const Scene& scene, const Material& m, uvec3 tri, vec3 
   const std::vector<vec2>& uvs = slot.texCoord == 1 ? scene.uv1 : scene.uv0;
   const vec3 dp1 = scene.positions[tri.y] - scene.positions[tri.x];
   const vec3 dp2 = scene.positions[tri.z] - scene.positions[tri.x];
-  const vec2 duv1 = uvs[tri.y] - uvs[tri.x], duv2 = uvs[tri.z] - uvs[tri.x];
+  // The frame of the coordinates the map is looked up at: under KHR_texture_transform the
+  // image's +x and "up" turn, scale and mirror with it on the surface, and so do its normals
+  // (the offset cancels in the differences).
+  auto lookupSpace = [&](vec2 d) {
+    return slot.transformed ? vec2(glm::dot(slot.row0, d), glm::dot(slot.row1, d)) : d;
+  };
+  const vec2 duv1 = lookupSpace(uvs[tri.y] - uvs[tri.x]);
+  const vec2 duv2 = lookupSpace(uvs[tri.z] - uvs[tri.x]);
   const float det = duv1.x * duv2.y - duv1.y * duv2.x;
   if (!(std::fabs(det) > 1e-12f)) return ns;
   const vec3 dpdu = (dp1 * duv2.y - dp2 * duv1.y) / det;

@@ -8,7 +8,7 @@ namespace {
 constexpr uint64_t kMiB = 1048576;
 
 PerformanceRow rays(const std::string& method, uint64_t count, double cpu, double wall) {
-  return {PerformanceKind::Rays, "box", method, 1, 64, 64, 4, count, "rays", wall, cpu, 0};
+  return {PerformanceKind::Rays, "box", method, 1, 64, 64, 4, count, "rays", wall, cpu, 0, 0, {}};
 }
 PerformanceRow paths(const std::string& method, int threads, uint64_t count, double wall) {
   return {PerformanceKind::Throughput,
@@ -22,10 +22,12 @@ PerformanceRow paths(const std::string& method, int threads, uint64_t count, dou
           method == "pt" ? "camera_paths" : "light_paths",
           wall,
           wall * threads,
-          0};
+          0,
+          0,
+          {}};
 }
 PerformanceRow memory(const std::string& method, int size, uint64_t bytes) {
-  return {PerformanceKind::Memory, "box", method, 0, size, size, 1, 0, "", 1.0, 0.0, bytes};
+  return {PerformanceKind::Memory, "box", method, 0, size, size, 1, 0, "", 1.0, 0.0, bytes, 0, {}};
 }
 
 bool contains(const std::string& text, const std::string& part) {
@@ -108,9 +110,33 @@ namespace {
 
 PerformanceRow gather(int size, uint64_t paths, uint64_t deposits, double seconds) {
   PerformanceRow r{PerformanceKind::Gather, "room",  "sppm", 2, size, size, 1, paths,
-                   "light_paths",           seconds, 0.0,    0};
+                   "light_paths",           seconds, 0.0,    0, 0,    {}};
   r.deposits = deposits;
   return r;
+}
+
+// The effect table: paths per CPU-second with and without, and the cost as their ratio − 1.
+TEST(PerformanceReport, EffectCostIsTheRateWithoutOverTheRateWith) {
+  PerformanceRow on{PerformanceKind::EffectOn,
+                    "leaves",
+                    "pt",
+                    1,
+                    64,
+                    64,
+                    3,
+                    1000,
+                    "camera_paths",
+                    1.0,
+                    2.0,
+                    0,
+                    0,
+                    "alpha-mask"};
+  PerformanceRow off = on;
+  off.kind = PerformanceKind::EffectOff;
+  off.count = 1300;  // 650 paths/s against 500: the mask costs 30%
+  const std::string md = formatPerformanceReport({on, off}, PerformanceContext{});
+  EXPECT_TRUE(contains(md, "### Cost of each effect")) << md;
+  EXPECT_TRUE(contains(md, "| alpha-mask | leaves | pt | 500 | 650 | +30% |")) << md;
 }
 
 // The growth column: (cost per path ÷ the smallest size's) ÷ (deposits per path ÷ the

@@ -19,16 +19,80 @@ std::string errorOf(const std::function<void()>& f) {
 
 std::vector<PerformanceRow> sampleRows() {
   return {
-      {PerformanceKind::Rays, "cornell-box", "embree-raw", 1, 128, 128, 9, 737280, "rays", 0.1,
-       1.0 / 3.0, 0},
-      {PerformanceKind::Throughput, "odd, \"quoted\" name", "fourchain", 2, 128, 96, 12, 3600036,
-       "light_paths", 2.718281828459045, 5.4365636569180902, 0},
-      {PerformanceKind::Throughput, "cornell-box", "pt", 1, 128, 128, 40, 655360, "camera_paths",
-       1e-9, 1e300, 0},
-      {PerformanceKind::Memory, "cornell-box", "sppm", 0, 1024, 1024, 1, 0, "", 14.57, 0.0,
-       1135599616},
-      {PerformanceKind::Gather, "glass-mirror-room", "sppm", 2, 1024, 1024, 1, 100000,
-       "light_paths", 1.4, 0.0, 0, 5244000},
+      {PerformanceKind::Rays,
+       "cornell-box",
+       "embree-raw",
+       1,
+       128,
+       128,
+       9,
+       737280,
+       "rays",
+       0.1,
+       1.0 / 3.0,
+       0,
+       0,
+       {}},
+      {PerformanceKind::Throughput,
+       "odd, \"quoted\" name",
+       "fourchain",
+       2,
+       128,
+       96,
+       12,
+       3600036,
+       "light_paths",
+       2.718281828459045,
+       5.4365636569180902,
+       0,
+       0,
+       {}},
+      {PerformanceKind::Throughput,
+       "cornell-box",
+       "pt",
+       1,
+       128,
+       128,
+       40,
+       655360,
+       "camera_paths",
+       1e-9,
+       1e300,
+       0,
+       0,
+       {}},
+      {PerformanceKind::Memory,
+       "cornell-box",
+       "sppm",
+       0,
+       1024,
+       1024,
+       1,
+       0,
+       "",
+       14.57,
+       0.0,
+       1135599616,
+       0,
+       {}},
+      {PerformanceKind::Gather,
+       "glass-mirror-room",
+       "sppm",
+       2,
+       1024,
+       1024,
+       1,
+       100000,
+       "light_paths",
+       1.4,
+       0.0,
+       0,
+       5244000,
+       {}},
+      {PerformanceKind::EffectOn, "blender-materials", "pt", 1, 128, 128, 3, 49152, "camera_paths",
+       0.9, 0.85, 0, 0, "alpha-mask"},
+      {PerformanceKind::EffectOff, "blender-materials", "pt", 1, 128, 128, 3, 52000, "camera_paths",
+       0.9, 0.88, 0, 0, "alpha-mask"},
   };
 }
 
@@ -36,8 +100,8 @@ TEST(PerformanceCsv, HeaderAndOneLinePerRow) {
   const std::string csv = formatPerformanceCsv(sampleRows());
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "kind,scene,method,threads,width,height,steps,count,unit,wall_seconds,cpu_seconds,"
-            "peak_rss_bytes,deposits");
-  EXPECT_NE(csv.find("\nmemory,cornell-box,sppm,0,1024,1024,1,0,,14.57,0,1135599616,0\n"),
+            "peak_rss_bytes,deposits,effect");
+  EXPECT_NE(csv.find("\nmemory,cornell-box,sppm,0,1024,1024,1,0,,14.57,0,1135599616,0,\n"),
             std::string::npos)
       << csv;
   EXPECT_NE(csv.find("\nthroughput,\"odd, \"\"quoted\"\" name\",fourchain,2,128,96,12,"),
@@ -67,7 +131,19 @@ TEST(PerformanceCsv, RoundTripsEveryField) {
     EXPECT_EQ(back[k].cpuSeconds, rows[k].cpuSeconds);
     EXPECT_EQ(back[k].peakRssBytes, rows[k].peakRssBytes);
     EXPECT_EQ(back[k].deposits, rows[k].deposits);
+    EXPECT_EQ(back[k].effect, rows[k].effect);
   }
+}
+
+// A performance.csv written before the effect column still reads, with no effect.
+TEST(PerformanceCsv, ReadsTheThirteenColumnFormat) {
+  const std::string old =
+      "kind,scene,method,threads,width,height,steps,count,unit,wall_seconds,cpu_seconds,"
+      "peak_rss_bytes,deposits\ngather,room,sppm,2,128,128,1,10,light_paths,1.5,0,0,60\n";
+  const std::vector<PerformanceRow> rows = parsePerformanceCsv(old, "old.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].deposits, 60u);
+  EXPECT_TRUE(rows[0].effect.empty());
 }
 
 // A performance.csv written before the deposits column still reads, with deposits 0.
@@ -91,12 +167,12 @@ TEST(PerformanceCsv, MalformedInputNamesFileAndLine) {
     std::string text, expected;
   } cases[] = {
       {"kind,scene\n", "p.csv: line 1: "},
-      {header + "rays,a,b,1,2,3,4,5,rays,0.5,0.5,0\n", "p.csv: line 2: 12 fields, expected 13"},
-      {header + "\nrays,a,b,x,2,3,4,5,rays,0.5,0.5,0,0\n", "p.csv: line 3: threads 'x'"},
-      {header + "rays,a,b,1,2,3,4,5,rays,0.5s,0.5,0,0\n", "p.csv: line 2: wall_seconds '0.5s'"},
-      {header + "rays,a,b,1,2,3,-4,5,rays,0.5,0.5,0,0\n", "p.csv: line 2: steps '-4'"},
-      {header + "speed,a,b,1,2,3,4,5,rays,0.5,0.5,0,0\n", "p.csv: line 2: unknown kind 'speed'"},
-      {header + "rays,a,b,1,2,3,4,5,rays,0.5,0.5,0,x\n", "p.csv: line 2: deposits 'x'"},
+      {header + "rays,a,b,1,2,3,4,5,rays,0.5,0.5,0,0\n", "p.csv: line 2: 13 fields, expected 14"},
+      {header + "\nrays,a,b,x,2,3,4,5,rays,0.5,0.5,0,0,\n", "p.csv: line 3: threads 'x'"},
+      {header + "rays,a,b,1,2,3,4,5,rays,0.5s,0.5,0,0,\n", "p.csv: line 2: wall_seconds '0.5s'"},
+      {header + "rays,a,b,1,2,3,-4,5,rays,0.5,0.5,0,0,\n", "p.csv: line 2: steps '-4'"},
+      {header + "speed,a,b,1,2,3,4,5,rays,0.5,0.5,0,0,\n", "p.csv: line 2: unknown kind 'speed'"},
+      {header + "rays,a,b,1,2,3,4,5,rays,0.5,0.5,0,x,\n", "p.csv: line 2: deposits 'x'"},
   };
   for (const auto& c : cases) {
     const std::string e = errorOf([&] { parsePerformanceCsv(c.text, "p.csv"); });

@@ -15,15 +15,20 @@ using json = nlohmann::json;
 
 // A unit quad in z = 0 facing +z with the given corner uvs, and a 1 × 1 normal texture holding
 // the tangent-space normal n (8 bits per channel).
-Scene quadWithNormalMap(const std::vector<vec2>& uvs, vec3 n, double scale,
-                        const std::string& name) {
+Scene quadWithNormalMap(const std::vector<vec2>& uvs, vec3 n, double scale, const std::string& name,
+                        const json& transform = nullptr) {
   test::GltfBuilder b = test::litBuilder();
   auto code = [](float v) { return static_cast<uint16_t>(std::lround((v + 1.f) * 0.5f * 255.f)); };
   const auto png = test::encodePng(1, 1, 3, 8, {code(n.x), code(n.y), code(n.z)});
   const int image = b.add("images", {{"uri", "data:image/png;base64," + test::base64Encode(png)}});
   const int texture = b.add("textures", {{"source", image}});
-  const int material = b.addMaterial({{"normalTexture", {{"index", texture}, {"scale", scale}}},
-                                      {"pbrMetallicRoughness", {{"metallicFactor", 0}}}});
+  json normal = {{"index", texture}, {"scale", scale}};
+  if (!transform.is_null()) {
+    normal["extensions"] = {{"KHR_texture_transform", transform}};
+    b.useExtension("KHR_texture_transform");
+  }
+  const int material =
+      b.addMaterial({{"normalTexture", normal}, {"pbrMetallicRoughness", {{"metallicFactor", 0}}}});
   const int pos = b.addPositions({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
   const int nrm = b.addVec3({{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}});
   const int uv = b.addVec2(uvs);
@@ -60,6 +65,22 @@ TEST(NormalMap, TangentSpaceNormalFollowsTheTextureCoordinates) {
   const Scene mirrored =
       quadWithNormalMap(kMirroredU, {std::sin(a), 0.f, std::cos(a)}, 1.0, "nm-mirror");
   test::expectVecNear(shadingNormalAtCentre(mirrored), {-std::sin(a), 0.f, std::cos(a)}, 0.01f);
+}
+
+// KHR_texture_transform turns the map on the surface, and its normals with it: rotated by π/2
+// (uv' = R·uv, u' = v = 1 − y, v' = −u = −x), the image's +x lies along −y on the quad, so a
+// texel tilted towards the image's +x tilts the shading normal towards −y.
+TEST(NormalMap, ATextureTransformTurnsTheTangentFrame) {
+  const float a = 0.4f;
+  const Scene s = quadWithNormalMap(kUpright, {std::sin(a), 0.f, std::cos(a)}, 1.0, "nm-rotated",
+                                    {{"rotation", 1.5707963267948966}});
+  ASSERT_TRUE(s.materials[s.triMaterial[0]].normalTexture.transformed);
+  EXPECT_FALSE(test::hasWarningContaining(s, "tangent frame"));
+  test::expectVecNear(shadingNormalAtCentre(s), {0.f, -std::sin(a), std::cos(a)}, 0.01f);
+  // A mirroring scale (−1 in u) flips the tangent like mirrored texture coordinates do.
+  const Scene flipped = quadWithNormalMap(kUpright, {std::sin(a), 0.f, std::cos(a)}, 1.0,
+                                          "nm-flipped", {{"scale", {-1.0, 1.0}}});
+  test::expectVecNear(shadingNormalAtCentre(flipped), {-std::sin(a), 0.f, std::cos(a)}, 0.01f);
 }
 
 TEST(NormalMap, ScaleMultipliesTheTangentComponents) {
