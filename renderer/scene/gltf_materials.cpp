@@ -137,6 +137,10 @@ Material convertMaterial(Context& ctx, const tinygltf::Material& gm, int index) 
     m.alphaCutoff = static_cast<float>(gm.alphaCutoff);
     requireFinite(ctx, m.alphaCutoff, what, "alphaCutoff");
     if (pbr.baseColorFactor.size() == 4) m.baseAlpha = static_cast<float>(pbr.baseColorFactor[3]);
+    if (m.emissive())
+      ctx.warnOnce(
+          "alphaMode MASK on an emitter: rays pass its holes, but its light is sampled over the "
+          "whole triangle");
   } else if (gm.alphaMode != "OPAQUE") {
     ctx.warnOnce("alphaMode " + gm.alphaMode + " is not supported; such surfaces are opaque");
   }

@@ -11,6 +11,11 @@ if(TARGET quartet)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_e2e.sh long $<TARGET_FILE:quartet>
                    $<TARGET_FILE:quartet-snapshot-check> ${QUARTET_ASSETS_DIR}/hard/glass-mirror-room.gltf)
   set_tests_properties(gui.viewer_long_iteration PROPERTIES TIMEOUT 90 LABELS gui)
+  add_test(NAME gui.viewer_environment
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_e2e.sh environment $<TARGET_FILE:quartet>
+                   $<TARGET_FILE:quartet-snapshot-check>
+                   ${QUARTET_ASSETS_DIR}/blender/blender-environment.glb)
+  set_tests_properties(gui.viewer_environment PROPERTIES TIMEOUT 90 LABELS gui)
   add_test(NAME gui.viewer_without_display
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_e2e.sh no-display $<TARGET_FILE:quartet>)
   set_tests_properties(gui.viewer_without_display PROPERTIES TIMEOUT 30 LABELS gui)

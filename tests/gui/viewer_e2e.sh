@@ -4,6 +4,9 @@
 #     Ctrl+S, check the snapshot files; then drive every key and a mouse orbit, each followed by a
 #     snapshot whose JSON shows the key's effect (F, +, -, Space, R, drag); Esc, expect exit 0.
 #   viewer_e2e.sh no-display VIEWER: without DISPLAY the viewer says so in one line, exit 2.
+#   viewer_e2e.sh environment VIEWER CHECKER SCENE: a missing --environment map is one line and
+#     exit 2; the Blender world map lights SCENE (blender-environment.glb, no lights of its own),
+#     the log lists the effect and a Ctrl+S snapshot records strength and rotation.
 #   viewer_e2e.sh long VIEWER CHECKER SCENE: 512x512 with iterations of minutes (issue 11):
 #     an image (direct light, then running estimates) must appear, Ctrl+S must write the running
 #     estimate and Esc must quit while the first iteration is still far from done. The latencies
@@ -64,6 +67,39 @@ Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3>"$work/display" 2>"$work
 xvfb_pid=$!
 wait_for 15 '[[ -s "$work/display" ]]' || die "Xvfb did not start: $(cat "$work/xvfb.log")"
 export DISPLAY=":$(head -n1 "$work/display")"
+
+if [[ $mode == environment ]]; then
+  # A scene lit only by its world (issue 12): a map that is not there is one line and exit 2
+  # before any window; the real map renders, the log names the effect, a snapshot records it.
+  set +e
+  output=$("$viewer" "$scene" --environment "$work/missing.exr" 2>&1)
+  code=$?
+  set -e
+  [[ $code -eq 2 ]] || die "exit code $code for a missing environment map, expected 2"
+  [[ $output == *"missing.exr: environment map not found"* ]] || die "unexpected message: $output"
+  map="$(dirname "$scene")/blender-environment.world.exr"
+  "$viewer" "$scene" --environment "$map" --environment-strength 1.5 --environment-rotation 30 \
+    --width 160 --height 90 --photons 5000 --threads 1 --snapshot-dir "$work/snaps" \
+    --window-width 1024 --window-height 768 >"$work/viewer.log" 2>&1 &
+  viewer_pid=$!
+  wait_for 30 'grep -q "first iteration done" "$work/viewer.log"' || die "no iteration within 30 s"
+  grep -q "effects: diffuse, environment-light" "$work/viewer.log" || die "no environment in the log"
+  window=$(xdotool search --name '^Quartet' | head -n1)
+  [[ -n "$window" ]] || die "no viewer window"
+  xdotool windowfocus --sync "$window" 2>/dev/null || true
+  sleep 1
+  xdotool keydown --window "$window" ctrl; sleep 0.1; xdotool keydown --window "$window" s
+  sleep 0.15; xdotool keyup --window "$window" s; sleep 0.1; xdotool keyup --window "$window" ctrl
+  wait_for 20 'ls "$work/snaps"/*.json >/dev/null 2>&1' || die "no snapshot after Ctrl+S"
+  sleep 0.5
+  [[ $("$checker" --get "$work/snaps" /settings/environment/strength) =~ ^1\.50*$ ]] \
+    || die "the snapshot does not record the environment's strength"
+  [[ $("$checker" --get "$work/snaps" /settings/environment/rotationDegrees) =~ ^30(\.0*)?$ ]] \
+    || die "the snapshot does not record the environment's rotation"
+  quit_with_esc
+  echo "ok: environment map from the command line, in the log and the snapshot"
+  exit 0
+fi
 
 if [[ $mode == long ]]; then
   # 2·10^7 light paths per iteration: a minute or more per iteration on two cores.
