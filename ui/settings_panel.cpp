@@ -28,7 +28,7 @@ void drawEnvironmentControls(RenderSession& session, UiState& ui) {
   };
   ImGui::InputText("map (.exr, .hdr)", &ui.environmentPathInput);
   tierLabel(EditTier::Scene);
-  if (ImGui::Button("Load map")) {
+  if (ImGui::Button("Load map") && !ui.environmentPathInput.empty()) {
     e.file = ui.environmentPathInput;
     post("environment map " + ui.environmentPathInput);
   }

@@ -87,6 +87,11 @@ std::string checkOptions(Options& o) {
     if (size < 1 || size > 16384) return "--memory-sizes must be in 1..16384";
   for (int size : o.gatherSizes)
     if (size < 1 || size > 16384) return "--gather-sizes must be in 1..16384";
+  // A bad environment is refused before the memory runs, not after them.
+  if (std::string problem = validateEnvironmentSettings(o.environment.settings()); !problem.empty())
+    return problem;
+  if (std::string problem = environmentFileProblem(o.environment.settings()); !problem.empty())
+    return problem;
   if (o.firstCheckpoint == 0.0) o.firstCheckpoint = doublingFirstCheckpoint(o.time, o.checkpoints);
   try {
     logSpacedCheckpoints(o.firstCheckpoint, o.time, o.checkpoints);

@@ -265,18 +265,24 @@ void measureEffects(const PerformanceOptions& o, double seconds,
                     std::vector<PerformanceRow>& rows) {
   if (o.effectScenes.empty()) return;
   std::vector<const EffectCase*> cases;
-  for (const EffectCase& c : kEffectCases)
-    if (fs::exists(o.effectScenes / c.scene))
+  const fs::path world = o.effectScenes / "blender-environment.world.exr";
+  for (const EffectCase& c : kEffectCases) {
+    fs::path missing;
+    if (!fs::exists(o.effectScenes / c.scene))
+      missing = o.effectScenes / c.scene;
+    else if (c.environment && !fs::exists(world))
+      missing = world;
+    if (missing.empty())
       cases.push_back(&c);
     else
-      note(o,
-           (o.effectScenes / c.scene).string() + " not found: no cost for " + effectName(c.effect));
+      note(o, missing.string() + " not found: no cost for " + effectName(c.effect));
+  }
   const RunSettings base = runSettingsOf(o);
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const EffectCase& c = *cases[k];
-    EnvironmentSettings world;
-    if (c.environment) world.file = o.effectScenes / "blender-environment.world.exr";
-    const Scene with = loadGltfScene((o.effectScenes / c.scene).string(), world);
+    EnvironmentSettings sky;
+    if (c.environment) sky.file = world;
+    const Scene with = loadGltfScene((o.effectScenes / c.scene).string(), sky);
     if (!with.effects.has(c.effect))
       throw std::runtime_error((o.effectScenes / c.scene).string() + " does not use " +
                                effectName(c.effect));

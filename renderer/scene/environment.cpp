@@ -168,6 +168,8 @@ EnvironmentMap::EnvironmentMap(const EnvironmentSettings& settings) : settings_(
   luminanceIntegral_ = static_cast<float>(integral);
   mean_ = vec3(sum / (4.0 * kPi));
   if (!(integral > 0.0)) throw SceneError(file, "environment map is black everywhere");
+  if (!std::isfinite(integral))
+    throw SceneError(file, "environment map times its strength overflows (radiance too large)");
 
   // Cell weights: the mean luminance of the texels a cell's bilinear lookups can reach (its own
   // texels and one more on each side), so every direction with radiance has a positive density,
@@ -240,7 +242,9 @@ vec3 EnvironmentMap::sample(vec2 u, float* pdf) const {
 
 float EnvironmentMap::pdf(vec3 d) const {
   const vec2 ut = mapCoordinates(d);
-  const float sinTheta = std::sqrt(std::max(0.f, 1.f - d.y * d.y));
+  // sin θ from the horizontal components, not √(1 − y²): near a pole y rounds to ±1 while the
+  // direction sample() returned still has sin θ > 0, and the two densities must agree.
+  const float sinTheta = std::hypot(d.x, d.z);
   if (!(sinTheta > 0.f) || !std::isfinite(ut.x)) return 0.f;
   return distribution_.pdf(ut) / (2.f * kPi * kPi * sinTheta);
 }

@@ -209,10 +209,13 @@ void setEnvironment(Scene& scene, const EnvironmentSettings& environment) {
   if (environment.enabled()) gltf::addEnvironmentLight(next, environment);
   if (next.lights.empty())
     throw SceneError(scene.path, "scene has no lights without an environment");
+  gltf::buildLightDistribution(next);
+  if (!(next.lightPower.total() > 0.0) || !std::isfinite(next.lightPower.total()))
+    throw SceneError(scene.path, "scene has no lights with positive power without an environment");
   scene.lights = std::move(next.lights);
+  scene.lightPower = std::move(next.lightPower);
   scene.environment = std::move(next.environment);
   scene.environmentLight = next.environmentLight;
-  gltf::buildLightDistribution(scene);
   gltf::collectEffects(scene);
 }
 

@@ -37,7 +37,8 @@ struct Scene {
   std::vector<Light> lights;
   Distribution1D lightPower;  // pmf over lights ∝ Light::power
   // The environment (scene/environment.h), when one was given: lights[environmentLight] is its
-  // entry in the choice of emitter. Shared so that a scene reloaded with the same map keeps it.
+  // entry in the choice of emitter. Shared: a copy of the scene (the bench's stripped copies)
+  // does not copy the map.
   std::shared_ptr<const EnvironmentMap> environment;
   int32_t environmentLight = -1;
 

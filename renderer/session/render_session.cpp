@@ -357,9 +357,8 @@ bool RenderSession::loadScene(const SessionSettings& next) {
 }
 
 bool RenderSession::relight(const EnvironmentSettings& environment) {
-  // The integrators hold the scene's lights by reference: drop them first (rebuilt after).
-  photon_.reset();
-  tracer_.reset();
+  // The integrators read the scene's lights only while they iterate, never here (the render
+  // thread, between iterations); the scene-tier edit rebuilds them afterwards either way.
   try {
     setEnvironment(*scene_, environment);
     log_->info("environment: " + environment.describe() +

@@ -41,3 +41,6 @@ quartet_cli_test(bench_bad_memory_size 2 "--memory-sizes must be in 1..16384"
                  ${bench} --scenes ${scenes}/cornell-box.gltf --memory-sizes 256,0 --out ${bench_out}/bad)
 quartet_cli_test(bench_unknown_method 2 "unknown method 'mlt'"
                  ${bench} --scenes ${scenes}/cornell-box.gltf --methods sppm,mlt --time 1 --out ${bench_out}/bad)
+# A bad environment is refused before any run (the memory runs included), in one line.
+quartet_cli_test(bench_environment_missing 2 "nope.exr: environment map not found"
+                 ${bench} --scenes ${scenes}/cornell-box.gltf --methods sppm --time 1 --environment ${bench_out}/nope.exr --out ${bench_out}/env)

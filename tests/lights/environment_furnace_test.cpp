@@ -23,6 +23,7 @@
 #include "scene/camera_select.h"
 #include "scene/embree_bvh.h"
 #include "scene/gltf_loader.h"
+#include "scene/scene_error.h"
 
 namespace quartet {
 namespace {
@@ -228,6 +229,31 @@ TEST_P(EnvironmentFurnace, WhiteSpheresDisappear) {
 TEST_P(EnvironmentFurnace, GreySphereReflectsHalfTheSky) {
   const double green = 0.5 * kSky;  // the sky's green channel
   expectSphereAndSky(greySphere(), GetParam(), 0.5 * green, green, 500);
+}
+
+// The viewer's re-lighting (scene tier): a scene lit only by its environment refuses to lose it
+// and stays as it was; another environment replaces the old one's emitter, power and effect.
+TEST(SetEnvironment, ReplacesTheSkyAndRefusesToLeaveTheSceneUnlit) {
+  EnvironmentSettings grey;
+  grey.color = vec3(0.5f);
+  Scene s = loadGltfScene(writeSpheres("relight", {{{0, 0, 0}, 1.f}}, 0.5f), grey);
+  ASSERT_EQ(s.lights.size(), 1u);
+  try {
+    setEnvironment(s, EnvironmentSettings{});
+    ADD_FAILURE() << "an unlit scene was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("no lights without an environment"), std::string::npos);
+  }
+  ASSERT_TRUE(s.environment);
+  EXPECT_EQ(s.lights.size(), 1u);
+  EXPECT_TRUE(s.effects.has(Effect::EnvironmentLight));
+  EnvironmentSettings bright;
+  bright.color = vec3(2.f);
+  setEnvironment(s, bright);
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_EQ(s.environmentLight, 0);
+  EXPECT_NEAR(s.environment->meanRadiance().g, 2.f, 1e-5f);
+  EXPECT_NEAR(s.lightPower.pmf(0), 1.f, 1e-6f);
 }
 
 INSTANTIATE_TEST_SUITE_P(
