@@ -10,6 +10,7 @@
 // bias on the tessellated spheres at early radii for the photon methods (1%, as
 // tests/photon/furnace_test.cpp).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -68,7 +69,9 @@ std::string writeSpheres(const std::string& name, const std::vector<Sphere>& sph
   append(idx.data(), idx.size() * 4);
   vec3 lo(1e30f), hi(-1e30f);
   for (vec3 q : p) lo = glm::min(lo, q), hi = glm::max(hi, q);
-  const fs::path dir = fs::temp_directory_path() / ("quartet-envfurnace-" + name);
+  // Per process: ctest runs each case (and its ASan copy) as its own process, concurrently.
+  const fs::path dir =
+      fs::temp_directory_path() / ("quartet-envfurnace-" + std::to_string(::getpid())) / name;
   fs::create_directories(dir);
   std::ofstream(dir / "scene.bin", std::ios::binary) << bin;
   const size_t vb = p.size() * sizeof(vec3);

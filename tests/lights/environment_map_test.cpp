@@ -3,6 +3,7 @@
 // Radiance HDR files, and one clear error for every bad map. Monte Carlo checks use fixed seeds
 // and 4 standard errors estimated from the samples themselves.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -24,7 +25,9 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("quartet-env-" + name);
+  // Per process: ctest runs each case (and its ASan copy) as its own process, concurrently.
+  const fs::path dir =
+      fs::temp_directory_path() / ("quartet-env-" + std::to_string(::getpid())) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
