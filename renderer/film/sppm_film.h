@@ -56,11 +56,11 @@ class SppmFilm {
   }
 
   // One iteration's update. phiHat[j]: flux per emitted light path deposited at pixel j's point
-  // (Σ_c b_c/N_c Φ_{c,j}); photons[j]: M_j, distinct light paths that deposited there;
-  // nRef = M; direct[j]: this iteration's direct and emitted radiance. perChain (optional, one
-  // span per chain, summing to phiHat) keeps each chain's share of τ under the same radius
-  // schedule, for the viewer's per-chain contribution view.
-  void update(std::span<const dvec3> phiHat, std::span<const uint32_t> photons, double nRef,
+  // (Σ_c b_c/N_c Φ_{c,j}; one iteration's, so float, added to the double τ); photons[j]: M_j,
+  // distinct light paths that deposited there; nRef = M; direct[j]: this iteration's direct and
+  // emitted radiance. perChain (optional, one span per chain, summing to phiHat) keeps each chain's
+  // share of τ under the same radius schedule, for the viewer's per-chain contribution view.
+  void update(std::span<const vec3> phiHat, std::span<const uint32_t> photons, double nRef,
               double alpha, std::span<const vec3> direct,
               std::span<const std::vector<dvec3>> perChain = {}) {
     if (!perChain.empty() && chainTau_.size() != perChain.size())
@@ -73,7 +73,7 @@ class SppmFilm {
         for (size_t c = 0; c < perChain.size(); ++c)
           chainTau_[c][j] = (chainTau_[c][j] + nRef * perChain[c][j]) * shrink;
       }
-      p = updated(p, phiHat[j], m, nRef, alpha, direct[j]);
+      p = updated(p, dvec3(phiHat[j]), m, nRef, alpha, direct[j]);
     }
     emitted_ += nRef;
     ++iterations_;

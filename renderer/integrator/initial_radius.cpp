@@ -15,7 +15,8 @@ namespace quartet {
 
 namespace {
 constexpr uint64_t kProbeStream = 0x50524f42;  // "PROB"
-}
+constexpr uint64_t kProbeChunk = 16384;
+}  // namespace
 
 std::vector<float> tangentClearance(const EmbreeBvh& bvh, const MeasurementPoints& points,
                                     float maxScale, tbb::task_arena& arena) {
@@ -83,6 +84,11 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   ctx.minDepth = minDepth;
 
   const int workers = std::max(1, arena.max_concurrency());
+  PhotonAccumulators ownSums;
+  PhotonAccumulators& sums = buffers && buffers->accumulators ? *buffers->accumulators : ownSums;
+  if (sums.photons.size() != pixels || sums.phi[0].size() != pixels)
+    sums.allocate(pixels, {true, false, false, false}, false);
+  sums.clear(arena);
   std::vector<std::unique_ptr<PhotonEvaluator>> owned(static_cast<size_t>(workers));
   std::vector<PhotonEvaluator*> evaluators(static_cast<size_t>(workers), nullptr);
   if (buffers && buffers->evaluators.size() == evaluators.size()) evaluators = buffers->evaluators;
@@ -97,10 +103,12 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   uint64_t done = 0;
   double pathsPerSecond = 0.0;
   while (done < paths || done == 0) {
-    uint64_t target = paths;
+    // At most kProbeChunk paths between merges of the workers' logs, whose size follows the
+    // paths traced (photon counts are integers: their order of addition does not matter).
+    uint64_t target = std::min<uint64_t>(paths, done + kProbeChunk);
     if (pieces) {
       const double piece = pathsPerSecond > 0.0 ? pathsPerSecond * pieces->period : 512.0;
-      target = std::min<uint64_t>(paths, done + std::max<uint64_t>(256, uint64_t(piece)));
+      target = std::min<uint64_t>(target, done + std::max<uint64_t>(256, uint64_t(piece)));
     }
     const auto pieceStart = std::chrono::steady_clock::now();
     arena.execute([&] {
@@ -128,14 +136,16 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - pieceStart).count();
     if (seconds > 0.0) pathsPerSecond = double(target - done) / seconds;
     done = std::max<uint64_t>(target, 1);
+    std::vector<DepositLog*> logs;
+    for (PhotonEvaluator* e : evaluators) logs.push_back(&e->log());
+    mergeDepositLogs(arena, logs, &sums);
     std::vector<float> image;
     if (pieces && done < paths && pieces->wantImage) {
       // L_j = direct_j + Σ contributions / (π r_j² · paths so far) (method.md §2.7, one
       // iteration, N_e = the paths traced).
       image.assign(3 * pixels, 0.f);
       for (size_t j = 0; j < pixels; ++j) {
-        dvec3 phi(0.0);
-        for (const auto& e : evaluators) phi += dvec3(e->phi()[0][j]);
+        const dvec3 phi(sums.phi[0][j]);
         const double area = 3.141592653589793 * double(radius[j]) * radius[j];
         const dvec3 l = dvec3(points.direct[j]) + (area > 0.0 ? phi / (area * done) : dvec3(0.0));
         for (int c = 0; c < 3; ++c) image[3 * j + c] = static_cast<float>(l[c]);
@@ -156,8 +166,7 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   perPoint.reserve(pixels);
   for (size_t j = 0; j < pixels; ++j) {
     if (!(radius[j] > 0.f)) continue;
-    uint64_t count = 0;
-    for (const auto& e : evaluators) count += e->photons()[j];
+    const uint64_t count = sums.photons[j];
     const double ratio = double(points.points[j].footprint) / radius[j];
     perPoint.push_back(double(count) * ratio * ratio * perIteration);
   }

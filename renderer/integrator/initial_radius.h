@@ -50,13 +50,15 @@ struct InitialRadiusProbe {
 // cut.
 class HashGrid;
 class PhotonEvaluator;
-// The integrator's own grid and one evaluator per arena thread, lent to the probe so the first
-// iteration does not hold a second set at its peak (~85 B per pixel per worker plus the grid).
+struct PhotonAccumulators;
+// The integrator's own grid, sums and one evaluator per arena thread, lent to the probe so the
+// first iteration does not hold a second set at its peak (the sums and the grid, ~100 B/px).
 // The first touch of that memory still happens once, in the probe: the viewer's wait before
 // the probe's first photons (~0.6–0.7 s at 512²) did not measurably shorten. Without them the
 // probe makes its own.
 struct ProbeBuffers {
   HashGrid* grid = nullptr;
+  PhotonAccumulators* accumulators = nullptr;  // with photon counts and chain 0's flux
   std::vector<PhotonEvaluator*> evaluators;
 };
 

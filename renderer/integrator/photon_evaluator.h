@@ -4,8 +4,9 @@
 // in one pass, and returns all four targets T_0..T_3 (method.md §3.1) while recording the
 // path's deposits F_j so that a state can be splatted again without retracing it.
 //
-// One evaluator per worker: its accumulators (Φ_c per pixel, Ψ for the density estimate, M_j)
-// are private and reduced in a fixed order at the end of the iteration.
+// One evaluator per worker: what it splats goes to its own deposit log, merged into the shared
+// per-pixel sums in a fixed order at chunk boundaries (integrator/photon_accumulators.h).
+#include <algorithm>
 #include <array>
 #include <span>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "gather/hash_grid.h"
 #include "gather/photon_gather.h"
 #include "integrator/path_depth.h"
+#include "integrator/photon_accumulators.h"
 #include "mcmc/targets.h"
 #include "photon/light_subpath.h"
 
@@ -29,7 +31,8 @@ struct PhotonPassContext {
   std::span<const float> importanceS;   // I_2(j) = σ_S(j)/mean (method.md §2.3)
   std::span<const float> importanceSD;  // I_3(j) = σ_S(j)σ_D(j)/mean
   int maxDepth = kDefaultMaxDepth;
-  int minDepth = 2;  // k_min (minPhotonDepth)
+  int minDepth = 2;      // k_min (minPhotonDepth)
+  bool density = false;  // Ψ is kept (D_uni is estimated: L3 runs)
 };
 
 struct PhotonDeposit {
@@ -61,26 +64,13 @@ class PhotonEvaluator {
  public:
   using Record = PhotonRecord;
 
-  explicit PhotonEvaluator(size_t pixels) {
-    for (auto& p : phi_) p.assign(pixels, vec3(0.f));
-    for (auto& c : psi_)
-      for (auto& p : c) p.assign(pixels, 0.f);
-    splats_.assign(pixels, 0);
-    photons_.assign(pixels, 0);
-    stamp_.assign(pixels, 0);
-  }
+  explicit PhotonEvaluator(size_t pixels) : log_(pixels) {}
 
   void beginIteration(const PhotonPassContext* ctx) {
     ctx_ = ctx;
-    for (auto& p : phi_) std::fill(p.begin(), p.end(), vec3(0.f));
-    for (auto& c : psi_)
-      for (auto& p : c) std::fill(p.begin(), p.end(), 0.f);
-    std::fill(splats_.begin(), splats_.end(), 0u);
-    std::fill(photons_.begin(), photons_.end(), 0u);
+    log_.clear();
     counters_ = {};
   }
-  // Zeroes chain c's flux buffer Φ_c (after seeding splatted its preview into chain 0).
-  void clearFlux(int c) { std::fill(phi_[c].begin(), phi_[c].end(), vec3(0.f)); }
   // Light-pass paths count towards M_j; seeding and re-evaluation do not.
   void setCountingPhotons(bool on) { counting_ = on; }
 
@@ -90,11 +80,12 @@ class PhotonEvaluator {
     const bool fresh = u.steps() == 0;
     float maxS = 0.f, maxSD = 0.f;
     bool visible = false;
-    ++pathId_;
+    int depositingVertices = 0;
     counters_.rays +=
         1 + traceLightSubpath(*c.scene, *c.bvh, u, rng, c.maxDepth, [&](const LightVertex& v) {
           if (v.k < c.minDepth) return;
           const vec3 ng = v.hit->frontFace ? v.hit->ng : -v.hit->ng;  // facing y_{k−1}
+          const size_t before = out->deposits.size();
           forEachHit(*c.grid, *c.points, c.radius, v.hit->p, ng, v.k, c.maxDepth, [&](uint32_t j) {
             visible = true;  // V counts membership in G(X), whatever the BSDF value
             maxS = glm::max(maxS, c.importanceS[j]);
@@ -105,12 +96,10 @@ class PhotonEvaluator {
               return;
             }
             out->deposits.push_back({j, f});
-            if (counting_ && stamp_[j] != pathId_) {
-              stamp_[j] = pathId_;
-              ++photons_[j];
-            }
           });
+          depositingVertices += out->deposits.size() > before;
         });
+    if (counting_) countPhotons(*out, depositingVertices);
     ++counters_.paths;
     counters_.visiblePaths += visible;
     if (fresh && counting_) {
@@ -127,37 +116,45 @@ class PhotonEvaluator {
   // Φ_c += weight · F. Chains L0–L2 also count deposits into Ψ_c with their density MIS weight
   // (replica_set.h): scaled by b_c/N_c at the end of the iteration it is the uniform-equivalent
   // deposit density behind D_uni (method.md §3.1: L3 never feeds its own target). Each deposit
-  // goes to one of two halves at random, for the clusters' agreement test.
+  // goes to one of two halves at random, for the clusters' agreement test. Logged, added to the
+  // shared sums at the next chunk boundary (photon_accumulators.h).
   void splat(const Record& r, int chain, double weight, double densityWeight) {
-    if (weight > 0.0) {
-      std::vector<vec3>& phi = phi_[chain];
-      const float w = static_cast<float>(weight);
-      for (const PhotonDeposit& d : r.deposits) phi[d.pixel] += d.value * w;
-    }
-    if (chain < kDensityChains && densityWeight > 0.0) {
-      auto& psi = psi_[chain];
-      const float w = static_cast<float>(densityWeight);
-      for (const PhotonDeposit& d : r.deposits) {
-        psi[nextHalf()][d.pixel] += w;
-        ++splats_[d.pixel];
-      }
+    const bool flux = weight > 0.0;
+    const bool density = ctx_->density && chain < kDensityChains && densityWeight > 0.0;
+    if (!flux && !density) return;
+    const float w = static_cast<float>(weight), wd = static_cast<float>(densityWeight);
+    LoggedDeposit e{};
+    e.chain = static_cast<uint8_t>(chain);
+    e.flags = (flux ? LoggedDeposit::kFlux : 0) | (density ? LoggedDeposit::kDensity : 0);
+    e.density = density ? wd : 0.f;
+    for (const PhotonDeposit& d : r.deposits) {
+      e.pixel = d.pixel;
+      e.flux = flux ? d.value * w : vec3(0.f);
+      e.half = density ? static_cast<uint8_t>(nextHalf()) : 0;
+      log_.addDeposit(e);
     }
   }
-  static constexpr int kDensityChains = 3;
+  static constexpr int kDensityChains = quartet::kDensityChains;
 
-  const std::array<std::vector<vec3>, kChainCount>& phi() const { return phi_; }
-  // psi()[c][h][j]: chain c's Ψ at pixel j, half h; splats()[j]: deposits splatted into Ψ.
-  const std::array<std::array<std::vector<float>, 2>, kDensityChains>& psi() const { return psi_; }
-  const std::vector<uint32_t>& splats() const { return splats_; }
-  const std::vector<uint32_t>& photons() const { return photons_; }
+  DepositLog& log() { return log_; }
   const PhotonPassCounters& counters() const { return counters_; }
 
  private:
-  const PhotonPassContext* ctx_ = nullptr;
-  // Float: one iteration's sums (issue 11's ≤ 300 B per pixel; per worker, 72 B less than
-  // double). The per-iteration totals are merged into doubles (photon_integrator.cpp), where the
-  // film's rescaling over thousands of iterations needs them.
-  std::array<std::vector<vec3>, kChainCount> phi_;
+  // M_j counts light paths, not deposits: a pixel reached from two vertices of one path counts
+  // once. Within one vertex the grid yields each point once, so only paths with deposits from
+  // several vertices need the sort.
+  void countPhotons(const Record& r, int depositingVertices) {
+    if (depositingVertices <= 1) {
+      for (const PhotonDeposit& d : r.deposits) log_.addPhoton(d.pixel);
+      return;
+    }
+    pixelScratch_.clear();
+    for (const PhotonDeposit& d : r.deposits) pixelScratch_.push_back(d.pixel);
+    std::sort(pixelScratch_.begin(), pixelScratch_.end());
+    const auto end = std::unique(pixelScratch_.begin(), pixelScratch_.end());
+    for (auto it = pixelScratch_.begin(); it != end; ++it) log_.addPhoton(*it);
+  }
+
   // One random bit per deposit from a 64-bit word (splitmix64 of a counter): cheap, and
   // independent of the chains' random streams so it cannot change any chain's path.
   int nextHalf() {
@@ -174,13 +171,11 @@ class PhotonEvaluator {
     return h;
   }
 
-  std::array<std::array<std::vector<float>, 2>, kDensityChains> psi_;
-  std::vector<uint32_t> splats_;
+  const PhotonPassContext* ctx_ = nullptr;
+  DepositLog log_;
+  std::vector<uint32_t> pixelScratch_;
   uint64_t halfBits_ = 0, halfCounter_ = 0;
   int halfBitsLeft_ = 0;
-  std::vector<uint32_t> photons_;
-  std::vector<uint64_t> stamp_;
-  uint64_t pathId_ = 0;
   bool counting_ = false;
   PhotonPassCounters counters_;
 };

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "gather/hash_grid.h"
+#include "integrator/photon_accumulators.h"
 #include "integrator/photon_evaluator.h"
 #include "mcmc/density_clusters.h"
 #include "mcmc/replica_set.h"
@@ -61,16 +62,24 @@ ChainScales chainScales(const ReplicaCounters& pooled, const std::vector<int>& e
   return s;
 }
 
-// Calls f(evaluator, j) for every pixel j and every worker's evaluator, pixels split over the
-// arena, workers in a fixed order per pixel: per-pixel sums do not depend on the thread count.
+// The light pass merges its deposit logs (photon_accumulators.h) at chunk boundaries that depend
+// only on what the chunks before traced, so the sums are added in the same order on every run.
+// A chunk ends when the logs would hold about kLogEntriesPerWorker entries (24 B each: ~6 MB
+// per worker whatever the image size) or the workers would have traced kChunkRaysPerWorker
+// rays (≈ 0.1 s: the viewer's running estimate is refreshed at merges), whichever comes first.
+constexpr double kLogEntriesPerWorker = 1 << 18;
+constexpr double kChunkRaysPerWorker = 1 << 19;
+constexpr uint64_t kMinChunkPaths = 256, kMaxChunkPaths = 1 << 14, kFirstChunkPaths = 4096;
+// Seeding previews its candidates' photons through the same logs, merged after each piece.
+constexpr int kMaxPreviewSeedsPerWorker = 2048;
+
+// Calls f(j) for every pixel, split over the arena.
 template <class F>
-void forEachWorkerPixel(tbb::task_arena& arena, const std::vector<std::unique_ptr<Worker>>& workers,
-                        size_t pixels, F&& f) {
+void forEachPixel(tbb::task_arena& arena, size_t pixels, F&& f) {
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, pixels, 4096),
                       [&](const tbb::blocked_range<size_t>& r) {
-                        for (const auto& k : workers)
-                          for (size_t j = r.begin(); j != r.end(); ++j) f(k->evaluator, j);
+                        for (size_t j = r.begin(); j != r.end(); ++j) f(j);
                       });
   });
 }
@@ -112,19 +121,97 @@ struct PhotonIntegrator::Impl {
   std::vector<vec3> clusterKeys;  // World: this iteration's point positions; Image: pixel centres
   std::vector<uint8_t> validPoint;
   std::vector<float> radius, importanceS, importanceSD, area, density;
-  std::vector<dvec3> phiHat;
-  std::vector<std::vector<dvec3>> phiChain;  // b_c/N_c Φ_c per chain, summing to phiHat
-  std::vector<uint32_t> photons;
-  std::array<std::vector<double>, 2> psiHalf;      // Ψ_j (method.md §3.1), split into two halves
-  std::vector<uint32_t> splats;                    // deposits splatted into Ψ
+  PhotonAccumulators acc;                    // this iteration's sums, all workers
+  std::vector<std::vector<dvec3>> phiChain;  // b_c/N_c Φ_c per chain, while chain images are on
   std::array<double, kChainCount> previousNorm{};  // b^(p); 0 where unknown
   double previousMeanS = 0.0, previousMeanSD = 0.0;
   uint64_t iteration = 0;
   uint64_t lastRounds = 0;
   double lastPathsPerSecond = 0.0;  // of the last light pass run in pieces
   int autoDirectSamples = 1;
+  uint64_t chunkPaths = kFirstChunkPaths;  // the light pass's next chunk (deterministic)
 
   explicit Impl(int threads) : arena(threads > 0 ? threads : tbb::task_arena::automatic) {}
+  std::vector<DepositLog*> logs() const {
+    std::vector<DepositLog*> out;
+    for (const auto& k : workers) out.push_back(&k->evaluator.log());
+    return out;
+  }
+  size_t logEntries() const {
+    size_t n = 0;
+    for (const auto& k : workers) n += k->evaluator.log().entries();
+    return n;
+  }
+  void mergeLogs() {
+    const std::vector<DepositLog*> all = logs();
+    mergeDepositLogs(arena, all, &acc);
+  }
+
+  // Step 5's rounds (after beginPass): every worker's replica set advances to its share of
+  // cumulative path budgets. Chunks (kLogEntriesPerWorker) end in a merge of the logs and a call
+  // of merged(fraction of the pass) when someone watches; when someone watches or may cancel,
+  // a chunk is cut further into pieces of about the progress period at the last piece's rate
+  // (a piece's end only polls the cancel flag: merging there would make the order of the sums
+  // depend on timing). Between pieces the workers are idle. False when cancelled.
+  bool runLightPass(uint64_t total, const IterationControl* control,
+                    const std::function<void(double)>& merged) {
+    const int workerCount = static_cast<int>(workers.size());
+    auto workerBudget = [&](int w, uint64_t paths) {
+      return paths / workerCount + (static_cast<uint64_t>(w) < paths % workerCount ? 1 : 0);
+    };
+    const std::atomic<bool>* cancel = control ? control->cancel : nullptr;
+    const bool inPieces = control && (control->onProgress || cancel);
+    const double period = control && control->progressPeriod > 0.0 ? control->progressPeriod : 0.5;
+    auto tracedSoFar = [&](uint64_t* paths, uint64_t* rays) {
+      *paths = *rays = 0;
+      for (const auto& k : workers)
+        *paths += k->evaluator.counters().paths, *rays += k->evaluator.counters().rays;
+    };
+    uint64_t chunkPathsBefore = 0, chunkRaysBefore = 0;
+    tracedSoFar(&chunkPathsBefore, &chunkRaysBefore);
+    uint64_t done = 0, chunkEnd = std::min(total, chunkPaths);
+    double pathsPerSecond = lastPathsPerSecond;
+    while (true) {
+      uint64_t target = chunkEnd;
+      if (inPieces) {
+        const double piece = pathsPerSecond > 0.0 ? pathsPerSecond * period : 512.0;
+        target = std::min<uint64_t>(target, done + std::max<uint64_t>(256, uint64_t(piece)));
+      }
+      const auto pieceStart = Clock::now();
+      arena.execute([&] {
+        tbb::parallel_for(0, workerCount, 1, [&](int w) {
+          enableFlushToZero();
+          Worker& k = *workers[w];
+          k.replicas.advance(k.evaluator, workerBudget(w, target), cancel);
+        });
+      });
+      if (cancel && cancel->load()) return false;
+      const double pieceSeconds = since(pieceStart);
+      if (pieceSeconds > 0.0) pathsPerSecond = double(target - done) / pieceSeconds;
+      done = target;
+      if (done == chunkEnd) {
+        // The next chunk's size from this one's entries and rays per traced path: counts that
+        // depend on the seed alone, so the chunk boundaries (and the sums' order) do too.
+        uint64_t paths = 0, rays = 0;
+        tracedSoFar(&paths, &rays);
+        const double traced = double(std::max<uint64_t>(1, paths - chunkPathsBefore));
+        const double entriesPerPath = std::max(1.0, double(logEntries()) / traced);
+        const double raysPerPath = std::max(1.0, double(rays - chunkRaysBefore) / traced);
+        const double next =
+            std::min(kLogEntriesPerWorker / entriesPerPath, kChunkRaysPerWorker / raysPerPath) *
+            workerCount;
+        chunkPaths = std::clamp(static_cast<uint64_t>(next), kMinChunkPaths, kMaxChunkPaths);
+        chunkPathsBefore = paths;
+        chunkRaysBefore = rays;
+        mergeLogs();
+        if (done >= total) break;
+        chunkEnd = std::min(total, done + chunkPaths);
+        if (control && control->onProgress) merged(double(done) / double(total));
+      }
+    }
+    if (inPieces && pathsPerSecond > 0.0) lastPathsPerSecond = pathsPerSecond;
+    return true;
+  }
 };
 
 PhotonIntegrator::PhotonIntegrator(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
@@ -152,6 +239,9 @@ PhotonIntegrator::PhotonIntegrator(const Scene& scene, const EmbreeBvh& bvh, con
   for (int w = 0; w < workers; ++w)
     impl_->workers.push_back(
         std::make_unique<Worker>(pixels, config, hashIndices(settings.seed, kReplicaStream, w)));
+  std::array<bool, kChainCount> flux{};
+  for (int c = 0; c < kChainCount; ++c) flux[c] = c == 0 || method_->chains[c];
+  impl_->acc.allocate(pixels, flux, method_->chains[3]);
   stats_.method = settings.method;
   for (int c = 0; c < kChainCount; ++c) stats_.chains[c].enabled = method_->chains[c];
 }
@@ -227,6 +317,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
       };
       ProbeBuffers buffers;
       buffers.grid = &m.grid;
+      buffers.accumulators = &m.acc;
       for (auto& k : m.workers) buffers.evaluators.push_back(&k->evaluator);
       const InitialRadiusProbe probe = probeInitialRadius(
           scene_, bvh_, points_, settings_.photonsPerIteration, minPhotonDepth(settings_.direct),
@@ -313,6 +404,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   ctx.importanceSD = m.importanceSD;
   ctx.maxDepth = settings_.maxDepth;
   ctx.minDepth = minPhotonDepth(settings_.direct);
+  ctx.density = m.acc.density();
 
   // 4. Re-evaluate stored states against the new points (§7.2); seed chains that have never
   // had a visible state (§7.1), estimating b from the same candidates.
@@ -320,6 +412,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   for (int c = 1; c < kChainCount; ++c)
     needSeed |= method_->chains[c] && !(m.previousNorm[c] > 0.0);
   const int candidatesPerWorker = (settings_.seedCandidates + workerCount - 1) / workerCount;
+  m.acc.clear(m.arena);
   m.arena.execute([&] {
     tbb::parallel_for(0, workerCount, 1, [&](int w) {
       enableFlushToZero();
@@ -334,7 +427,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     });
   });
   // Seeding costs about a uniform light pass: in pieces too when watched, the candidates'
-  // uniform photons shown as a one-iteration image (then cleared from chain 0's buffer).
+  // uniform photons shown as a one-iteration image (then cleared from chain 0's sums).
   const bool previewSeeds = needSeed && control && control->onProgress;
   double seedsPerSecond = 0.0;
   for (int done = 0; needSeed && done < candidatesPerWorker;) {
@@ -344,6 +437,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
           seedsPerSecond > 0.0 ? seedsPerSecond * control->progressPeriod / workerCount : 64.0;
       target = std::min(candidatesPerWorker, done + std::max(64, int(piece)));
     }
+    if (previewSeeds) target = std::min(target, done + kMaxPreviewSeedsPerWorker);
     const auto pieceStart = Clock::now();
     m.arena.execute([&] {
       tbb::parallel_for(0, workerCount, 1, [&](int w) {
@@ -356,6 +450,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     const double seconds = since(pieceStart);
     if (seconds > 0.0) seedsPerSecond = double(target - done) * workerCount / seconds;
     done = target;
+    if (previewSeeds) m.mergeLogs();  // the preview's order does not matter: it is cleared
     if (control && control->cancel && control->cancel->load()) return false;
     if (previewSeeds && done < candidatesPerWorker &&
         since(lastProgress) >= 0.5 * control->progressPeriod) {
@@ -366,8 +461,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
       progress.radiance.assign(3 * pixels, 0.f);
       const double n = double(done) * workerCount;
       for (size_t j = 0; j < pixels; ++j) {
-        dvec3 phi(0.0);
-        for (const auto& k : m.workers) phi += dvec3(k->evaluator.phi()[0][j]);
+        const dvec3 phi(m.acc.phi[0][j]);
         const double area = kPi * double(m.radius[j]) * m.radius[j];
         const dvec3 l = dvec3(points_.direct[j]) + (area > 0.0 ? phi / (area * n) : dvec3(0.0));
         for (int c = 0; c < 3; ++c) progress.radiance[3 * j + c] = static_cast<float>(l[c]);
@@ -376,8 +470,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
       lastProgress = Clock::now();
     }
   }
-  if (previewSeeds)
-    for (auto& k : m.workers) k->evaluator.clearFlux(0);
+  if (previewSeeds) m.acc.clear(m.arena);
   if (needSeed) {
     std::array<double, kChainCount> sums{};
     uint64_t candidates = 0;
@@ -419,52 +512,22 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   // Ψ's own MIS over the chains that feed D_uni (method.md §3.1: L0–L2, L3's weight 0).
   ChainMisContext densityMis = mis;
   for (int c = PhotonEvaluator::kDensityChains; c < kChainCount; ++c) densityMis.samples[c] = 0.0;
-  // In pieces when someone watches or may cancel (IterationControl): each piece runs every
-  // worker's replica set to its next cumulative budget, sized so a piece lasts about the
-  // progress period at the last piece's rate; between pieces the workers are idle, so the
-  // accumulators can be read race-free for the running estimate.
-  const uint64_t total = settings_.photonsPerIteration;
-  auto workerBudget = [&](int w, uint64_t paths) {
-    return paths / workerCount + (static_cast<uint64_t>(w) < paths % workerCount ? 1 : 0);
-  };
-  const std::atomic<bool>* cancel = control ? control->cancel : nullptr;
-  const bool inPieces = control && (control->onProgress || cancel);
-  const double period = control && control->progressPeriod > 0.0 ? control->progressPeriod : 0.5;
   for (auto& k : m.workers) {
     k->evaluator.setCountingPhotons(true);
     k->replicas.beginPass(mis, densityMis, &k->counters);
   }
-  uint64_t done = 0;
-  double pathsPerSecond = m.lastPathsPerSecond;
-  while (true) {
-    uint64_t target = total;
-    if (inPieces) {
-      const double piece = pathsPerSecond > 0.0 ? pathsPerSecond * period : 512.0;
-      target = std::min<uint64_t>(total, done + std::max<uint64_t>(256, uint64_t(piece)));
-    }
-    const auto pieceStart = Clock::now();
-    m.arena.execute([&] {
-      tbb::parallel_for(0, workerCount, 1, [&](int w) {
-        enableFlushToZero();
-        Worker& k = *m.workers[w];
-        k.replicas.advance(k.evaluator, workerBudget(w, target), cancel);
+  const bool finished =
+      m.runLightPass(settings_.photonsPerIteration, control, [&](double fraction) {
+        if (since(lastProgress) < 0.5 * control->progressPeriod) return;
+        control->onProgress(runningEstimate(fraction, enabled));
+        lastProgress = Clock::now();
       });
-    });
-    if (cancel && cancel->load()) return false;  // the caller drops this integrator's state
-    const double pieceSeconds = since(pieceStart);
-    if (pieceSeconds > 0.0) pathsPerSecond = double(target - done) / pieceSeconds;
-    done = target;
-    if (done >= total) break;
-    if (control->onProgress && since(lastProgress) >= 0.5 * period) {
-      control->onProgress(runningEstimate(double(done) / double(total), enabled));
-      lastProgress = Clock::now();
-    }
-  }
-  if (inPieces && pathsPerSecond > 0.0) m.lastPathsPerSecond = pathsPerSecond;
+  if (!finished) return false;  // cancelled: the caller drops this integrator's state
   for (auto& k : m.workers) {
     k->replicas.finishPass(k->evaluator);
     k->rounds = k->replicas.passRounds();
   }
+  m.mergeLogs();  // the lazy splats finishPass flushed
   phase.lightPass = since(t);
   t = Clock::now();
 
@@ -480,7 +543,6 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   const ChainScales scales = chainScales(pooled, enabled);
   const std::array<double, kChainCount>& b = scales.b;
   const std::array<double, kChainCount>& scale = scales.scale;
-  m.phiHat.assign(pixels, dvec3(0.0));
   const bool chainImages = settings_.chainImages;
   if (chainImages) {
     m.phiChain.resize(kChainCount);
@@ -489,31 +551,31 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     m.phiChain = {};
     film_.dropChainImages();
   }
-  m.photons.assign(pixels, 0);
-  for (auto& h : m.psiHalf) h.assign(pixels, 0.0);
-  m.splats.assign(pixels, 0);
-  forEachWorkerPixel(m.arena, m.workers, pixels, [&](const PhotonEvaluator& e, size_t j) {
+  // Φ̂ = Σ_c b_c/N_c Φ_c into chain 0's buffer, Ψ = Σ_c b_c/N_c Ψ_c into chain 0's halves, in
+  // place: one iteration's sums need no second set of per-pixel buffers.
+  PhotonAccumulators& acc = m.acc;
+  forEachPixel(m.arena, pixels, [&](size_t j) {
     dvec3 phi(0.0);
     for (int c : enabled) {
-      const dvec3 share = scale[c] * dvec3(e.phi()[c][j]);
-      if (chainImages) m.phiChain[c][j] += share;
+      const dvec3 share = scale[c] * dvec3(acc.phi[c][j]);
+      if (chainImages) m.phiChain[c][j] = share;
       phi += share;
     }
-    m.phiHat[j] += phi;
-    m.photons[j] += e.photons()[j];
+    acc.phi[0][j] = vec3(phi);
+    if (!acc.density()) return;
     for (int h = 0; h < 2; ++h) {
       double psi = 0.0;
-      for (int c = 0; c < PhotonEvaluator::kDensityChains; ++c) psi += scale[c] * e.psi()[c][h][j];
-      m.psiHalf[h][j] += psi;
+      for (int c = 0; c < kDensityChains; ++c)
+        if (!acc.psi[c][h].empty()) psi += scale[c] * acc.psi[c][h][j];
+      acc.psi[0][h][j] = static_cast<float>(psi);
     }
-    m.splats[j] += e.splats()[j];
   });
 
   // 7. SPPM update (method.md §2.7) with N_ref = M; 8. the D_uni estimate for the next iteration.
-  film_.update(m.phiHat, m.photons, M, settings_.alpha, points_.direct,
+  film_.update(acc.phi[0], acc.photons, M, settings_.alpha, points_.direct,
                chainImages ? std::span<const std::vector<dvec3>>(m.phiChain)
                            : std::span<const std::vector<dvec3>>());
-  if (method_->chains[3]) m.clusters.accumulate(m.psiHalf[0], m.psiHalf[1], m.splats, m.area);
+  if (method_->chains[3]) m.clusters.accumulate(acc.psi[0][0], acc.psi[0][1], acc.splats, m.area);
   for (int c = 1; c < kChainCount; ++c)
     if (b[c] > 0.0 && std::isfinite(b[c])) m.previousNorm[c] = b[c];
   phase.filmUpdate = since(t);
@@ -586,14 +648,15 @@ IterationProgress PhotonIntegrator::runningEstimate(double fraction,
   for (const auto& k : m.workers) pooled.merge(k->counters);
   const ChainScales scales = chainScales(pooled, enabled);
   const size_t pixels = points_.size();
-  // Φ̂ is already per traced path (b_c/N_c over the samples so far); M_j grows with the pass, so
-  // it is extrapolated to the whole pass for the radius schedule.
+  // Called at a merge, when the sums hold every path the counters count: Φ̂ is already per
+  // traced path (b_c/N_c over the samples so far); M_j grows with the pass, so it is
+  // extrapolated to the whole pass for the radius schedule.
   std::vector<dvec3> phiHat(pixels, dvec3(0.0));
   std::vector<double> photons(pixels, 0.0);
   const double toWhole = fraction > 0.0 ? 1.0 / fraction : 0.0;
-  forEachWorkerPixel(m.arena, m.workers, pixels, [&](const PhotonEvaluator& e, size_t j) {
-    for (int c : enabled) phiHat[j] += scales.scale[c] * dvec3(e.phi()[c][j]);
-    photons[j] += double(e.photons()[j]) * toWhole;
+  forEachPixel(m.arena, pixels, [&](size_t j) {
+    for (int c : enabled) phiHat[j] += scales.scale[c] * dvec3(m.acc.phi[c][j]);
+    photons[j] = double(m.acc.photons[j]) * toWhole;
   });
   IterationProgress p;
   p.fraction = fraction;

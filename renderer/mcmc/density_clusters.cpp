@@ -70,7 +70,7 @@ bool DensityClusters::qualifies(const Node& n) const {
   return a > 0.0 && b > 0.0 && std::fabs(a - b) <= settings_.agreement * 0.5 * (a + b);
 }
 
-void DensityClusters::accumulate(std::span<const double> psiHalf0, std::span<const double> psiHalf1,
+void DensityClusters::accumulate(std::span<const float> psiHalf0, std::span<const float> psiHalf1,
                                  std::span<const uint32_t> splats, std::span<const float> area) {
   for (size_t j = 0; j < leaf_.size(); ++j) {
     if (leaf_[j] < 0 || !(area[j] > 0.f) || !std::isfinite(psiHalf0[j]) ||

@@ -43,7 +43,7 @@ class DensityClusters {
 
   // Adds one iteration (after assign): Ψ's two halves, the photon splats and A_j per pixel.
   // Pixels with area ≤ 0 or non-finite Ψ are skipped. Then activates children that qualify.
-  void accumulate(std::span<const double> psiHalf0, std::span<const double> psiHalf1,
+  void accumulate(std::span<const float> psiHalf0, std::span<const float> psiHalf1,
                   std::span<const uint32_t> splats, std::span<const float> area);
 
   // D_uni per pixel from the deepest node in use above its leaf (0 where unassigned) and D_max

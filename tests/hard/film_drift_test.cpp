@@ -40,8 +40,10 @@ class SppmDrift : public ::testing::TestWithParam<SppmRun> {};
 // keeps τ_i = N_ref·L0·π r_i²·i, so the estimate τ/(π r² N_e) is L0 after every iteration, and
 // r_i²/r_0² = Π_k (n_k + α m)/(n_k + m) with n_k = k α m. Rounding is all that can move either:
 // a few double roundings per iteration, contracted by the shrink factors, so after 1e6
-// iterations at most ~1e6 · 8u ≈ 1e-9 relative (u = 2^-53); the estimate is then rounded to
-// float (6e-8). A radius kept in float drifted 1e-3 (α = 0.7) and 1e-2 (α = 0.99) here.
+// iterations at most ~1e6 · 8u ≈ 1e-9 relative (u = 2^-53). One iteration's flux is float, as
+// the integrator's sums are: each rounded by at most 6e-8 relative, and the estimate, a weighted
+// mean of the iterations' ratios, by no more; the estimate is then rounded to float (6e-8). A
+// radius kept in float drifted 1e-3 (α = 0.7) and 1e-2 (α = 0.99) here.
 TEST_P(SppmDrift, RadiusStaysPositiveAndTheEstimateDoesNotDriftOverAMillionIterations) {
   const SppmRun run = GetParam();
   constexpr int kIterations = 1000000;
@@ -50,13 +52,13 @@ TEST_P(SppmDrift, RadiusStaysPositiveAndTheEstimateDoesNotDriftOverAMillionItera
   SppmFilm film(1, 1);
   const float footprint = run.r0;
   film.initializeRadii({&footprint, 1}, 1.f);
-  std::vector<dvec3> phi(1);
+  std::vector<vec3> phi(1);
   const std::vector<uint32_t> photons(1, run.photonsPerIteration);
   const std::vector<vec3> direct(1, vec3(0.f));
   long double logShrink = 0.0L;
   double previous = film.pixels()[0].radius;
   for (int i = 0; i < kIterations; ++i) {
-    phi[0] = dvec3(kRadiance * 3.141592653589793 * previous * previous);
+    phi[0] = vec3(kRadiance * 3.141592653589793 * previous * previous);
     film.update(phi, photons, kNRef, run.alpha, direct);
     const long double n = static_cast<long double>(i) * run.alpha;
     logShrink += std::log((n + run.alpha) / (n + 1.0L));

@@ -26,13 +26,13 @@ struct Grid {
 // One iteration of Poisson-like splats: each point receives `count(x)` deposits of weight
 // `weight`, each drawn into a random half, as PhotonEvaluator::splat does.
 struct Iteration {
-  std::vector<double> half0, half1;
+  std::vector<float> half0, half1;
   std::vector<uint32_t> splats;
   std::vector<float> area;
 };
 template <class Count>
 Iteration splatIteration(const Grid& g, Count count, double weight, Rng& rng) {
-  Iteration it{std::vector<double>(g.keys.size()), std::vector<double>(g.keys.size()),
+  Iteration it{std::vector<float>(g.keys.size()), std::vector<float>(g.keys.size()),
                std::vector<uint32_t>(g.keys.size()), std::vector<float>(g.keys.size(), 1.f)};
   for (size_t j = 0; j < g.keys.size(); ++j) {
     const int k = count(g.keys[j]);
@@ -50,7 +50,7 @@ TEST(DensityClusters, NoDataMeansNoEstimate) {
   std::vector<float> d(g.keys.size());
   float dMax = -1;
   EXPECT_FALSE(clusters.densities(d, &dMax));  // nothing accumulated: the caller uses σ_D = 1
-  std::vector<double> zero(g.keys.size(), 0.0);
+  std::vector<float> zero(g.keys.size(), 0.f);
   std::vector<uint32_t> none(g.keys.size(), 0);
   std::vector<float> area(g.keys.size(), 1.f);
   clusters.accumulate(zero, zero, none, area);

@@ -127,12 +127,15 @@ TEST(SppmFilm, TentativeRadianceIsTheUpdatedRadiance) {
   const std::vector<float> footprint{0.1f, 0.2f, 0.f};
   film.initializeRadii(footprint, 2.f);
   copy.initializeRadii(footprint, 2.f);
-  const std::vector<dvec3> phi{dvec3(1e-3, 2e-3, 3e-3), dvec3(0.0), dvec3(5e-4)};
+  // update() takes one iteration's float sums, the running estimate their double sum.
+  const std::vector<vec3> phi{vec3(1e-3f, 2e-3f, 3e-3f), vec3(0.f), vec3(5e-4f)};
+  const std::vector<dvec3> phiD{dvec3(phi[0]), dvec3(phi[1]), dvec3(phi[2])};
   const std::vector<uint32_t> photons{4, 0, 2};
   const std::vector<double> photonsD{4.0, 0.0, 2.0};
   const std::vector<vec3> direct{vec3(0.1f), vec3(0.2f), vec3(0.f)};
   for (int i = 0; i < 2; ++i) {
-    const std::vector<float> tentative = film.tentativeRadiance(phi, photonsD, 1000.0, 0.7, direct);
+    const std::vector<float> tentative =
+        film.tentativeRadiance(phiD, photonsD, 1000.0, 0.7, direct);
     film.update(phi, photons, 1000.0, 0.7, direct);
     EXPECT_EQ(tentative, film.radiance());
   }
