@@ -131,7 +131,7 @@ struct CameraTracer {
           ++counters.zeroThroughput;
           break;
         }
-        mp->hit = hit;
+        mp->hit = pointHitOf(hit);
         mp->wo = wo;
         mp->bsdf = bsdf;
         mp->weight = beta;

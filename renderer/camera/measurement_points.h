@@ -43,10 +43,27 @@ struct CameraPassSettings {
   int directSamples = 1;
 };
 
+// What a gather, the radius probe and the grid read of x_j's SurfaceHit: 44 bytes instead of
+// SurfaceHit's 104 (issue 11: ≤ 300 B per pixel). The BSDFs are isotropic (bsdf.h: one GGX
+// alpha), so the shading frame is rebuilt from its normal when a photon is evaluated.
+struct PointHit {
+  vec3 p{0.f};
+  vec3 ng{0.f, 0.f, 1.f};      // geometric normal of the front face (unit)
+  vec3 ns{0.f, 0.f, 1.f};      // shading normal, on the same side as ng
+  float errorMagnitude = 1.f;  // scale of p's rounding error (math/ray_offset.h)
+  uint32_t triangle = 0;
+  bool frontFace = true;  // the camera path arrived from the side ng points to
+  Frame shading() const { return Frame::fromNormal(ns); }
+};
+
+inline PointHit pointHitOf(const SurfaceHit& h) {
+  return {h.p, h.ng, h.shading.n, h.errorMagnitude, h.triangle, h.frontFace};
+}
+
 // One pixel's measurement point. Everything a gather needs is here, flat, so that a photon
 // evaluates f_j without touching the scene's materials.
 struct MeasurementPoint {
-  SurfaceHit hit;              // x_j: the first non-delta vertex of the camera path
+  PointHit hit;                // x_j: the first non-delta vertex of the camera path
   vec3 wo{0.f};                // unit, from x_j back along the camera path
   BsdfParams bsdf;             // resolved at x_j (textures looked up)
   vec3 weight{0.f};            // W_j: product of the delta bounces' weights (box filter: 1 direct)

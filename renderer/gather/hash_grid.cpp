@@ -231,10 +231,12 @@ void HashGrid::build(const MeasurementPoints& mps, std::span<const float> radius
     std::array<int, kMaxLevels> levelSlot{};
     for (size_t i = 0; i < levels_.size(); ++i) levelSlot[levels_[i].index] = static_cast<int>(i);
 
-    // Pass 2: the count per bucket, kept in each bucket's end; pass 3: prefix sums into begin
-    // (and end, the scatter's cursor); pass 4: scatter, each point's cells found again rather
-    // than stored (a few cells per point; the stored buckets cost 4 B per insertion).
-    buckets_.assign(tableSize, BucketRange{0, 0});
+    // Pass 2: the count per bucket; pass 3: inclusive prefix sums (each bucket's end); pass 4:
+    // scatter, each bucket's cursor counting down from its end to its begin, each point's cells
+    // found again rather than stored (a few cells per point; stored buckets cost 4 B per
+    // insertion).
+    bucketStart_.assign(tableSize + 1, 0u);
+    bucketStart_[tableSize] = static_cast<uint32_t>(total);
     entries_.resize(total);
     auto forEachBucket = [&](size_t j, auto&& onBucket) {
       const float rj = radius[j];
@@ -248,35 +250,35 @@ void HashGrid::build(const MeasurementPoints& mps, std::span<const float> radius
         tbb::blocked_range<size_t>(0, n, kGrain), [&](const tbb::blocked_range<size_t>& r) {
           for (size_t j = r.begin(); j != r.end(); ++j)
             forEachBucket(j, [&](uint64_t b) {
-              std::atomic_ref<uint32_t>(buckets_[b].end).fetch_add(1, std::memory_order_relaxed);
+              std::atomic_ref<uint32_t>(bucketStart_[b]).fetch_add(1, std::memory_order_relaxed);
             });
         });
+    // exclusiveScan reads a bucket's count before it writes it: sum + count is its end.
     exclusiveScan(
-        tableSize, [&](size_t b) { return buckets_[b].end; },
-        [&](size_t b, uint32_t sum) {
-          buckets_[b] = BucketRange{sum, sum};
-        });
+        tableSize, [&](size_t b) { return bucketStart_[b]; },
+        [&](size_t b, uint32_t sum) { bucketStart_[b] += sum; });
     tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kGrain),
                       [&](const tbb::blocked_range<size_t>& r) {
                         for (size_t j = r.begin(); j != r.end(); ++j)
                           forEachBucket(j, [&](uint64_t b) {
-                            const uint32_t slot = std::atomic_ref<uint32_t>(buckets_[b].end)
-                                                      .fetch_add(1, std::memory_order_relaxed);
+                            const uint32_t slot = std::atomic_ref<uint32_t>(bucketStart_[b])
+                                                      .fetch_sub(1, std::memory_order_relaxed) -
+                                                  1;
                             entries_[slot] = static_cast<uint32_t>(j);
                           });
                       });
 
     // Pass 5: the scatter's order within a bucket depends on scheduling; sorting restores a
-    // deterministic order, and unique drops a point whose cells collided in one bucket.
+    // deterministic order, and unique drops a point whose cells collided in one bucket (its
+    // place at the bucket's end marked kDropped).
     tbb::parallel_for(tbb::blocked_range<size_t>(0, tableSize, 4 * kGrain),
                       [&](const tbb::blocked_range<size_t>& r) {
                         for (size_t b = r.begin(); b != r.end(); ++b) {
-                          uint32_t* first = entries_.data() + buckets_[b].begin;
-                          uint32_t* last = entries_.data() + buckets_[b].end;
+                          uint32_t* first = entries_.data() + bucketStart_[b];
+                          uint32_t* last = entries_.data() + bucketStart_[b + 1];
                           if (last - first < 2) continue;
                           std::sort(first, last);
-                          buckets_[b].end =
-                              static_cast<uint32_t>(std::unique(first, last) - entries_.data());
+                          std::fill(std::unique(first, last), last, kDropped);
                         }
                       });
   });

@@ -60,9 +60,13 @@ class HashGrid {
       if (!(p.x >= level.lo.x && p.y >= level.lo.y && p.z >= level.lo.z && p.x <= level.hi.x &&
             p.y <= level.hi.y && p.z <= level.hi.z))
         continue;  // outside every sphere of this level (and rejects NaN)
-      const BucketRange range = buckets_[bucketOf(
-          level, cellCoord(level, p.x, 0), cellCoord(level, p.y, 1), cellCoord(level, p.z, 2))];
-      for (uint32_t e = range.begin; e != range.end; ++e) f(entries_[e]);
+      const uint64_t b = bucketOf(level, cellCoord(level, p.x, 0), cellCoord(level, p.y, 1),
+                                  cellCoord(level, p.z, 2));
+      for (uint32_t e = bucketStart_[b], end = bucketStart_[b + 1]; e != end; ++e) {
+        const uint32_t j = entries_[e];
+        if (j == kDropped) break;  // a bucket's duplicates, moved to its end
+        f(j);
+      }
     }
   }
 
@@ -104,13 +108,12 @@ class HashGrid {
   HashGridStats stats_;
   dvec3 origin_{0.0};          // lower corner of every level's cell 0
   std::vector<Level> levels_;  // the non-empty ones, finest first
-  // Begin and end side by side: a query's bucket costs one cache miss, not two.
-  struct BucketRange {
-    uint32_t begin, end;
-  };
-  std::vector<BucketRange> buckets_;
+  // Bucket b's entries are [bucketStart_[b], bucketStart_[b + 1]): 4 B per bucket (issue 11's
+  // memory), the two reads one cache line apart at most.
+  std::vector<uint32_t> bucketStart_;
   std::vector<uint32_t> entries_;
-  std::vector<HitKey> keys_;  // indexed like the points
+  static constexpr uint32_t kDropped = ~0u;  // fills a bucket's tail after deduplication
+  std::vector<HitKey> keys_;                 // indexed like the points
   // Build scratch, kept for reuse across iterations.
   std::vector<uint8_t> pointLevel_;  // level index k of each point (unused if not inserted)
 };

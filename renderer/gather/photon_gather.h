@@ -48,7 +48,8 @@ void forEachHit(const HashGrid& grid, const MeasurementPoints& points,
 inline vec3 photonContribution(const MeasurementPoint& m, vec3 wiPhoton, vec3 beta) {
   const float cosGeometric = std::fabs(glm::dot(wiPhoton, m.hit.ng));
   if (!(cosGeometric > 0.f)) return vec3(0.f);
-  const vec3 fCos = bsdfEvalWorld(m.bsdf, m.hit, m.wo, wiPhoton, TransportMode::Radiance);
+  const vec3 fCos =
+      bsdfEvalWorld(m.bsdf, m.hit.ng, m.hit.shading(), m.wo, wiPhoton, TransportMode::Radiance);
   return m.weight * fCos * beta / cosGeometric;
 }
 

@@ -118,7 +118,7 @@ struct PhotonIntegrator::Impl {
   HashGrid grid;
   std::vector<std::unique_ptr<Worker>> workers;
   DensityClusters clusters;
-  std::vector<vec3> clusterKeys;  // World: this iteration's point positions; Image: pixel centres
+  std::vector<vec3> clusterKeys;  // Image: pixel centres (World reads the points' positions)
   std::vector<uint8_t> validPoint;
   std::vector<float> radius, importanceS, importanceSD, area, density;
   PhotonAccumulators acc;                    // this iteration's sums, all workers
@@ -359,16 +359,15 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   if (method_->chains[3]) {
     m.validPoint.resize(pixels);
     for (size_t j = 0; j < pixels; ++j) m.validPoint[j] = m.area[j] > 0.f;
-    if (settings_.clusterSpace == ClusterSpace::World) {
-      m.clusterKeys.resize(pixels);
-      for (size_t j = 0; j < pixels; ++j) m.clusterKeys[j] = points_.points[j].hit.p;
-    } else if (m.clusterKeys.empty()) {
+    if (settings_.clusterSpace == ClusterSpace::Image && m.clusterKeys.empty())
       m.clusterKeys = DensityClusters::imageKeys(settings_.width, settings_.height);
-    }
+    const KeyView keys = settings_.clusterSpace == ClusterSpace::World
+                             ? KeyView(&points_.points[0].hit.p, sizeof(MeasurementPoint), pixels)
+                             : KeyView(m.clusterKeys);
     // The hierarchy is built once, over the first iteration's points (the paper builds it up
     // front); later points find their leaf by position.
-    if (!m.clusters.built()) m.clusters.build(m.clusterKeys, m.validPoint);
-    m.clusters.assign(m.clusterKeys, m.validPoint);
+    if (!m.clusters.built()) m.clusters.build(keys, m.validPoint);
+    m.clusters.assign(keys, m.validPoint);
   }
   const bool haveDensity =
       method_->chains[3] && m.clusters.densities(m.density, &dMax) && dMax > 0.f;

@@ -8,9 +8,11 @@ struct HitCosines {
   float oNg, oNs, iNg, iNs;
 };
 
+HitCosines hitCosines(vec3 ng, vec3 ns, vec3 woW, vec3 wiW) {
+  return {glm::dot(woW, ng), glm::dot(woW, ns), glm::dot(wiW, ng), glm::dot(wiW, ns)};
+}
 HitCosines hitCosines(const SurfaceHit& hit, vec3 woW, vec3 wiW) {
-  return {glm::dot(woW, hit.ng), glm::dot(woW, hit.shading.n), glm::dot(wiW, hit.ng),
-          glm::dot(wiW, hit.shading.n)};
+  return hitCosines(hit.ng, hit.shading.n, woW, wiW);
 }
 
 // The leak rule of bsdf_world.h: wo on the same side of both normals, and wi reflected (or
@@ -71,9 +73,13 @@ BsdfParams resolveBsdf(const Material& m, const std::vector<Texture>& textures, 
 
 vec3 bsdfEvalWorld(const BsdfParams& p, const SurfaceHit& hit, vec3 woW, vec3 wiW,
                    TransportMode mode) {
-  HitCosines c = hitCosines(hit, woW, wiW);
+  return bsdfEvalWorld(p, hit.ng, hit.shading, woW, wiW, mode);
+}
+
+vec3 bsdfEvalWorld(const BsdfParams& p, vec3 ng, const Frame& fr, vec3 woW, vec3 wiW,
+                   TransportMode mode) {
+  HitCosines c = hitCosines(ng, fr.n, woW, wiW);
   if (!sidesAgree(c)) return vec3(0.f);
-  const Frame& fr = hit.shading;
   return projected(bsdfEval(p, fr.toLocal(woW), fr.toLocal(wiW), mode), c, mode);
 }
 

@@ -33,6 +33,9 @@ BsdfParams resolveBsdf(const Material& m, const std::vector<Texture>& textures, 
 // factor in Importance mode; 0 for delta lobes and for directions the leak rule rejects.
 vec3 bsdfEvalWorld(const BsdfParams& p, const SurfaceHit& hit, vec3 woW, vec3 wiW,
                    TransportMode mode);
+// The same from the geometric normal and the shading frame alone (a measurement point's).
+vec3 bsdfEvalWorld(const BsdfParams& p, vec3 ng, const Frame& shading, vec3 woW, vec3 wiW,
+                   TransportMode mode);
 
 // Solid-angle density with which bsdfSampleWorld produces wiW (0 where the leak rule rejects wiW,
 // which the sampler then never returns), for MIS.

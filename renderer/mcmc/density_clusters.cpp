@@ -13,7 +13,7 @@ std::vector<vec3> DensityClusters::imageKeys(int width, int height) {
   return keys;
 }
 
-void DensityClusters::build(std::span<const vec3> keys, std::span<const uint8_t> valid) {
+void DensityClusters::build(KeyView keys, std::span<const uint8_t> valid) {
   nodes_.assign(1, Node{});
   std::vector<uint32_t> index;
   for (size_t j = 0; j < keys.size(); ++j)
@@ -24,7 +24,7 @@ void DensityClusters::build(std::span<const vec3> keys, std::span<const uint8_t>
 }
 
 void DensityClusters::buildNode(int32_t self, std::vector<uint32_t>& index, size_t begin,
-                                size_t end, std::span<const vec3> keys) {
+                                size_t end, const KeyView& keys) {
   if (end - begin <= settings_.leafPoints) return;
   vec3 lo(INFINITY), hi(-INFINITY);
   for (size_t i = begin; i < end; ++i)
@@ -52,7 +52,7 @@ void DensityClusters::buildNode(int32_t self, std::vector<uint32_t>& index, size
   buildNode(left + 1, index, cut, end, keys);
 }
 
-void DensityClusters::assign(std::span<const vec3> keys, std::span<const uint8_t> valid) {
+void DensityClusters::assign(KeyView keys, std::span<const uint8_t> valid) {
   leaf_.assign(keys.size(), -1);
   if (nodes_.empty()) return;
   for (size_t j = 0; j < keys.size(); ++j) {

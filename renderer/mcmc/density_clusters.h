@@ -13,6 +13,7 @@
 // means no estimate: the caller uses σ_D = 1. A node in use always has data, so a cluster that
 // has seen no uniform photon never gets D = 0, the *maximum* importance 1/ε_D (issue 10).
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -21,6 +22,30 @@
 namespace quartet {
 
 enum class ClusterSpace : uint8_t { World, Image };
+
+// The clusters' keys read in place: a span of positions, or one vec3 field of an array of
+// structs (the measurement points' positions, without a 12-B-per-pixel copy).
+class KeyView {
+ public:
+  KeyView(std::span<const vec3> keys)  // NOLINT: a span is a view of keys
+      : base_(reinterpret_cast<const unsigned char*>(keys.data())),
+        stride_(sizeof(vec3)),
+        count_(keys.size()) {}
+  KeyView(const std::vector<vec3>& keys)  // NOLINT: as the span
+      : KeyView(std::span<const vec3>(keys)) {}
+  KeyView(const vec3* first, size_t stride, size_t count)
+      : base_(reinterpret_cast<const unsigned char*>(first)), stride_(stride), count_(count) {}
+  vec3 operator[](size_t i) const {
+    vec3 v;
+    std::memcpy(&v, base_ + i * stride_, sizeof v);
+    return v;
+  }
+  size_t size() const { return count_; }
+
+ private:
+  const unsigned char* base_;
+  size_t stride_, count_;
+};
 
 class DensityClusters {
  public:
@@ -35,11 +60,11 @@ class DensityClusters {
 
   // Builds the hierarchy over keys[j] for the pixels with valid[j] (World: positions; Image:
   // pixel centres, see imageKeys). Clears all statistics.
-  void build(std::span<const vec3> keys, std::span<const uint8_t> valid);
+  void build(KeyView keys, std::span<const uint8_t> valid);
   bool built() const { return !nodes_.empty(); }
 
   // This iteration's leaf per pixel: by descending the tree with keys[j]; −1 where !valid[j].
-  void assign(std::span<const vec3> keys, std::span<const uint8_t> valid);
+  void assign(KeyView keys, std::span<const uint8_t> valid);
 
   // Adds one iteration (after assign): Ψ's two halves, the photon splats and A_j per pixel.
   // Pixels with area ≤ 0 or non-finite Ψ are skipped. Then activates children that qualify.
@@ -69,7 +94,7 @@ class DensityClusters {
   };
 
   void buildNode(int32_t self, std::vector<uint32_t>& index, size_t begin, size_t end,
-                 std::span<const vec3> keys);
+                 const KeyView& keys);
   bool qualifies(const Node& n) const;
 
   Settings settings_;

@@ -36,8 +36,8 @@ vec2 filmPositionOf(const Camera& c, vec3 p, float aspect) {
 
 // Half the larger central finite difference of the delta-chain end point per pixel, or −1 when
 // the four offset paths do not all end on the plane of `end` after the same delta depth.
-float finiteDifferenceFootprint(const LoadedScene& s, vec2 film, int w, int h,
-                                const SurfaceHit& end, int deltaDepth, float deltaPixels) {
+float finiteDifferenceFootprint(const LoadedScene& s, vec2 film, int w, int h, const PointHit& end,
+                                int deltaDepth, float deltaPixels) {
   const float aspect = static_cast<float>(w) / h;
   vec3 ends[4];
   const vec2 offsets[4] = {{deltaPixels / w, 0.f},
@@ -278,10 +278,10 @@ TEST(CameraPass, MaxDepthCountsScatteringEvents) {
 bool samePoint(const MeasurementPoint& a, const MeasurementPoint& b) {
   auto bits = [](const auto& x, const auto& y) { return std::memcmp(&x, &y, sizeof(x)) == 0; };
   return a.valid == b.valid && a.deltaDepth == b.deltaDepth && a.transmits == b.transmits &&
-         bits(a.hit.p, b.hit.p) && bits(a.hit.ng, b.hit.ng) &&
-         bits(a.hit.shading.n, b.hit.shading.n) && a.hit.triangle == b.hit.triangle &&
-         bits(a.wo, b.wo) && bits(a.weight, b.weight) && bits(a.footprint, b.footprint) &&
-         a.bsdf.kind == b.bsdf.kind && bits(a.bsdf.baseColor, b.bsdf.baseColor);
+         bits(a.hit.p, b.hit.p) && bits(a.hit.ng, b.hit.ng) && bits(a.hit.ns, b.hit.ns) &&
+         a.hit.triangle == b.hit.triangle && bits(a.wo, b.wo) && bits(a.weight, b.weight) &&
+         bits(a.footprint, b.footprint) && a.bsdf.kind == b.bsdf.kind &&
+         bits(a.bsdf.baseColor, b.bsdf.baseColor);
 }
 
 TEST(CameraPass, IdenticalWhateverTheThreadCount) {

@@ -26,6 +26,10 @@ struct LoadedScene {
   const std::string& materialName(const SurfaceHit& h) const {
     return scene.materials[h.material].name;
   }
+  // A measurement point keeps its triangle, not its material.
+  const std::string& materialName(const PointHit& h) const {
+    return scene.materials[scene.triMaterial[h.triangle]].name;
+  }
 };
 
 inline MeasurementPoints runPass(const LoadedScene& s, const CameraPassSettings& settings,

@@ -161,7 +161,10 @@ TEST(DirectLight, PhotonModeAddsEmissionOnly) {
       EXPECT_EQ(mp.direct[j], vec3(0.f));  // escaped past the box's front edge
       continue;
     }
-    const vec3 le = areaLightLe(s.scene, m.hit, m.wo);
+    SurfaceHit hit;  // the point keeps no uv: the box's lights are not textured
+    hit.ng = m.hit.ng;
+    hit.light = s.scene.triLight[m.hit.triangle];
+    const vec3 le = areaLightLe(s.scene, hit, m.wo);
     EXPECT_EQ(mp.direct[j], le) << j;
     onLight += !isBlack(le);
   }

@@ -14,7 +14,7 @@ MeasurementPoint lambertPoint(bool cameraOnFront = true) {
   MeasurementPoint m;
   m.hit.p = vec3(0.f);
   m.hit.ng = vec3(0.f, 0.f, 1.f);
-  m.hit.shading = Frame::fromNormal(m.hit.ng);
+  m.hit.ns = m.hit.ng;
   m.hit.frontFace = cameraOnFront;
   m.wo = glm::normalize(vec3(0.3f, 0.1f, cameraOnFront ? 1.f : -1.f));
   m.bsdf.kind = MaterialKind::Diffuse;
@@ -127,13 +127,13 @@ TEST(PhotonContribution, LambertIsWeightTimesAlbedoOverPiTimesFlux) {
 // area turned into the shading-normal irradiance the path tracer integrates.
 TEST(PhotonContribution, ShadingNormalFactor) {
   MeasurementPoint m = lambertPoint();
-  m.hit.shading = Frame::fromNormal(glm::normalize(vec3(0.2f, 0.f, 1.f)));
+  m.hit.ns = glm::normalize(vec3(0.2f, 0.f, 1.f));
   m.wo = glm::normalize(vec3(0.f, 0.3f, 1.f));
   const vec3 wi = glm::normalize(vec3(-0.6f, 0.1f, 0.5f));
   const vec3 beta(1.f);
-  const vec3 f = bsdfEval(m.bsdf, m.hit.shading.toLocal(m.wo), m.hit.shading.toLocal(wi),
+  const vec3 f = bsdfEval(m.bsdf, m.hit.shading().toLocal(m.wo), m.hit.shading().toLocal(wi),
                           TransportMode::Radiance);
-  const float ratio = std::fabs(glm::dot(wi, m.hit.shading.n)) / std::fabs(glm::dot(wi, m.hit.ng));
+  const float ratio = std::fabs(glm::dot(wi, m.hit.ns)) / std::fabs(glm::dot(wi, m.hit.ng));
   const vec3 expected = m.weight * f * ratio;
   const vec3 c = photonContribution(m, wi, beta);
   ASSERT_GT(std::fabs(ratio - 1.f), 0.05f);
