@@ -200,6 +200,7 @@ int main(int argc, char** argv) {
     if (!o.quiet) progress.finish();
     if (gInterrupted) std::fprintf(stderr, "interrupted: writing the image reached so far\n");
 
+    run.releaseWorkingMemory();  // the images need the film alone
     Image image{o.width, o.height, run.image()};
     nlohmann::json j;
     j["quartet"] = "0.1";

@@ -48,6 +48,11 @@ class ProgressiveRun {
   // Light sub-paths of a photon method, camera paths (samples) of the path tracer.
   uint64_t paths() const;
   std::vector<float> image() const;
+  // After the last step: frees a photon integrator's per-iteration buffers before the images
+  // are made and written (PhotonIntegrator::releaseWorkingMemory); a later step reallocates.
+  void releaseWorkingMemory() {
+    if (photons_) photons_->releaseWorkingMemory();
+  }
   // A photon method's photon term alone (with next-event direct light: the indirect light);
   // empty for the path tracer.
   std::vector<float> photonImage() const;

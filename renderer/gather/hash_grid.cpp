@@ -204,15 +204,18 @@ void HashGrid::build(const MeasurementPoints& mps, std::span<const float> radius
     if (total >= (1ull << 32) - 1) throw std::length_error("HashGrid: too many insertions");
     stats_.insertions = total;
 
-    // Each non-empty level's table: the power of two nearest above 1.5 × its insertions (1.5–3×
-    // of them, ~2× on average), laid out one after another.
+    // Each non-empty level's table: the power of two nearest above 0.75 × its insertions
+    // (0.75–1.5× of them, ~1× on average), laid out one after another. At ~1 insertion per bucket
+    // a query meets ~1 other cell's entries besides its own, which the exact test rejects;
+    // a table twice as large cost 4 B more per insertion (issue 11's memory) for a light pass
+    // measured no faster (docs/performance.md).
     uint64_t tableSize = 0;
     for (int k = 0; k < kMaxLevels; ++k) {
       if (perLevel.points[k] == 0) continue;
       Level level = all[k];
       const uint64_t ins = perLevel.insertions[k];
-      uint64_t size = std::max<uint64_t>(2, std::bit_ceil(2 * ins));
-      if (size / 2 >= ins + ins / 2 && size > 2) size /= 2;
+      uint64_t size = std::max<uint64_t>(2, std::bit_ceil(ins));
+      if (size / 2 >= ins - ins / 4 && size > 2) size /= 2;
       level.shift = 64 - std::countr_zero(size);
       level.tableBegin = tableSize;
       tableSize += size;

@@ -87,7 +87,7 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   PhotonAccumulators ownSums;
   PhotonAccumulators& sums = buffers && buffers->accumulators ? *buffers->accumulators : ownSums;
   if (sums.photons.size() != pixels || sums.phi[0].size() != pixels)
-    sums.allocate(pixels, {true, false, false, false}, false);
+    sums.allocate(pixels, {true, false, false, false});
   sums.clear(arena);
   std::vector<std::unique_ptr<PhotonEvaluator>> owned(static_cast<size_t>(workers));
   std::vector<PhotonEvaluator*> evaluators(static_cast<size_t>(workers), nullptr);

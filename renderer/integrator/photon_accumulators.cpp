@@ -24,72 +24,78 @@ void fillParallel(tbb::task_arena& arena, std::vector<T>& v, T value) {
 
 }  // namespace
 
-void PhotonAccumulators::allocate(size_t pixels, const std::array<bool, kChainCount>& fluxChains,
-                                  bool density) {
+void PhotonAccumulators::allocate(size_t pixels, const std::array<bool, kChainCount>& fluxChains) {
   for (int c = 0; c < kChainCount; ++c) {
     if (fluxChains[c])
       phi[c].resize(pixels);
     else
       phi[c] = {};
   }
-  for (auto& chain : psi)
-    for (auto& half : chain) {
-      if (density)
-        half.resize(pixels);
-      else
-        half = {};
-    }
-  if (density)
-    splats.resize(pixels);
-  else
-    splats = {};
   photons.resize(pixels);
+}
+
+void PhotonAccumulators::allocateDensity(size_t nodes) {
+  for (auto& chain : psi)
+    for (auto& half : chain) half.resize(nodes);
+  splats.resize(nodes);
 }
 
 void PhotonAccumulators::clear(tbb::task_arena& arena) {
   for (auto& p : phi) fillParallel(arena, p, vec3(0.f));
   for (auto& chain : psi)
     for (auto& half : chain) fillParallel(arena, half, 0.f);
-  fillParallel(arena, splats, 0u);
+  fillParallel(arena, splats, uint64_t{0});
   fillParallel(arena, photons, 0u);
 }
 
-DepositLog::DepositLog(size_t pixels) {
-  const size_t perBin = std::max<size_t>(1, (pixels + kTargetBins - 1) / kTargetBins);
-  binShift_ = std::bit_width(perBin - 1);  // 2^shift ≥ perBin
-  bins_.resize(std::max<size_t>(1, ((pixels > 0 ? pixels - 1 : 0) >> binShift_) + 1));
+namespace {
+int shiftFor(size_t count) {
+  const size_t perBin = std::max<size_t>(1, (count + kTargetBins - 1) / kTargetBins);
+  return std::bit_width(perBin - 1);  // 2^shift ≥ perBin: at most kTargetBins bins
+}
+}  // namespace
+
+DepositLog::DepositLog(size_t pixels) : pixelShift_(shiftFor(pixels)) {
+  bins_.resize(kTargetBins);
+}
+
+void DepositLog::setNodes(size_t nodes) {
+  nodeShift_ = shiftFor(nodes);
 }
 
 size_t DepositLog::entries() const {
   size_t n = 0;
-  for (const Bin& b : bins_) n += b.deposits.size() + b.photons.size();
+  for (const Bin& b : bins_) n += b.flux.size() + b.density.size() + b.photons.size();
   return n;
 }
 
 void DepositLog::clear() {
   for (Bin& b : bins_) {
-    b.deposits.clear();
+    b.flux.clear();
+    b.density.clear();
     b.photons.clear();
   }
+}
+
+void DepositLog::release() {
+  for (Bin& b : bins_) b = Bin{};
 }
 
 void mergeDepositLogs(tbb::task_arena& arena, std::span<DepositLog* const> logs,
                       PhotonAccumulators* acc) {
   if (logs.empty()) return;
-  const size_t bins = logs[0]->bins_.size();
   arena.execute([&] {
-    tbb::parallel_for(size_t(0), bins, [&](size_t b) {
+    tbb::parallel_for(size_t(0), kTargetBins, [&](size_t b) {
       for (DepositLog* log : logs) {
         DepositLog::Bin& bin = log->bins_[b];
-        for (const LoggedDeposit& d : bin.deposits) {
-          if (d.flags & LoggedDeposit::kFlux) acc->phi[d.chain][d.pixel] += d.flux;
-          if (d.flags & LoggedDeposit::kDensity) {
-            acc->psi[d.chain][d.half][d.pixel] += d.density;
-            ++acc->splats[d.pixel];
-          }
+        for (const LoggedFlux& d : bin.flux) acc->phi[d.chain][d.pixel] += d.flux;
+        for (const LoggedDensity& d : bin.density) {
+          acc->psi[d.chain][d.half][d.node] += d.weight;
+          ++acc->splats[d.node];
         }
         for (uint32_t j : bin.photons) ++acc->photons[j];
-        bin.deposits.clear();
+        bin.flux.clear();
+        bin.density.clear();
         bin.photons.clear();
       }
     });

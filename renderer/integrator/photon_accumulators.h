@@ -10,8 +10,8 @@
 // added in the same order on every run with the same thread count: the result stays reproducible
 // (the chains' next targets read Ψ, so a rounding difference would change their paths).
 //
-// The logs are binned by pixel range, so the merge runs in parallel over bins with each pixel
-// owned by one task.
+// The logs are binned by pixel range (and the density entries by cluster-node range), so the
+// merge runs in parallel over bins with each pixel and node owned by one task.
 #include <tbb/task_arena.h>
 
 #include <array>
@@ -31,46 +31,61 @@ inline constexpr int kDensityChains = 3;
 struct PhotonAccumulators {
   // Φ_c: Σ weight · F over chain c's splats; empty for chains that do not splat.
   std::array<std::vector<vec3>, kChainCount> phi;
-  // Ψ_c per half (density MIS weight per deposit); empty unless D_uni is estimated.
-  std::array<std::array<std::vector<float>, 2>, kDensityChains> psi;
-  std::vector<uint32_t> splats;   // deposits splatted into Ψ (with psi)
   std::vector<uint32_t> photons;  // M_j: distinct counted light paths that deposited at j
+  // Ψ_c per half (density MIS weight per deposit) and the splat count, summed per density
+  // cluster leaf (indexed by node, DensityClusters::leaves), not per pixel: D_uni only ever reads
+  // them per cluster, and a leaf holds several points (issue 11's memory). Empty unless D_uni is
+  // estimated. leafOf: this iteration's leaf of each pixel (−1: none).
+  std::array<std::array<std::vector<float>, 2>, kDensityChains> psi;
+  std::vector<uint64_t> splats;
+  std::span<const int32_t> leafOf;
 
-  // Sizes the buffers for `pixels`; fluxChains[c]: Φ_c is kept; density: Ψ and the splats are.
-  void allocate(size_t pixels, const std::array<bool, kChainCount>& fluxChains, bool density);
+  // Sizes the per-pixel buffers; fluxChains[c]: Φ_c is kept.
+  void allocate(size_t pixels, const std::array<bool, kChainCount>& fluxChains);
+  // Sizes the per-node buffers (once the clusters are built).
+  void allocateDensity(size_t nodes);
   void clear(tbb::task_arena& arena);
   bool density() const { return !splats.empty(); }
 };
 
-// What one splat of one deposit adds (PhotonEvaluator::splat): 24 bytes.
-struct LoggedDeposit {
+// What one splat of one deposit adds to Φ (PhotonEvaluator::splat): 20 bytes.
+struct LoggedFlux {
   uint32_t pixel;
+  uint32_t chain;
+  vec3 flux;  // weight · F_j
+};
+
+// What it adds to Ψ: 12 bytes.
+struct LoggedDensity {
+  uint32_t node;  // the pixel's density leaf
   uint8_t chain;
-  uint8_t half;   // Ψ half, when density
-  uint8_t flags;  // kFlux | kDensity
-  uint8_t unused = 0;
-  vec3 flux;      // weight · F_j
-  float density;  // density weight
-  static constexpr uint8_t kFlux = 1, kDensity = 2;
+  uint8_t half;
+  uint16_t unused = 0;
+  float weight;  // density MIS weight
 };
 
 class DepositLog {
  public:
   explicit DepositLog(size_t pixels);
+  // The node range of the density entries (DensityClusters::nodeCount).
+  void setNodes(size_t nodes);
 
-  void addDeposit(const LoggedDeposit& d) { bins_[d.pixel >> binShift_].deposits.push_back(d); }
-  void addPhoton(uint32_t pixel) { bins_[pixel >> binShift_].photons.push_back(pixel); }
-  // Entries held (deposits and photon counts), for the chunk sizing.
+  void addFlux(const LoggedFlux& d) { bins_[d.pixel >> pixelShift_].flux.push_back(d); }
+  void addDensity(const LoggedDensity& d) { bins_[d.node >> nodeShift_].density.push_back(d); }
+  void addPhoton(uint32_t pixel) { bins_[pixel >> pixelShift_].photons.push_back(pixel); }
+  // Entries held, for the chunk sizing.
   size_t entries() const;
   void clear();
+  void release();  // clear() and free the bins' capacity
 
  private:
   friend void mergeDepositLogs(tbb::task_arena&, std::span<DepositLog* const>, PhotonAccumulators*);
   struct Bin {
-    std::vector<LoggedDeposit> deposits;
+    std::vector<LoggedFlux> flux;
+    std::vector<LoggedDensity> density;
     std::vector<uint32_t> photons;
   };
-  int binShift_ = 0;
+  int pixelShift_ = 0, nodeShift_ = 0;
   std::vector<Bin> bins_;
 };
 

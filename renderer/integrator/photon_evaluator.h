@@ -31,8 +31,10 @@ struct PhotonPassContext {
   std::span<const float> importanceS;   // I_2(j) = σ_S(j)/mean (method.md §2.3)
   std::span<const float> importanceSD;  // I_3(j) = σ_S(j)σ_D(j)/mean
   int maxDepth = kDefaultMaxDepth;
-  int minDepth = 2;      // k_min (minPhotonDepth)
-  bool density = false;  // Ψ is kept (D_uni is estimated: L3 runs)
+  int minDepth = 2;  // k_min (minPhotonDepth)
+  // The density leaf of each pixel (DensityClusters::leaves) when Ψ is kept (D_uni is
+  // estimated: L3 runs), else empty.
+  std::span<const int32_t> densityLeaf;
 };
 
 struct PhotonDeposit {
@@ -119,19 +121,27 @@ class PhotonEvaluator {
   // goes to one of two halves at random, for the clusters' agreement test. Logged, added to the
   // shared sums at the next chunk boundary (photon_accumulators.h).
   void splat(const Record& r, int chain, double weight, double densityWeight) {
-    const bool flux = weight > 0.0;
-    const bool density = ctx_->density && chain < kDensityChains && densityWeight > 0.0;
-    if (!flux && !density) return;
-    const float w = static_cast<float>(weight), wd = static_cast<float>(densityWeight);
-    LoggedDeposit e{};
-    e.chain = static_cast<uint8_t>(chain);
-    e.flags = (flux ? LoggedDeposit::kFlux : 0) | (density ? LoggedDeposit::kDensity : 0);
-    e.density = density ? wd : 0.f;
-    for (const PhotonDeposit& d : r.deposits) {
-      e.pixel = d.pixel;
-      e.flux = flux ? d.value * w : vec3(0.f);
-      e.half = density ? static_cast<uint8_t>(nextHalf()) : 0;
-      log_.addDeposit(e);
+    if (weight > 0.0) {
+      LoggedFlux e{};
+      e.chain = static_cast<uint32_t>(chain);
+      const float w = static_cast<float>(weight);
+      for (const PhotonDeposit& d : r.deposits) {
+        e.pixel = d.pixel;
+        e.flux = d.value * w;
+        log_.addFlux(e);
+      }
+    }
+    if (chain < kDensityChains && densityWeight > 0.0 && !ctx_->densityLeaf.empty()) {
+      LoggedDensity e{};
+      e.chain = static_cast<uint8_t>(chain);
+      e.weight = static_cast<float>(densityWeight);
+      for (const PhotonDeposit& d : r.deposits) {
+        const int32_t leaf = ctx_->densityLeaf[d.pixel];
+        if (leaf < 0) continue;  // not a clustered point (none receives photons)
+        e.node = static_cast<uint32_t>(leaf);
+        e.half = static_cast<uint8_t>(nextHalf());
+        log_.addDensity(e);
+      }
     }
   }
   static constexpr int kDensityChains = quartet::kDensityChains;

@@ -120,7 +120,7 @@ struct PhotonIntegrator::Impl {
   DensityClusters clusters;
   std::vector<vec3> clusterKeys;  // Image: pixel centres (World reads the points' positions)
   std::vector<uint8_t> validPoint;
-  std::vector<float> radius, importanceS, importanceSD, area, density;
+  std::vector<float> radius, importanceS, importanceSD;
   PhotonAccumulators acc;                    // this iteration's sums, all workers
   std::vector<std::vector<dvec3>> phiChain;  // b_c/N_c Φ_c per chain, while chain images are on
   std::array<double, kChainCount> previousNorm{};  // b^(p); 0 where unknown
@@ -239,14 +239,18 @@ PhotonIntegrator::PhotonIntegrator(const Scene& scene, const EmbreeBvh& bvh, con
   for (int w = 0; w < workers; ++w)
     impl_->workers.push_back(
         std::make_unique<Worker>(pixels, config, hashIndices(settings.seed, kReplicaStream, w)));
-  std::array<bool, kChainCount> flux{};
-  for (int c = 0; c < kChainCount; ++c) flux[c] = c == 0 || method_->chains[c];
-  impl_->acc.allocate(pixels, flux, method_->chains[3]);
+  allocateSums();
   stats_.method = settings.method;
   for (int c = 0; c < kChainCount; ++c) stats_.chains[c].enabled = method_->chains[c];
 }
 
 PhotonIntegrator::~PhotonIntegrator() = default;
+
+void PhotonIntegrator::allocateSums() {
+  std::array<bool, kChainCount> flux{};
+  for (int c = 0; c < kChainCount; ++c) flux[c] = c == 0 || method_->chains[c];
+  impl_->acc.allocate(static_cast<size_t>(settings_.width) * settings_.height, flux);
+}
 
 std::string PhotonIntegrator::applyProposalSettings(const PhotonSettings& s) {
   PhotonSettings next = settings_;
@@ -265,12 +269,26 @@ std::string PhotonIntegrator::applyProposalSettings(const PhotonSettings& s) {
   return {};
 }
 
+void PhotonIntegrator::releaseWorkingMemory() {
+  Impl& m = *impl_;
+  points_ = MeasurementPoints{};
+  m.grid = HashGrid{};
+  m.acc = PhotonAccumulators{};
+  m.radius = {};
+  m.importanceS = {};
+  m.importanceSD = {};
+  m.validPoint = {};
+  m.phiChain = {};
+  for (auto& k : m.workers) k->evaluator.log().release();
+}
+
 bool PhotonIntegrator::runIteration(const IterationControl* control) {
   Impl& m = *impl_;
   const auto start = Clock::now();
   const size_t pixels = static_cast<size_t>(settings_.width) * settings_.height;
   const int workerCount = static_cast<int>(m.workers.size());
   PhaseSeconds phase;
+  if (m.acc.photons.size() != pixels) allocateSums();
 
   // 1. Camera pass (method.md §2.1).
   CameraPassSettings cs;
@@ -341,24 +359,25 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   t = Clock::now();
 
   // 3. Per-point importances (method.md §2.3, §3.1): I_2 = σ_S, I_3 = σ_S σ_D, each / its mean.
-  m.area.assign(pixels, 0.f);
+  // A_j = π r_j² (0 at invalid points) waits in importanceS until σ_S replaces it, D_uni in
+  // importanceSD until σ_S σ_D does: no per-pixel scratch of their own (issue 11's memory).
   m.importanceS.assign(pixels, 0.f);
   m.importanceSD.assign(pixels, 0.f);
-  m.density.assign(pixels, 0.f);
+  std::vector<float>& area = m.importanceS;
   float areaMax = 0.f;
   uint64_t valid = 0;
   double radiusSum = 0.0;
   for (size_t j = 0; j < pixels; ++j)
     if (points_.points[j].valid) {
-      m.area[j] = kPi * m.radius[j] * m.radius[j];
-      areaMax = glm::max(areaMax, m.area[j]);
+      area[j] = kPi * m.radius[j] * m.radius[j];
+      areaMax = glm::max(areaMax, area[j]);
       radiusSum += m.radius[j];
       ++valid;
     }
   float dMax = 0.f;
   if (method_->chains[3]) {
     m.validPoint.resize(pixels);
-    for (size_t j = 0; j < pixels; ++j) m.validPoint[j] = m.area[j] > 0.f;
+    for (size_t j = 0; j < pixels; ++j) m.validPoint[j] = area[j] > 0.f;
     if (settings_.clusterSpace == ClusterSpace::Image && m.clusterKeys.empty())
       m.clusterKeys = DensityClusters::imageKeys(settings_.width, settings_.height);
     const KeyView keys = settings_.clusterSpace == ClusterSpace::World
@@ -368,14 +387,18 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     // front); later points find their leaf by position.
     if (!m.clusters.built()) m.clusters.build(keys, m.validPoint);
     m.clusters.assign(keys, m.validPoint);
+    if (m.acc.splats.size() != m.clusters.nodeCount())
+      m.acc.allocateDensity(m.clusters.nodeCount());
+    m.acc.leafOf = m.clusters.leaves();
+    for (auto& k : m.workers) k->evaluator.log().setNodes(m.clusters.nodeCount());
   }
-  const bool haveDensity =
-      method_->chains[3] && m.clusters.densities(m.density, &dMax) && dMax > 0.f;
+  std::vector<float>& density = m.importanceSD;
+  const bool haveDensity = method_->chains[3] && m.clusters.densities(density, &dMax) && dMax > 0.f;
   double sumS = 0.0, sumSD = 0.0;
   for (size_t j = 0; j < pixels; ++j) {
-    if (!(m.area[j] > 0.f)) continue;
-    const float sigmaS = 1.f / (m.area[j] / areaMax + settings_.epsilonS);
-    const float sigmaD = haveDensity ? 1.f / (m.density[j] / dMax + settings_.epsilonD)
+    if (!(area[j] > 0.f)) continue;
+    const float sigmaS = 1.f / (area[j] / areaMax + settings_.epsilonS);
+    const float sigmaD = haveDensity ? 1.f / (density[j] / dMax + settings_.epsilonD)
                                      : 1.f;  // iteration 1: I_3 = σ_S
     m.importanceS[j] = sigmaS;
     m.importanceSD[j] = sigmaS * sigmaD;
@@ -403,7 +426,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   ctx.importanceSD = m.importanceSD;
   ctx.maxDepth = settings_.maxDepth;
   ctx.minDepth = minPhotonDepth(settings_.direct);
-  ctx.density = m.acc.density();
+  if (m.acc.density()) ctx.densityLeaf = m.acc.leafOf;
 
   // 4. Re-evaluate stored states against the new points (§7.2); seed chains that have never
   // had a visible state (§7.1), estimating b from the same candidates.
@@ -551,7 +574,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     film_.dropChainImages();
   }
   // Φ̂ = Σ_c b_c/N_c Φ_c into chain 0's buffer, Ψ = Σ_c b_c/N_c Ψ_c into chain 0's halves, in
-  // place: one iteration's sums need no second set of per-pixel buffers.
+  // place: one iteration's sums need no second set of buffers.
   PhotonAccumulators& acc = m.acc;
   forEachPixel(m.arena, pixels, [&](size_t j) {
     dvec3 phi(0.0);
@@ -561,20 +584,26 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
       phi += share;
     }
     acc.phi[0][j] = vec3(phi);
-    if (!acc.density()) return;
-    for (int h = 0; h < 2; ++h) {
-      double psi = 0.0;
-      for (int c = 0; c < kDensityChains; ++c)
-        if (!acc.psi[c][h].empty()) psi += scale[c] * acc.psi[c][h][j];
-      acc.psi[0][h][j] = static_cast<float>(psi);
-    }
   });
+  if (acc.density())
+    forEachPixel(m.arena, acc.splats.size(), [&](size_t n) {
+      for (int h = 0; h < 2; ++h) {
+        double psi = 0.0;
+        for (int c = 0; c < kDensityChains; ++c) psi += scale[c] * acc.psi[c][h][n];
+        acc.psi[0][h][n] = static_cast<float>(psi);
+      }
+    });
 
   // 7. SPPM update (method.md §2.7) with N_ref = M; 8. the D_uni estimate for the next iteration.
   film_.update(acc.phi[0], acc.photons, M, settings_.alpha, points_.direct,
                chainImages ? std::span<const std::vector<dvec3>>(m.phiChain)
                            : std::span<const std::vector<dvec3>>());
-  if (method_->chains[3]) m.clusters.accumulate(acc.psi[0][0], acc.psi[0][1], acc.splats, m.area);
+  if (method_->chains[3]) {
+    // I_2 is not read after the light pass: its storage takes A_j again.
+    for (size_t j = 0; j < pixels; ++j)
+      m.importanceS[j] = points_.points[j].valid ? kPi * m.radius[j] * m.radius[j] : 0.f;
+    m.clusters.accumulateLeafSums(acc.psi[0][0], acc.psi[0][1], acc.splats, m.importanceS);
+  }
   for (int c = 1; c < kChainCount; ++c)
     if (b[c] > 0.0 && std::isfinite(b[c])) m.previousNorm[c] = b[c];
   phase.filmUpdate = since(t);

@@ -110,12 +110,17 @@ class PhotonIntegrator {
     return film_.chainRadiance(static_cast<size_t>(c));
   }
   const SppmFilm& film() const { return film_; }
+  // Frees what only an iteration in flight needs (measurement points, grid, sums, importances,
+  // logs: all but the film and the chains' states), so that writing the images after the last
+  // iteration does not add to the peak. A later runIteration allocates them again.
+  void releaseWorkingMemory();
   const PhotonStats& stats() const { return stats_; }
   const PhotonSettings& settings() const { return settings_; }
   const MeasurementPoints& measurementPoints() const { return points_; }
 
  private:
   struct Impl;
+  void allocateSums();
   IterationProgress runningEstimate(double fraction, const std::vector<int>& enabled) const;
   const Scene& scene_;
   const EmbreeBvh& bvh_;

@@ -13,15 +13,16 @@
 namespace quartet {
 namespace {
 
-// Peak RSS (ru_maxrss) of quartet-render on the Cornell box, fourchain, 1024² and 2048², threads
-// 1 and 2 (Debian 12, g++ 12, Release; 2026-12-17, after issue 11's cuts: per-chain images only
-// while viewed, float per-worker accumulators, no stored grid scratch): ~590 B per pixel with one
-// worker (measurement points with their hit records, the SPPM film, the iteration's per-pixel
-// sums, the hash grid, the output images) plus ~90 B per pixel for each further worker (its
-// per-chain accumulators); the path tracer at ~72 B per pixel whatever the thread count (double
-// film, float image, PNG). Rounded up, so the estimate stays above the measurement.
-constexpr double kPhotonBytesPerPixel = 640.0;
-constexpr double kPhotonBytesPerPixelPerExtraWorker = 112.0;
+// Peak RSS (ru_maxrss) of quartet-render on the Cornell box, fourchain, 1024², 2048² and
+// 3840×2160, threads 1 and 2 (Debian 12, g++ 12, Release; 2026-12-17, after issue 11's cuts:
+// sums shared by the workers through deposit logs, compact measurement points, Ψ per density
+// cluster, a begin-only grid table at ~1 bucket per insertion): 393, 381 and 352 B per pixel
+// whatever the thread count (measurement points, the SPPM film, the shared sums, the hash grid,
+// the clusters, the importances); each worker adds its deposit log (~6 MB, bounded by the light
+// pass's chunks, not the image) and its chains' records. The path tracer at ~72 B per pixel
+// (double film, float image, PNG). Rounded up, so the estimate stays above the measurement.
+constexpr double kPhotonBytesPerPixel = 420.0;
+constexpr double kPhotonBytesPerWorker = 16.0 * 1024 * 1024;
 constexpr double kPathTracerBytesPerPixel = 96.0;
 // A RenderSession keeps up to three frames alive (published, held by the GUI, being built),
 // each with the image, a chain image, radius and sample count: 3 x 32 B per pixel.
@@ -63,11 +64,10 @@ std::string gigabytes(double bytes) {
 double estimatePeakBytes(const RenderFootprint& f) {
   const double pixels = static_cast<double>(f.width) * static_cast<double>(f.height);
   const int workers = f.threads > 0 ? f.threads : std::max(1, tbb::info::default_concurrency());
-  double perPixel = f.pathTracer
-                        ? kPathTracerBytesPerPixel
-                        : kPhotonBytesPerPixel + kPhotonBytesPerPixelPerExtraWorker * (workers - 1);
+  double perPixel = f.pathTracer ? kPathTracerBytesPerPixel : kPhotonBytesPerPixel;
   if (f.session) perPixel += kSessionBytesPerPixel;
-  return kFixedBytes + perPixel * pixels;
+  const double perWorker = f.pathTracer ? 0.0 : kPhotonBytesPerWorker * workers;
+  return kFixedBytes + perWorker + perPixel * pixels;
 }
 
 double usableMemoryBytes() {

@@ -19,6 +19,7 @@ void DensityClusters::build(KeyView keys, std::span<const uint8_t> valid) {
   for (size_t j = 0; j < keys.size(); ++j)
     if (valid[j] && isFinite(keys[j])) index.push_back(static_cast<uint32_t>(j));
   buildNode(0, index, 0, index.size(), keys);
+  nodes_.shrink_to_fit();  // the tree is built once: no room kept for growth (issue 11's memory)
   nodes_[0].inUse = true;
   leaf_.assign(keys.size(), -1);
 }
@@ -72,17 +73,41 @@ bool DensityClusters::qualifies(const Node& n) const {
 
 void DensityClusters::accumulate(std::span<const float> psiHalf0, std::span<const float> psiHalf1,
                                  std::span<const uint32_t> splats, std::span<const float> area) {
+  std::vector<float> psi0(nodes_.size(), 0.f), psi1(nodes_.size(), 0.f);
+  std::vector<uint64_t> count(nodes_.size(), 0);
   for (size_t j = 0; j < leaf_.size(); ++j) {
-    if (leaf_[j] < 0 || !(area[j] > 0.f) || !std::isfinite(psiHalf0[j]) ||
-        !std::isfinite(psiHalf1[j]))
-      continue;
-    for (int32_t n = leaf_[j]; n >= 0; n = nodes_[n].parent) {
-      Node& node = nodes_[n];
-      node.psi[0] += psiHalf0[j];
-      node.psi[1] += psiHalf1[j];
-      node.area += area[j];
-      node.splats += splats[j];
-    }
+    if (leaf_[j] < 0 || !(area[j] > 0.f)) continue;
+    psi0[leaf_[j]] += psiHalf0[j];
+    psi1[leaf_[j]] += psiHalf1[j];
+    count[leaf_[j]] += splats[j];
+  }
+  accumulateLeafSums(psi0, psi1, count, area);
+}
+
+void DensityClusters::accumulateLeafSums(std::span<float> psiHalf0, std::span<float> psiHalf1,
+                                         std::span<uint64_t> splats, std::span<const float> area) {
+  nodeArea_.assign(nodes_.size(), 0.0);
+  for (size_t j = 0; j < leaf_.size(); ++j)
+    if (leaf_[j] >= 0 && area[j] > 0.f && std::isfinite(area[j])) nodeArea_[leaf_[j]] += area[j];
+  // A leaf whose sums are not finite adds nothing (nor its area: D stays a ratio of its data).
+  for (size_t n = 0; n < nodes_.size(); ++n)
+    if (!std::isfinite(psiHalf0[n]) || !std::isfinite(psiHalf1[n]))
+      psiHalf0[n] = psiHalf1[n] = 0.f, splats[n] = 0, nodeArea_[n] = 0.0;
+  // Children come after their parent: in reverse index order every child has its subtree's
+  // sums before they are added to its parent.
+  for (size_t n = nodes_.size(); n-- > 1;) {
+    const int32_t parent = nodes_[n].parent;
+    psiHalf0[parent] += psiHalf0[n];
+    psiHalf1[parent] += psiHalf1[n];
+    splats[parent] += splats[n];
+    nodeArea_[parent] += nodeArea_[n];
+  }
+  for (size_t n = 0; n < nodes_.size(); ++n) {
+    Node& node = nodes_[n];
+    node.psi[0] += psiHalf0[n];
+    node.psi[1] += psiHalf1[n];
+    node.area += nodeArea_[n];
+    node.splats += splats[n];
   }
   // Children come after their parent, so one pass in index order cascades down the tree.
   for (Node& n : nodes_) {

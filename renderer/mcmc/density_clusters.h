@@ -71,6 +71,14 @@ class DensityClusters {
   void accumulate(std::span<const float> psiHalf0, std::span<const float> psiHalf1,
                   std::span<const uint32_t> splats, std::span<const float> area);
 
+  // The same from one iteration's sums per leaf, indexed by node (what a pixel of leaves()
+  // contributed goes to its leaf), and A_j per pixel. The arrays are scratch: they are left
+  // holding each node's subtree sums.
+  void accumulateLeafSums(std::span<float> psiHalf0, std::span<float> psiHalf1,
+                          std::span<uint64_t> splats, std::span<const float> area);
+  // This iteration's leaf of each pixel (after assign; −1 where none).
+  std::span<const int32_t> leaves() const { return leaf_; }
+
   // D_uni per pixel from the deepest node in use above its leaf (0 where unassigned) and D_max
   // over the assigned pixels; false while the root has no data.
   bool densities(std::span<float> out, float* dMax) const;
@@ -100,6 +108,7 @@ class DensityClusters {
   Settings settings_;
   std::vector<Node> nodes_;
   std::vector<int32_t> leaf_;
+  std::vector<double> nodeArea_;  // accumulateLeafSums' scratch
 };
 
 }  // namespace quartet

@@ -143,8 +143,8 @@ TEST(HashGrid, EqualRadiiAndSingleThread) {
   EXPECT_NEAR(grid.stats().cellSize, 0.06f, 1e-6f);
   EXPECT_EQ(grid.stats().levels, 1u);
   EXPECT_LE(grid.stats().insertions, 8 * grid.stats().points);
-  EXPECT_GE(2 * grid.stats().tableSize, 3 * grid.stats().insertions);  // ≥ 1.5×
-  EXPECT_LE(grid.stats().tableSize, 3 * grid.stats().insertions);
+  EXPECT_GE(4 * grid.stats().tableSize, 3 * grid.stats().insertions);  // ≥ 0.75×
+  EXPECT_LE(2 * grid.stats().tableSize, 3 * grid.stats().insertions);  // ≤ 1.5×
   // A NaN photon position (a degenerate path upstream) finds nothing rather than a random cell.
   int nanCandidates = 0;
   grid.forEachCandidate(vec3(std::nanf(""), 0.5f, 0.5f), [&](uint32_t) { ++nanCandidates; });

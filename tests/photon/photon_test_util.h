@@ -25,6 +25,12 @@ struct LoadedScene {
         camera(selectCamera(scene, "", nullptr)) {}
 };
 
+// The Cornell box, loaded once per test process.
+inline const LoadedScene& cornellBox() {
+  static LoadedScene ls("cornell-box.gltf");
+  return ls;
+}
+
 inline double imageMean(const std::vector<float>& rgb) {
   double s = 0;
   for (float v : rgb) s += v;
