@@ -55,6 +55,7 @@ struct Options {
   bool performance = true;
   double performanceTime = 60.0;
   std::vector<int> memorySizes{256, 512, 1024};
+  bool memory4k = true;
   std::vector<std::string> gatherScenes{"assets/hard/glass-mirror-room.gltf"};
   std::vector<int> gatherSizes{128, 512, 1024};
   EnvironmentOptions environment;  // lights every scene of the run (references must match)
@@ -249,6 +250,9 @@ int main(int argc, char** argv) {
                  "on the first scene)")
       ->delimiter(',')
       ->capture_default_str();
+  app.add_flag("--memory-4k,!--no-memory-4k", o.memory4k,
+               "one more peak-memory run: fourchain at 3840x2160 on the first scene, against "
+               "the 3 GB budget (issue 11; ~3 GB and ~30 s; default: on)");
   app.add_option("--gather-scenes", o.gatherScenes,
                  "scenes (paths or names in --scene-dir) of the gather-scaling runs: one sppm "
                  "iteration's light-pass cost per path at each --gather-sizes (none: skipped)")
@@ -286,7 +290,7 @@ int main(int argc, char** argv) {
     PerformanceOptions po;
     if (o.performance) {
       requireWritableDestination(performancePath, overwrite);
-      if (!o.memorySizes.empty()) po.renderExecutable = memoryRunRenderer();
+      if (!o.memorySizes.empty() || o.memory4k) po.renderExecutable = memoryRunRenderer();
     }
     std::vector<BenchReference> references;
     for (const std::string& scene : o.scenes)
@@ -307,6 +311,7 @@ int main(int argc, char** argv) {
       po.seedCandidates = o.seedCandidates;
       po.budgetSeconds = o.performanceTime;
       po.memorySizes = o.memorySizes;
+      po.memory4k = o.memory4k;
       po.environment = o.environment.settings();
       for (const std::string& scene : o.gatherScenes)
         po.gatherScenes.push_back(scenePath(o, scene));

@@ -10,6 +10,7 @@
 
 #include "bench/bench_clock.h"
 #include "bench/memory_probe.h"
+#include "bench/performance_report.h"
 #include "bench/throughput_probe.h"
 #include "scene/camera_select.h"
 #include "scene/embree_bvh.h"
@@ -85,36 +86,49 @@ RunSettings runSettingsOf(const PerformanceOptions& o) {
 
 void measureMemory(const PerformanceOptions& o, const std::vector<std::string>& methods,
                    std::vector<PerformanceRow>& rows) {
-  if (o.memorySizes.empty()) return;
+  struct Run {
+    std::string method;
+    int width, height;
+  };
+  std::vector<Run> runs;
+  for (const std::string& method : methods)
+    for (int size : o.memorySizes) runs.push_back({method, size, size});
+  if (o.memory4k) runs.push_back({"fourchain", kMemoryBudgetWidth, kMemoryBudgetHeight});
+  if (runs.empty()) return;
   const TemporaryDirectory temporary;
   const fs::path& scene = o.scenes.front();
-  for (const std::string& method : methods)
-    for (int size : o.memorySizes) {
+  for (const Run& run : runs) {
+    {
+      const std::string& method = run.method;
+      const std::string size = std::to_string(run.width) + "x" + std::to_string(run.height);
       MemoryRunSettings s;
       s.renderExecutable = o.renderExecutable;
       s.scene = scene;
       s.method = method;
-      s.width = s.height = size;
+      s.width = run.width;
+      s.height = run.height;
       s.threads = o.threads;
       s.maxDepth = o.maxDepth;
       s.photons = o.photons;
       s.seedCandidates = o.seedCandidates;
-      s.outPrefix = temporary.path() / (method + "-" + std::to_string(size));
+      s.outPrefix = temporary.path() / (method + "-" + size);
       const MemoryMeasurement m = measurePeakRss(s);
       PerformanceRow r;
       r.kind = PerformanceKind::Memory;
       r.scene = scene.stem().string();
       r.method = method;
       r.threads = o.threads;
-      r.width = r.height = size;
+      r.width = run.width;
+      r.height = run.height;
       r.steps = static_cast<uint64_t>(s.iterations);
       r.wallSeconds = m.wallSeconds;
       r.peakRssBytes = m.peakRssBytes;
       rows.push_back(r);
-      note(o, "memory " + method + " " + std::to_string(size) +
-                  "²: " + fixed("%.1f", static_cast<double>(m.peakRssBytes) / 1048576.0) +
-                  " MiB (" + fixed("%.1f", m.wallSeconds) + " s)");
+      note(o, "memory " + method + " " + size + ": " +
+                  fixed("%.1f", static_cast<double>(m.peakRssBytes) / 1048576.0) + " MiB (" +
+                  fixed("%.1f", m.wallSeconds) + " s)");
     }
+  }
 }
 
 // Two iterations per size (the first chooses the radius), the second's light pass timed.

@@ -22,6 +22,8 @@ struct PerformanceOptions {
   int seedCandidates = 100000;
   double budgetSeconds = 60.0;                   // the whole section (see measurePerformance)
   std::vector<int> memorySizes{256, 512, 1024};  // square images, on the first scene
+  // Issue 11's budget run: fourchain at 3840×2160 on the first scene, its peak against 3 GB.
+  bool memory4k = true;
   // Light-pass cost per path against image size (square), sppm, 2 threads, on these scenes.
   std::vector<std::filesystem::path> gatherScenes;
   std::vector<int> gatherSizes{128, 512, 1024};

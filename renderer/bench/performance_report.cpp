@@ -200,6 +200,13 @@ std::string memorySection(const std::vector<const PerformanceRow*>& rows) {
     addCell(md, slope);
     md += '\n';
   }
+  for (const PerformanceRow* r : rows)
+    if (r->method == "fourchain" && r->width == kMemoryBudgetWidth &&
+        r->height == kMemoryBudgetHeight)
+      md += "\nfourchain at " + sizeLabel(r->width, r->height) + " on " + r->scene + ": " +
+            format("%.2f", static_cast<double>(r->peakRssBytes) / 1e9) + " GB peak, " +
+            (static_cast<double>(r->peakRssBytes) <= kMemoryBudgetBytes ? "within" : "OVER") +
+            " the " + format("%.0f", kMemoryBudgetBytes / 1e9) + " GB budget (issue 11).\n";
   return md;
 }
 

@@ -83,6 +83,23 @@ TEST(PerformanceReport, RatesAndRatiosComeFromTheRows) {
   EXPECT_TRUE(contains(md, "| box | pt | all | – | 40.0 | – | – |")) << md;
 }
 
+// Issue 11's budget line: fourchain at 3840×2160 against 3 GB, said within or over.
+TEST(PerformanceReport, TheFourKRunIsJudgedAgainstItsBudget) {
+  PerformanceRow within = memory("fourchain", 256, 100 * 1048576ull);
+  PerformanceRow big = within;
+  big.width = kMemoryBudgetWidth;
+  big.height = kMemoryBudgetHeight;
+  big.peakRssBytes = 2920000000ull;
+  std::string md = formatPerformanceReport({within, big}, {});
+  EXPECT_TRUE(contains(md, "fourchain at 3840×2160 on box: 2.92 GB peak, within the 3 GB budget"))
+      << md;
+  big.peakRssBytes = 3100000000ull;
+  md = formatPerformanceReport({within, big}, {});
+  EXPECT_TRUE(contains(md, "3.10 GB peak, OVER the 3 GB budget")) << md;
+  md = formatPerformanceReport({within}, {});
+  EXPECT_FALSE(contains(md, "budget (issue 11)")) << md;
+}
+
 TEST(PerformanceReport, SectionsWithoutRowsAreLeftOut) {
   const std::string md = formatPerformanceReport({paths("sppm", 1, 100, 1.0)}, {});
   EXPECT_TRUE(contains(md, "### Light sub-paths per second")) << md;

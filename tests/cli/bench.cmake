@@ -20,7 +20,7 @@ set_tests_properties(cli.bench_run PROPERTIES FIXTURES_REQUIRED bench_reference 
 # rows and the header. Checks the wiring (quartet-render spawned, its JSON read back), never the
 # figures.
 add_test(NAME cli.bench_performance COMMAND ${CMAKE_COMMAND}
-         "-DCOMMAND=${bench};--scenes;${scenes}/cornell-box.gltf;--methods;sppm;--time;0.2;--checkpoints;1;--width;16;--height;16;--photons;2000;--seed-candidates;2000;--performance-time;1;--memory-sizes;16,32;--gather-scenes;${scenes}/cornell-box.gltf;--gather-sizes;16,32;--effect-scenes;${PROJECT_SOURCE_DIR}/assets/blender;--references;${bench_out}/refs;--out;${bench_out}/performance;--overwrite;--quiet"
+         "-DCOMMAND=${bench};--scenes;${scenes}/cornell-box.gltf;--methods;sppm;--time;0.2;--checkpoints;1;--width;16;--height;16;--photons;2000;--seed-candidates;2000;--performance-time;1;--memory-sizes;16,32;--no-memory-4k;--gather-scenes;${scenes}/cornell-box.gltf;--gather-sizes;16,32;--effect-scenes;${PROJECT_SOURCE_DIR}/assets/blender;--references;${bench_out}/refs;--out;${bench_out}/performance;--overwrite;--quiet"
          -DEXPECT_CODE=0 "-DFILES=${bench_out}/performance/performance.csv;${bench_out}/performance/report.md"
          -DCSV=${bench_out}/performance/performance.csv -DCSV_LINES=38
          "-DFILE_TO_MATCH=${bench_out}/performance/report.md" "-DFILE_MATCHES=\\| alpha-mask \\| blender-materials \\| pt \\|"
