@@ -174,7 +174,7 @@ std::string memorySection(const std::vector<const PerformanceRow*>& rows) {
       "\n### Peak memory against resolution\n\nPeak resident set (MiB) of one quartet-render "
       "process per method and size, rendering one iteration (pt: one sample per pixel): "
       "start-up, scene, BVH and the per-pixel state together. \"Bytes per pixel\" is the growth "
-      "from the smallest size to the largest over the pixels added.\n\n"
+      "from the row's smallest size to its largest over the pixels added.\n\n"
       "| scene | method | threads |";
   std::string rule = "|---|---|---|";
   for (const auto& s : sizes) {
@@ -191,12 +191,18 @@ std::string memorySection(const std::vector<const PerformanceRow*>& rows) {
       addCell(md, it == bySize.end() ? std::string("–")
                                      : format("%.1f", static_cast<double>(it->second) / 1048576.0));
     }
-    const auto small = bySize.find(sizes.begin()->second);
-    const auto large = bySize.find(sizes.rbegin()->second);
+    // From the row's own smallest size to its largest (the 4K budget run is fourchain's alone).
+    const std::pair<long long, std::pair<int, int>>*small = nullptr, *large = nullptr;
+    for (const auto& size : sizes)
+      if (bySize.count(size.second)) {
+        if (!small) small = &size;
+        large = &size;
+      }
     std::string slope = "–";
-    if (sizes.size() > 1 && small != bySize.end() && large != bySize.end())
-      slope = format("%.0f", (static_cast<double>(large->second) - small->second) /
-                                 static_cast<double>(sizes.rbegin()->first - sizes.begin()->first));
+    if (small && large && large->first > small->first)
+      slope = format("%.0f", (static_cast<double>(bySize.at(large->second)) -
+                              static_cast<double>(bySize.at(small->second))) /
+                                 static_cast<double>(large->first - small->first));
     addCell(md, slope);
     md += '\n';
   }
