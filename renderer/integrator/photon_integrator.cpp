@@ -1,6 +1,7 @@
 #include "integrator/photon_integrator.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -353,7 +354,8 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   // 2. Range search over the points with their current radii.
   auto t = Clock::now();
   m.radius.resize(pixels);
-  for (size_t j = 0; j < pixels; ++j) m.radius[j] = static_cast<float>(film_.pixels()[j].radius);
+  forEachPixel(m.arena, pixels,
+               [&](size_t j) { m.radius[j] = static_cast<float>(film_.pixels()[j].radius); });
   m.grid.build(points_, m.radius, m.arena);
   phase.gridBuild = since(t);
   t = Clock::now();
@@ -364,20 +366,45 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   m.importanceS.assign(pixels, 0.f);
   m.importanceSD.assign(pixels, 0.f);
   std::vector<float>& area = m.importanceS;
-  float areaMax = 0.f;
-  uint64_t valid = 0;
-  double radiusSum = 0.0;
-  for (size_t j = 0; j < pixels; ++j)
-    if (points_.points[j].valid) {
-      area[j] = kPi * m.radius[j] * m.radius[j];
-      areaMax = glm::max(areaMax, area[j]);
-      radiusSum += m.radius[j];
-      ++valid;
+  // Sums by a deterministic reduction (the same association whatever the thread count), so
+  // the means, and the chains' targets, do not depend on scheduling.
+  struct PointSums {
+    double radius = 0.0, s = 0.0, sd = 0.0;
+    uint64_t valid = 0;
+    float areaMax = 0.f;
+    void join(const PointSums& o) {
+      radius += o.radius, s += o.s, sd += o.sd, valid += o.valid;
+      areaMax = glm::max(areaMax, o.areaMax);
     }
+  };
+  auto reducePixels = [&](auto&& body) {
+    return m.arena.execute([&] {
+      return tbb::parallel_deterministic_reduce(
+          tbb::blocked_range<size_t>(0, pixels, 4096), PointSums{},
+          [&](const tbb::blocked_range<size_t>& r, PointSums sums) {
+            for (size_t j = r.begin(); j != r.end(); ++j) body(j, sums);
+            return sums;
+          },
+          [](PointSums a, const PointSums& b) {
+            a.join(b);
+            return a;
+          });
+    });
+  };
+  const PointSums pointSums = reducePixels([&](size_t j, PointSums& sums) {
+    if (!points_.points[j].valid) return;
+    area[j] = kPi * m.radius[j] * m.radius[j];
+    sums.areaMax = glm::max(sums.areaMax, area[j]);
+    sums.radius += m.radius[j];
+    ++sums.valid;
+  });
+  const float areaMax = pointSums.areaMax;
+  const uint64_t valid = pointSums.valid;
+  const double radiusSum = pointSums.radius;
   float dMax = 0.f;
   if (method_->chains[3]) {
     m.validPoint.resize(pixels);
-    for (size_t j = 0; j < pixels; ++j) m.validPoint[j] = area[j] > 0.f;
+    forEachPixel(m.arena, pixels, [&](size_t j) { m.validPoint[j] = area[j] > 0.f; });
     if (settings_.clusterSpace == ClusterSpace::Image && m.clusterKeys.empty())
       m.clusterKeys = DensityClusters::imageKeys(settings_.width, settings_.height);
     const KeyView keys = settings_.clusterSpace == ClusterSpace::World
@@ -386,30 +413,32 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     // The hierarchy is built once, over the first iteration's points (the paper builds it up
     // front); later points find their leaf by position.
     if (!m.clusters.built()) m.clusters.build(keys, m.validPoint);
-    m.clusters.assign(keys, m.validPoint);
+    m.arena.execute([&] { m.clusters.assign(keys, m.validPoint); });
     if (m.acc.splats.size() != m.clusters.nodeCount())
       m.acc.allocateDensity(m.clusters.nodeCount());
     m.acc.leafOf = m.clusters.leaves();
     for (auto& k : m.workers) k->evaluator.log().setNodes(m.clusters.nodeCount());
   }
   std::vector<float>& density = m.importanceSD;
-  const bool haveDensity = method_->chains[3] && m.clusters.densities(density, &dMax) && dMax > 0.f;
-  double sumS = 0.0, sumSD = 0.0;
-  for (size_t j = 0; j < pixels; ++j) {
-    if (!(area[j] > 0.f)) continue;
+  const bool haveDensity = method_->chains[3] &&
+                           m.arena.execute([&] { return m.clusters.densities(density, &dMax); }) &&
+                           dMax > 0.f;
+  const PointSums sigmaSums = reducePixels([&](size_t j, PointSums& sums) {
+    if (!(area[j] > 0.f)) return;
     const float sigmaS = 1.f / (area[j] / areaMax + settings_.epsilonS);
     const float sigmaD = haveDensity ? 1.f / (density[j] / dMax + settings_.epsilonD)
                                      : 1.f;  // iteration 1: I_3 = σ_S
     m.importanceS[j] = sigmaS;
     m.importanceSD[j] = sigmaS * sigmaD;
-    sumS += sigmaS;
-    sumSD += double(sigmaS) * sigmaD;
-  }
-  const double meanS = valid ? sumS / valid : 1.0, meanSD = valid ? sumSD / valid : 1.0;
-  for (size_t j = 0; j < pixels; ++j) {
+    sums.s += sigmaS;
+    sums.sd += double(sigmaS) * sigmaD;
+  });
+  const double meanS = valid ? sigmaSums.s / valid : 1.0;
+  const double meanSD = valid ? sigmaSums.sd / valid : 1.0;
+  forEachPixel(m.arena, pixels, [&](size_t j) {
     m.importanceS[j] = static_cast<float>(m.importanceS[j] / meanS);
     m.importanceSD[j] = static_cast<float>(m.importanceSD[j] / meanSD);
-  }
+  });
   // Last iteration's b^(p) referred to last iteration's means; bring them to this one's scale.
   if (m.previousMeanS > 0.0) m.previousNorm[2] *= m.previousMeanS / meanS;
   if (m.previousMeanSD > 0.0) m.previousNorm[3] *= m.previousMeanSD / meanSD;
@@ -600,8 +629,9 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
                            : std::span<const std::vector<dvec3>>());
   if (method_->chains[3]) {
     // I_2 is not read after the light pass: its storage takes A_j again.
-    for (size_t j = 0; j < pixels; ++j)
+    forEachPixel(m.arena, pixels, [&](size_t j) {
       m.importanceS[j] = points_.points[j].valid ? kPi * m.radius[j] * m.radius[j] : 0.f;
+    });
     m.clusters.accumulateLeafSums(acc.psi[0][0], acc.psi[0][1], acc.splats, m.importanceS);
   }
   for (int c = 1; c < kChainCount; ++c)

@@ -1,5 +1,8 @@
 #include "mcmc/density_clusters.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -56,13 +59,18 @@ void DensityClusters::buildNode(int32_t self, std::vector<uint32_t>& index, size
 void DensityClusters::assign(KeyView keys, std::span<const uint8_t> valid) {
   leaf_.assign(keys.size(), -1);
   if (nodes_.empty()) return;
-  for (size_t j = 0; j < keys.size(); ++j) {
-    if (!valid[j] || !isFinite(keys[j])) continue;
-    int32_t n = 0;
-    while (nodes_[n].child >= 0)
-      n = nodes_[n].child + (keys[j][nodes_[n].axis] < nodes_[n].split ? 0 : 1);
-    leaf_[j] = n;
-  }
+  // Each pixel's descent is independent: in parallel (in the caller's arena).
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, keys.size(), 4096),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t j = r.begin(); j != r.end(); ++j) {
+                        const vec3 key = keys[j];
+                        if (!valid[j] || !isFinite(key)) continue;
+                        int32_t n = 0;
+                        while (nodes_[n].child >= 0)
+                          n = nodes_[n].child + (key[nodes_[n].axis] < nodes_[n].split ? 0 : 1);
+                        leaf_[j] = n;
+                      }
+                    });
 }
 
 bool DensityClusters::qualifies(const Node& n) const {
@@ -122,16 +130,22 @@ bool DensityClusters::densities(std::span<float> out, float* dMax) const {
   *dMax = 0.f;
   std::fill(out.begin(), out.end(), 0.f);
   if (nodes_.empty() || !(nodes_[0].density() > 0.0)) return false;
-  double maxD = 0.0;
-  for (size_t j = 0; j < leaf_.size(); ++j) {
-    int32_t n = leaf_[j];
-    if (n < 0) continue;
-    while (!nodes_[n].inUse || !(nodes_[n].density() > 0.0))
-      n = nodes_[n].parent;  // the root has data
-    const double d = nodes_[n].density();
-    out[j] = static_cast<float>(d);
-    maxD = std::max(maxD, d);
-  }
+  // In parallel (in the caller's arena); a maximum does not depend on the order.
+  const double maxD = tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, leaf_.size(), 4096), 0.0,
+      [&](const tbb::blocked_range<size_t>& r, double m) {
+        for (size_t j = r.begin(); j != r.end(); ++j) {
+          int32_t n = leaf_[j];
+          if (n < 0) continue;
+          while (!nodes_[n].inUse || !(nodes_[n].density() > 0.0))
+            n = nodes_[n].parent;  // the root has data
+          const double d = nodes_[n].density();
+          out[j] = static_cast<float>(d);
+          m = std::max(m, d);
+        }
+        return m;
+      },
+      [](double a, double b) { return std::max(a, b); });
   *dMax = static_cast<float>(maxD);
   return maxD > 0.0;
 }
