@@ -77,6 +77,9 @@ void drawRenderPanel(RenderSession& session, UiState& ui) {
     else if (s.seeding)
       ImGui::TextColored(ImVec4(0.6f, 0.8f, 1, 1),
                          "first iteration: seeding the chains (uniform photons shown)");
+    else if (s.directOnly && s.inFlight < 1.0)
+      ImGui::TextColored(ImVec4(0.6f, 0.8f, 1, 1), "first camera pass %.0f%% (direct light)",
+                         100.0 * s.inFlight);
     else if (s.directOnly)
       ImGui::TextColored(ImVec4(0.6f, 0.8f, 1, 1), "direct light only: first iteration running");
     else if (s.running)

@@ -12,6 +12,7 @@
 #include "bench/memory_probe.h"
 #include "bench/performance_report.h"
 #include "bench/throughput_probe.h"
+#include "integrator/render_memory.h"
 #include "scene/camera_select.h"
 #include "scene/embree_bvh.h"
 #include "scene/gltf_loader.h"
@@ -93,7 +94,14 @@ void measureMemory(const PerformanceOptions& o, const std::vector<std::string>& 
   std::vector<Run> runs;
   for (const std::string& method : methods)
     for (int size : o.memorySizes) runs.push_back({method, size, size});
-  if (o.memory4k) runs.push_back({"fourchain", kMemoryBudgetWidth, kMemoryBudgetHeight});
+  if (o.memory4k) {
+    // quartet-render would refuse it on a machine without the memory: said, not failed.
+    const RenderFootprint f{false, kMemoryBudgetWidth, kMemoryBudgetHeight, o.threads, false};
+    if (const std::string problem = checkRenderMemory(f, "fourchain"); problem.empty())
+      runs.push_back({"fourchain", kMemoryBudgetWidth, kMemoryBudgetHeight});
+    else
+      note(o, "memory budget run skipped: " + problem);
+  }
   if (runs.empty()) return;
   const TemporaryDirectory temporary;
   const fs::path& scene = o.scenes.front();

@@ -188,9 +188,9 @@ vec2 cameraPassFilmPosition(uint64_t seed, uint64_t iteration, int x, int y, int
   return jitteredFilmPosition(rng, x, y, width, height);
 }
 
-void traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
+bool traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
                      const CameraPassSettings& settings, uint64_t iteration, tbb::task_arena& arena,
-                     MeasurementPoints* out) {
+                     MeasurementPoints* out, const CameraPassBetween& between) {
   const int w = settings.width, h = settings.height;
   if (out->width != w || out->height != h || out->points.size() != static_cast<size_t>(w) * h)
     out->resize(w, h);
@@ -201,42 +201,50 @@ void traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& cam
 
   std::atomic<uint64_t> valid{0}, escaped{0}, deltaExhausted{0}, zeroThroughput{0}, dropped{0},
       rays{0}, shadowRays{0};
-  arena.execute([&] {
-    tbb::parallel_for(
-        tbb::blocked_range<int>(0, tilesX * tilesY), [&](const tbb::blocked_range<int>& r) {
-          enableFlushToZero();
-          CameraPassCounters c;
-          for (int tile = r.begin(); tile != r.end(); ++tile) {
-            const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
-            for (int y = y0; y < glm::min(y0 + kTileSize, h); ++y)
-              for (int x = x0; x < glm::min(x0 + kTileSize, w); ++x) {
-                const size_t pixel = static_cast<size_t>(y) * w + x;
-                Rng rng = pixelStream(settings.seed, iteration, pixel);
-                const vec2 film = jitteredFilmPosition(rng, x, y, w, h);
-                const Ray ray = camera.generateRay(film, aspect);
-                const RayDifferential rd =
-                    cameraRayDifferential(camera, cameraRayDirection(camera, film, aspect), w, h);
-                MeasurementPoint& mp = out->points[pixel];
-                vec3 L = absorption ? tracer.trace<true>(ray, rd, rng, &mp, c)
-                                    : tracer.trace<false>(ray, rd, rng, &mp, c);
-                if (!isFinite(L) || L.x < 0.f || L.y < 0.f || L.z < 0.f) {
-                  ++c.droppedNonFinite;  // never let a NaN reach the film; counted and reported
-                  L = vec3(0.f);
+  const int tiles = tilesX * tilesY;
+  const int pieces = between ? std::min(tiles, kCameraPassPieces) : 1;
+  bool stopped = false;
+  for (int piece = 0; piece < pieces && !stopped; ++piece) {
+    const int firstTile = tiles * piece / pieces, endTile = tiles * (piece + 1) / pieces;
+    arena.execute([&] {
+      tbb::parallel_for(
+          tbb::blocked_range<int>(firstTile, endTile), [&](const tbb::blocked_range<int>& r) {
+            enableFlushToZero();
+            CameraPassCounters c;
+            for (int tile = r.begin(); tile != r.end(); ++tile) {
+              const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
+              for (int y = y0; y < glm::min(y0 + kTileSize, h); ++y)
+                for (int x = x0; x < glm::min(x0 + kTileSize, w); ++x) {
+                  const size_t pixel = static_cast<size_t>(y) * w + x;
+                  Rng rng = pixelStream(settings.seed, iteration, pixel);
+                  const vec2 film = jitteredFilmPosition(rng, x, y, w, h);
+                  const Ray ray = camera.generateRay(film, aspect);
+                  const RayDifferential rd =
+                      cameraRayDifferential(camera, cameraRayDirection(camera, film, aspect), w, h);
+                  MeasurementPoint& mp = out->points[pixel];
+                  vec3 L = absorption ? tracer.trace<true>(ray, rd, rng, &mp, c)
+                                      : tracer.trace<false>(ray, rd, rng, &mp, c);
+                  if (!isFinite(L) || L.x < 0.f || L.y < 0.f || L.z < 0.f) {
+                    ++c.droppedNonFinite;  // never let a NaN reach the film; counted and reported
+                    L = vec3(0.f);
+                  }
+                  out->direct[pixel] = L;
                 }
-                out->direct[pixel] = L;
-              }
-          }
-          valid += c.valid;
-          escaped += c.escaped;
-          deltaExhausted += c.deltaExhausted;
-          zeroThroughput += c.zeroThroughput;
-          dropped += c.droppedNonFinite;
-          rays += c.rays;
-          shadowRays += c.shadowRays;
-        });
-  });
+            }
+            valid += c.valid;
+            escaped += c.escaped;
+            deltaExhausted += c.deltaExhausted;
+            zeroThroughput += c.zeroThroughput;
+            dropped += c.droppedNonFinite;
+            rays += c.rays;
+            shadowRays += c.shadowRays;
+          });
+    });
+    if (piece + 1 < pieces) stopped = !between(double(endTile) / double(tiles));
+  }
   out->counters =
       CameraPassCounters{valid, escaped, deltaExhausted, zeroThroughput, dropped, rays, shadowRays};
+  return !stopped;
 }
 
 }  // namespace quartet

@@ -8,6 +8,7 @@
 #include <tbb/task_arena.h>
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "camera/surface_curvature.h"
@@ -43,7 +44,7 @@ struct CameraPassSettings {
   int directSamples = 1;
 };
 
-// What a gather, the radius probe and the grid read of x_j's SurfaceHit: 44 bytes instead of
+// What a gather, the radius probe and the grid read of x_j's SurfaceHit: 48 bytes instead of
 // SurfaceHit's 104 (issue 11: ≤ 300 B per pixel). The BSDFs are isotropic (bsdf.h: one GGX
 // alpha), so the shading frame is rebuilt from its normal when a photon is evaluated.
 struct PointHit {
@@ -111,10 +112,17 @@ struct MeasurementPoints {
 // numbers of the pixel's stream (for tests and tools that retrace a camera path).
 vec2 cameraPassFilmPosition(uint64_t seed, uint64_t iteration, int x, int y, int width, int height);
 
+// Called between pieces of a camera pass (kCameraPassPieces of them, in tile order) with the
+// fraction of the pixels traced, the workers idle; returning false stops the pass, leaving the
+// points incomplete. The pieces change no pixel: each pixel's stream is its own.
+using CameraPassBetween = std::function<bool(double fraction)>;
+inline constexpr int kCameraPassPieces = 16;
+
 // Fills *out for `iteration` (the stream of pixel p depends only on (seed, p, iteration), so the
-// result is identical whatever the arena's thread count). Runs inside `arena`.
-void traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
+// result is identical whatever the arena's thread count). Runs inside `arena`. False when
+// `between` stopped it.
+bool traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
                      const CameraPassSettings& settings, uint64_t iteration, tbb::task_arena& arena,
-                     MeasurementPoints* out);
+                     MeasurementPoints* out, const CameraPassBetween& between = {});
 
 }  // namespace quartet

@@ -159,6 +159,9 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
     }
   }
 
+  // The probe's discs are larger than the iteration's: its logs' capacity is not kept.
+  for (PhotonEvaluator* e : evaluators) e->log().release();
+
   // Expected photons per iteration of M = iterationPaths paths at s0 = 1 (radius = footprint),
   // per valid point: the count scales with the disc's area and with M.
   const double perIteration = double(iterationPaths) / double(std::max<uint64_t>(paths, 1));

@@ -8,8 +8,8 @@
 namespace quartet {
 namespace {
 
-// Bins per log: enough for both cores' merge to balance, few enough that a worker's appends
-// stay in a handful of cache lines.
+// Bins per log: enough for the merge to balance over a few cores, few enough that a worker's
+// appends (three streams per bin) stay within a few hundred cache lines.
 constexpr size_t kTargetBins = 64;
 
 template <class T>
@@ -79,6 +79,14 @@ void DepositLog::clear() {
 
 void DepositLog::release() {
   for (Bin& b : bins_) b = Bin{};
+}
+
+void DepositLog::trim(size_t maxEntriesPerBin) {
+  for (Bin& b : bins_) {
+    if (b.flux.capacity() > maxEntriesPerBin) b.flux = {};
+    if (b.density.capacity() > maxEntriesPerBin) b.density = {};
+    if (b.photons.capacity() > maxEntriesPerBin) b.photons = {};
+  }
 }
 
 void mergeDepositLogs(tbb::task_arena& arena, std::span<DepositLog* const> logs,

@@ -48,7 +48,8 @@ struct PhotonAccumulators {
   bool density() const { return !splats.empty(); }
 };
 
-// What one splat of one deposit adds to Φ (PhotonEvaluator::splat): 20 bytes.
+// What one splat of one deposit adds to Φ (PhotonEvaluator::splat): 20 bytes (photon counts
+// are logged as 4-byte pixel indices).
 struct LoggedFlux {
   uint32_t pixel;
   uint32_t chain;
@@ -77,6 +78,9 @@ class DepositLog {
   size_t entries() const;
   void clear();
   void release();  // clear() and free the bins' capacity
+  // Frees the bins that grew beyond maxEntriesPerBin (a chunk whose deposits crowded into one
+  // pixel range), so the capacity kept between chunks stays near one chunk's worth.
+  void trim(size_t maxEntriesPerBin);
 
  private:
   friend void mergeDepositLogs(tbb::task_arena&, std::span<DepositLog* const>, PhotonAccumulators*);

@@ -65,12 +65,15 @@ ChainScales chainScales(const ReplicaCounters& pooled, const std::vector<int>& e
 
 // The light pass merges its deposit logs (photon_accumulators.h) at chunk boundaries that depend
 // only on what the chunks before traced, so the sums are added in the same order on every run.
-// A chunk ends when the logs would hold about kLogEntriesPerWorker entries (24 B each: ~6 MB
-// per worker whatever the image size) or the workers would have traced kChunkRaysPerWorker
+// A chunk ends when the logs would hold about kLogEntriesPerWorker entries (4–20 B each: a
+// few MB per worker whatever the image size) or the workers would have traced kChunkRaysPerWorker
 // rays (≈ 0.1 s: the viewer's running estimate is refreshed at merges), whichever comes first.
 constexpr double kLogEntriesPerWorker = 1 << 18;
 constexpr double kChunkRaysPerWorker = 1 << 19;
-constexpr uint64_t kMinChunkPaths = 256, kMaxChunkPaths = 1 << 14, kFirstChunkPaths = 4096;
+// Per worker:
+constexpr uint64_t kMinChunkPaths = 128, kMaxChunkPaths = 1 << 13, kFirstChunkPaths = 4096;
+// A bin that held more than 4× its share of a full chunk is freed after the merge.
+constexpr size_t kMaxRetainedEntriesPerBin = (1 << 18) / 16;
 // Seeding previews its candidates' photons through the same logs, merged after each piece.
 constexpr int kMaxPreviewSeedsPerWorker = 2048;
 
@@ -201,10 +204,12 @@ struct PhotonIntegrator::Impl {
         const double next =
             std::min(kLogEntriesPerWorker / entriesPerPath, kChunkRaysPerWorker / raysPerPath) *
             workerCount;
-        chunkPaths = std::clamp(static_cast<uint64_t>(next), kMinChunkPaths, kMaxChunkPaths);
+        chunkPaths = std::clamp(static_cast<uint64_t>(next), kMinChunkPaths * workerCount,
+                                kMaxChunkPaths * workerCount);
         chunkPathsBefore = paths;
         chunkRaysBefore = rays;
         mergeLogs();
+        for (const auto& k : workers) k->evaluator.log().trim(kMaxRetainedEntriesPerBin);
         if (done >= total) break;
         chunkEnd = std::min(total, done + chunkPaths);
         if (control && control->onProgress) merged(double(done) / double(total));
@@ -299,18 +304,32 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   cs.maxDepth = settings_.maxDepth;
   cs.directLight = settings_.direct;
   cs.directSamples = settings_.directSamples > 0 ? settings_.directSamples : m.autoDirectSamples;
-  traceCameraPass(scene_, bvh_, camera_, cs, m.iteration, m.arena, &points_);
   // Before the first iteration lands the viewer has nothing to show but this: the camera pass's
-  // direct and emitted light, a useful image of the scene within the camera pass's time.
-  Clock::time_point lastProgress = Clock::now();
+  // direct and emitted light, a useful image of the scene within the camera pass's time, shown
+  // as the pass goes (the pixels not yet traced black) when it takes longer than a refresh.
+  const bool watchedFirst = control && control->onProgress && film_.iterations() == 0;
+  Clock::time_point lastProgress = start;
   IterationProgress directImage;
-  if (control && control->onProgress && film_.iterations() == 0) {
+  auto showDirect = [&](double fraction) {
     directImage.directOnly = true;
+    directImage.fraction = fraction;
     directImage.radiance.resize(3 * pixels);
     for (size_t j = 0; j < pixels; ++j)
       for (int c = 0; c < 3; ++c) directImage.radiance[3 * j + c] = points_.direct[j][c];
     control->onProgress(directImage);
-  }
+    lastProgress = Clock::now();
+  };
+  CameraPassBetween between;
+  if (control && (watchedFirst || control->cancel))
+    between = [&](double fraction) {
+      if (control->cancel && control->cancel->load()) return false;
+      if (watchedFirst && since(lastProgress) >= 0.5 * control->progressPeriod)
+        showDirect(fraction);
+      return true;
+    };
+  if (!traceCameraPass(scene_, bvh_, camera_, cs, m.iteration, m.arena, &points_, between))
+    return false;  // cancelled: the caller drops this integrator's state
+  if (watchedFirst) showDirect(1.0);
   if (!film_.radiiInitialized()) {
     const float s0 = settings_.radiusScale;
     if (s0 > 0.f) {

@@ -64,9 +64,10 @@ struct PhotonSettings {
 // What a viewer sees of an iteration before it lands (issue 11: a first image within a second, a
 // refresh at least twice a second whatever an iteration costs).
 struct IterationProgress {
-  double fraction = 0.0;  // of the light pass (or, probing, of the radius probe) traced
-  bool probing = false;   // the first iteration's radius probe (initial_radius.h) is running
-  bool seeding = false;   // the chains' seeding (method.md §7.1): its uniform candidates shown
+  // Of the light pass traced (probing: of the radius probe; directOnly: of the camera pass).
+  double fraction = 0.0;
+  bool probing = false;  // the first iteration's radius probe (initial_radius.h) is running
+  bool seeding = false;  // the chains' seeding (method.md §7.1): its uniform candidates shown
   // Interleaved RGB: the image as if the iteration ended now, its photons so far extrapolated
   // to the whole pass (directOnly: the first iteration's camera pass alone, direct light).
   std::vector<float> radiance;
@@ -111,8 +112,9 @@ class PhotonIntegrator {
   }
   const SppmFilm& film() const { return film_; }
   // Frees what only an iteration in flight needs (measurement points, grid, sums, importances,
-  // logs: all but the film and the chains' states), so that writing the images after the last
-  // iteration does not add to the peak. A later runIteration allocates them again.
+  // logs), so that writing the images after the last iteration does not add to the peak; the
+  // film, the chains' states and the density clusters (their statistics and this iteration's
+  // leaf per pixel) stay. A later runIteration allocates the rest again.
   void releaseWorkingMemory();
   const PhotonStats& stats() const { return stats_; }
   const PhotonSettings& settings() const { return settings_; }

@@ -92,30 +92,29 @@ void DensityClusters::accumulate(std::span<const float> psiHalf0, std::span<cons
   accumulateLeafSums(psi0, psi1, count, area);
 }
 
-void DensityClusters::accumulateLeafSums(std::span<float> psiHalf0, std::span<float> psiHalf1,
-                                         std::span<uint64_t> splats, std::span<const float> area) {
+void DensityClusters::accumulateLeafSums(std::span<const float> psiHalf0,
+                                         std::span<const float> psiHalf1,
+                                         std::span<const uint64_t> splats,
+                                         std::span<const float> area) {
   nodeArea_.assign(nodes_.size(), 0.0);
   for (size_t j = 0; j < leaf_.size(); ++j)
     if (leaf_[j] >= 0 && area[j] > 0.f && std::isfinite(area[j])) nodeArea_[leaf_[j]] += area[j];
-  // A leaf whose sums are not finite adds nothing (nor its area: D stays a ratio of its data).
-  for (size_t n = 0; n < nodes_.size(); ++n)
-    if (!std::isfinite(psiHalf0[n]) || !std::isfinite(psiHalf1[n]))
-      psiHalf0[n] = psiHalf1[n] = 0.f, splats[n] = 0, nodeArea_[n] = 0.0;
-  // Children come after their parent: in reverse index order every child has its subtree's
-  // sums before they are added to its parent.
-  for (size_t n = nodes_.size(); n-- > 1;) {
-    const int32_t parent = nodes_[n].parent;
-    psiHalf0[parent] += psiHalf0[n];
-    psiHalf1[parent] += psiHalf1[n];
-    splats[parent] += splats[n];
-    nodeArea_[parent] += nodeArea_[n];
-  }
-  for (size_t n = 0; n < nodes_.size(); ++n) {
-    Node& node = nodes_[n];
-    node.psi[0] += psiHalf0[n];
-    node.psi[1] += psiHalf1[n];
-    node.area += nodeArea_[n];
-    node.splats += splats[n];
+  // Each leaf's sums are added to it and to every ancestor, in double (a node's statistics
+  // cover all iterations). A leaf whose Ψ is not finite adds nothing, its area neither, so D
+  // stays a ratio of the same points' data.
+  for (size_t leaf = 0; leaf < nodes_.size(); ++leaf) {
+    if (nodes_[leaf].child >= 0) continue;  // pixels are assigned to leaves only
+    const double p0 = psiHalf0[leaf], p1 = psiHalf1[leaf], a = nodeArea_[leaf];
+    const uint64_t count = splats[leaf];
+    if (!std::isfinite(p0) || !std::isfinite(p1)) continue;
+    if (p0 == 0.0 && p1 == 0.0 && a == 0.0 && count == 0) continue;
+    for (int32_t n = static_cast<int32_t>(leaf); n >= 0; n = nodes_[n].parent) {
+      Node& node = nodes_[n];
+      node.psi[0] += p0;
+      node.psi[1] += p1;
+      node.area += a;
+      node.splats += count;
+    }
   }
   // Children come after their parent, so one pass in index order cascades down the tree.
   for (Node& n : nodes_) {

@@ -67,15 +67,16 @@ class DensityClusters {
   void assign(KeyView keys, std::span<const uint8_t> valid);
 
   // Adds one iteration (after assign): Ψ's two halves, the photon splats and A_j per pixel.
-  // Pixels with area ≤ 0 or non-finite Ψ are skipped. Then activates children that qualify.
+  // Pixels with area ≤ 0 are skipped, leaves whose summed Ψ is not finite too. Then activates
+  // children that qualify.
   void accumulate(std::span<const float> psiHalf0, std::span<const float> psiHalf1,
                   std::span<const uint32_t> splats, std::span<const float> area);
 
   // The same from one iteration's sums per leaf, indexed by node (what a pixel of leaves()
-  // contributed goes to its leaf), and A_j per pixel. The arrays are scratch: they are left
-  // holding each node's subtree sums.
-  void accumulateLeafSums(std::span<float> psiHalf0, std::span<float> psiHalf1,
-                          std::span<uint64_t> splats, std::span<const float> area);
+  // contributed goes to its leaf), and A_j per pixel. A leaf whose Ψ is not finite adds nothing
+  // (nor its area).
+  void accumulateLeafSums(std::span<const float> psiHalf0, std::span<const float> psiHalf1,
+                          std::span<const uint64_t> splats, std::span<const float> area);
   // This iteration's leaf of each pixel (after assign; −1 where none).
   std::span<const int32_t> leaves() const { return leaf_; }
 

@@ -119,6 +119,30 @@ TEST_P(RunningEstimateTest, CancelStopsTheProbeAndTheLightPass) {
   }
 }
 
+// The first camera pass runs in pieces when watched (a partial direct image after each), and
+// a cancel raised at the first of them stops it at the next piece boundary: one frame, no
+// iteration.
+TEST_P(RunningEstimateTest, CancelStopsTheFirstCameraPass) {
+  PhotonIntegrator integrator(box().scene, *box().bvh, box().camera, watchedSettings(GetParam()));
+  std::atomic<bool> cancel{false};
+  IterationControl control;
+  control.cancel = &cancel;
+  control.progressPeriod = 1e-9;
+  int directFrames = 0, otherFrames = 0;
+  double fraction = -1.0;
+  control.onProgress = [&](const IterationProgress& p) {
+    (p.directOnly ? directFrames : otherFrames)++;
+    fraction = p.fraction;
+    cancel.store(true);
+  };
+  EXPECT_FALSE(integrator.runIteration(&control));
+  EXPECT_EQ(directFrames, 1);
+  EXPECT_GT(fraction, 0.0);
+  EXPECT_LT(fraction, 1.0);  // shown from inside the pass, not after it
+  EXPECT_EQ(otherFrames, 0);
+  EXPECT_EQ(integrator.stats().iterations, 0u);
+}
+
 INSTANTIATE_TEST_SUITE_P(Methods, RunningEstimateTest,
                          ::testing::Values("sppm", "rapt", "fourchain"));
 
