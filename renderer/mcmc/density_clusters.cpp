@@ -17,18 +17,28 @@ std::vector<vec3> DensityClusters::imageKeys(int width, int height) {
 }
 
 void DensityClusters::build(KeyView keys, std::span<const uint8_t> valid) {
-  nodes_.assign(1, Node{});
   std::vector<uint32_t> index;
+  index.reserve(keys.size());
   for (size_t j = 0; j < keys.size(); ++j)
     if (valid[j] && isFinite(keys[j])) index.push_back(static_cast<uint32_t>(j));
-  buildNode(0, index, 0, index.size(), keys);
-  nodes_.shrink_to_fit();  // the tree is built once: no room kept for growth (issue 11's memory)
+  // Counted first, so nodes_ is allocated once at its final size: grown by doubling and then
+  // shrunk, the tree's transient reached 3× its size and was the photon methods' peak at
+  // 1024² (issue 11's memory). A node's split depends only on its set of points, which the
+  // counting pass's reordering keeps, so both passes make the same tree.
+  size_t count = 1;
+  buildNode<true>(0, index, 0, index.size(), keys, &count);
+  nodes_.clear();
+  nodes_.shrink_to_fit();
+  nodes_.reserve(count);
+  nodes_.resize(1);
+  buildNode<false>(0, index, 0, index.size(), keys, nullptr);
   nodes_[0].inUse = true;
   leaf_.assign(keys.size(), -1);
 }
 
+template <bool kCount>
 void DensityClusters::buildNode(int32_t self, std::vector<uint32_t>& index, size_t begin,
-                                size_t end, const KeyView& keys) {
+                                size_t end, const KeyView& keys, size_t* count) {
   if (end - begin <= settings_.leafPoints) return;
   vec3 lo(INFINITY), hi(-INFINITY);
   for (size_t i = begin; i < end; ++i)
@@ -46,14 +56,20 @@ void DensityClusters::buildNode(int32_t self, std::vector<uint32_t>& index, size
                                     [&](uint32_t a) { return keys[a][axis] < split; });
   const size_t cut = static_cast<size_t>(first - index.begin());
   if (cut == begin || cut == end) return;
-  const int32_t left = static_cast<int32_t>(nodes_.size());
-  nodes_.resize(nodes_.size() + 2);  // children are consecutive and come after their parent
-  nodes_[self].axis = static_cast<uint8_t>(axis);
-  nodes_[self].split = split;
-  nodes_[self].child = left;
-  nodes_[left].parent = nodes_[left + 1].parent = self;
-  buildNode(left, index, begin, cut, keys);
-  buildNode(left + 1, index, cut, end, keys);
+  if constexpr (kCount) {
+    *count += 2;
+    buildNode<true>(-1, index, begin, cut, keys, count);
+    buildNode<true>(-1, index, cut, end, keys, count);
+  } else {
+    const int32_t left = static_cast<int32_t>(nodes_.size());
+    nodes_.resize(nodes_.size() + 2);  // children are consecutive and come after their parent
+    nodes_[self].axis = static_cast<uint8_t>(axis);
+    nodes_[self].split = split;
+    nodes_[self].child = left;
+    nodes_[left].parent = nodes_[left + 1].parent = self;
+    buildNode<false>(left, index, begin, cut, keys, nullptr);
+    buildNode<false>(left + 1, index, cut, end, keys, nullptr);
+  }
 }
 
 void DensityClusters::assign(KeyView keys, std::span<const uint8_t> valid) {

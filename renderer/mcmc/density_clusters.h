@@ -90,11 +90,11 @@ class DensityClusters {
   static std::vector<vec3> imageKeys(int width, int height);
 
  private:
-  struct Node {
+  struct Node {  // 48 bytes: the small members first, so they pack into one 16-byte run
     int32_t parent = -1;
     int32_t child = -1;  // first of two consecutive children; −1 for a leaf
+    float split = 0.f;   // key[axis] < split → first child
     uint8_t axis = 0;
-    float split = 0.f;  // key[axis] < split → first child
     bool inUse = false;
     double psi[2] = {0.0, 0.0};
     double area = 0.0;
@@ -102,8 +102,11 @@ class DensityClusters {
     double density() const { return area > 0.0 ? (psi[0] + psi[1]) / area : 0.0; }
   };
 
+  // Splits index[begin, end) below node self. With kCount, only counts the nodes the split
+  // makes (into *count), so that build() can size nodes_ exactly before it builds.
+  template <bool kCount>
   void buildNode(int32_t self, std::vector<uint32_t>& index, size_t begin, size_t end,
-                 const KeyView& keys);
+                 const KeyView& keys, size_t* count);
   bool qualifies(const Node& n) const;
 
   Settings settings_;
