@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include <atomic>
+#include <stdexcept>
 
 #include "camera/ray_differential.h"
 #include "material/bsdf_world.h"
@@ -93,9 +94,11 @@ struct CameraTracer {
   // a photon of depth k at x_j is k + d_j (method.md §1), so a point with d_j + 1 > maxDepth
   // can receive nothing and is invalid.
   template <bool kAbsorption>
-  vec3 trace(Ray ray, RayDifferential rd, Rng& rng, MeasurementPoint* mp,
-             CameraPassCounters& counters) const {
+  vec3 trace(Ray ray, RayDifferential rd, Rng& rng, HitKey* key, MeasurementPoint* mp,
+             PointFootprint* footprint, CameraPassCounters& counters) const {
+    *key = HitKey{};
     *mp = MeasurementPoint{};
+    if (footprint) *footprint = PointFootprint{};
     vec3 L(0.f), beta(1.f);
     const Material* medium = nullptr;  // the absorbing dielectric the path is inside
     for (int depth = 0;; ++depth) {
@@ -131,15 +134,21 @@ struct CameraTracer {
           ++counters.zeroThroughput;
           break;
         }
-        mp->hit = pointHitOf(hit);
+        key->p = hit.p;
+        key->facingNormal = hit.frontFace ? hit.ng : -hit.ng;
+        key->deltaDepth = static_cast<uint16_t>(depth) & 0x1fff;
+        key->transmits = (bsdfLobes(bsdf) & kLobeTransmission) != 0;
+        key->frontFace = hit.frontFace;
+        key->valid = true;
+        mp->ns = hit.shading.n;
         mp->wo = wo;
-        mp->bsdf = bsdf;
         mp->weight = beta;
-        mp->footprint = footprintRadius(rd);
+        mp->baseColor = bsdf.baseColor;
+        mp->alpha = bsdf.alpha;
+        mp->metallic = metallicUnorm(bsdf.metallic);
+        mp->material = static_cast<uint16_t>(hit.material);
         mp->curvature = triangleCurvature(scene, hit.triangle);
-        mp->deltaDepth = static_cast<uint16_t>(depth);
-        mp->transmits = (bsdfLobes(bsdf) & kLobeTransmission) != 0;
-        mp->valid = true;
+        if (footprint) *footprint = {footprintRadius(rd), hit.errorMagnitude};
         ++counters.valid;
         if (s.directLight == DirectLight::NextEvent) {
           vec3 direct(0.f);
@@ -182,6 +191,18 @@ struct CameraTracer {
 
 }  // namespace
 
+void setKeyRadii(MeasurementPoints* points, std::span<const float> radius, tbb::task_arena& arena) {
+  if (radius.size() != points->size())
+    throw std::invalid_argument("setKeyRadii: one radius per point");
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, radius.size(), 4096),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                        for (size_t j = r.begin(); j != r.end(); ++j)
+                          points->keys[j].setRadius(radius[j], points->points[j].curvature);
+                      });
+  });
+}
+
 vec2 cameraPassFilmPosition(uint64_t seed, uint64_t iteration, int x, int y, int width,
                             int height) {
   Rng rng = pixelStream(seed, iteration, static_cast<size_t>(y) * width + x);
@@ -192,8 +213,17 @@ bool traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& cam
                      const CameraPassSettings& settings, uint64_t iteration, tbb::task_arena& arena,
                      MeasurementPoints* out, const CameraPassBetween& between) {
   const int w = settings.width, h = settings.height;
-  if (out->width != w || out->height != h || out->points.size() != static_cast<size_t>(w) * h)
+  if (out->width != w || out->height != h || out->keys.size() != static_cast<size_t>(w) * h)
     out->resize(w, h);
+  if (settings.footprints)
+    out->footprints.resize(out->keys.size());
+  else
+    out->releaseFootprints();
+  if (scene.materials.size() > kMaxMaterials)
+    throw std::length_error("traceCameraPass: more materials than a measurement point can name");
+  out->materials.resize(scene.materials.size());
+  for (size_t i = 0; i < scene.materials.size(); ++i)
+    out->materials[i] = resolveBsdf(scene.materials[i], {}, vec2(0.f), vec2(0.f));
   const int tilesX = (w + kTileSize - 1) / kTileSize, tilesY = (h + kTileSize - 1) / kTileSize;
   const float aspect = static_cast<float>(w) / static_cast<float>(h);
   const bool absorption = scene.effects.has(Effect::Absorption);
@@ -221,9 +251,11 @@ bool traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& cam
                   const Ray ray = camera.generateRay(film, aspect);
                   const RayDifferential rd =
                       cameraRayDifferential(camera, cameraRayDirection(camera, film, aspect), w, h);
-                  MeasurementPoint& mp = out->points[pixel];
-                  vec3 L = absorption ? tracer.trace<true>(ray, rd, rng, &mp, c)
-                                      : tracer.trace<false>(ray, rd, rng, &mp, c);
+                  HitKey* key = &out->keys[pixel];
+                  MeasurementPoint* mp = &out->points[pixel];
+                  PointFootprint* fp = settings.footprints ? &out->footprints[pixel] : nullptr;
+                  vec3 L = absorption ? tracer.trace<true>(ray, rd, rng, key, mp, fp, c)
+                                      : tracer.trace<false>(ray, rd, rng, key, mp, fp, c);
                   if (!isFinite(L) || L.x < 0.f || L.y < 0.f || L.z < 0.f) {
                     ++c.droppedNonFinite;  // never let a NaN reach the film; counted and reported
                     L = vec3(0.f);

@@ -7,11 +7,15 @@
 // direct light at x_j.
 #include <tbb/task_arena.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <vector>
 
 #include "camera/surface_curvature.h"
+#include "gather/hit_key.h"
 #include "integrator/path_depth.h"
 #include "material/bsdf.h"
 #include "math/vec.h"
@@ -42,37 +46,41 @@ struct CameraPassSettings {
   // lets direct light get its share of the effort whatever an iteration's light pass costs
   // (photon_integrator.cpp chooses it; issue 10 item 4).
   int directSamples = 1;
+  // Fill MeasurementPoints::footprints (the first iteration's radius choice needs them).
+  bool footprints = false;
 };
 
-// What a gather, the radius probe and the grid read of x_j's SurfaceHit: 48 bytes instead of
-// SurfaceHit's 104 (issue 11: ≤ 300 B per pixel). The BSDFs are isotropic (bsdf.h: one GGX
-// alpha), so the shading frame is rebuilt from its normal when a photon is evaluated.
-struct PointHit {
-  vec3 p{0.f};
-  vec3 ng{0.f, 0.f, 1.f};      // geometric normal of the front face (unit)
-  vec3 ns{0.f, 0.f, 1.f};      // shading normal, on the same side as ng
-  float errorMagnitude = 1.f;  // scale of p's rounding error (math/ray_offset.h)
-  uint32_t triangle = 0;
-  bool frontFace = true;  // the camera path arrived from the side ng points to
+// One pixel's measurement point is three records, so that each loop reads only what it needs
+// and x_j's position and normal are stored once (issue 11: ≤ 300 B per pixel):
+//  - HitKey (gather/hit_key.h, 32 B): position, facing normal, radius, d_j and flags — the hit
+//    test, the grid and the clusters;
+//  - MeasurementPoint (64 B, one cache line): what a photon's contribution reads (below);
+//  - PointFootprint (8 B): what the first iteration's radius choice reads, kept only then.
+//
+// A photon evaluates f_j without touching the scene: the per-hit values (textures looked up)
+// are here, the per-material constants in MeasurementPoints::materials. The BSDFs are isotropic
+// (bsdf.h: one GGX alpha), so the shading frame is rebuilt from ns.
+struct MeasurementPoint {
+  vec3 ns{0.f, 0.f, 1.f};      // shading normal at x_j, on the same side as ng
+  vec3 wo{0.f};                // unit, from x_j back along the camera path
+  vec3 weight{0.f};            // W_j: product of the delta bounces' weights (box filter: 1 direct)
+  vec3 baseColor{0.f};         // resolveBsdf's textured values at x_j ...
+  float alpha = 1.f;           // ... GGX alpha
+  SurfaceCurvature curvature;  // of x_j's triangle, for the disc kernel's thickness (setKeyRadii)
+  uint16_t metallic = 0;       // ... metallic × 65535 (the texture holds 8 bits)
+  uint16_t material = 0;       // index into MeasurementPoints::materials (= Scene::materials)
+
   Frame shading() const { return Frame::fromNormal(ns); }
 };
+static_assert(sizeof(MeasurementPoint) == 64);
 
-inline PointHit pointHitOf(const SurfaceHit& h) {
-  return {h.p, h.ng, h.shading.n, h.errorMagnitude, h.triangle, h.frontFace};
+inline uint16_t metallicUnorm(float metallic) {
+  return static_cast<uint16_t>(std::lround(std::clamp(metallic, 0.f, 1.f) * 65535.f));
 }
 
-// One pixel's measurement point. Everything a gather needs is here, flat, so that a photon
-// evaluates f_j without touching the scene's materials.
-struct MeasurementPoint {
-  PointHit hit;                // x_j: the first non-delta vertex of the camera path
-  vec3 wo{0.f};                // unit, from x_j back along the camera path
-  BsdfParams bsdf;             // resolved at x_j (textures looked up)
-  vec3 weight{0.f};            // W_j: product of the delta bounces' weights (box filter: 1 direct)
-  float footprint = 0.f;       // pixel footprint radius at x_j (ray differentials), for r_0
-  SurfaceCurvature curvature;  // of x_j's triangle, for the disc kernel's thickness
-  uint16_t deltaDepth = 0;     // d_j: delta bounces before x_j
-  bool valid = false;          // x_j exists, W_j > 0 and finite, and d_j + 1 ≤ maxDepth
-  bool transmits = false;      // bsdf has a transmission lobe (photon_gather.h's side test)
+struct PointFootprint {
+  float radius = 0.f;          // pixel footprint radius at x_j (ray differentials), for r_0
+  float errorMagnitude = 1.f;  // scale of x_j's rounding error (math/ray_offset.h)
 };
 
 struct CameraPassCounters {
@@ -88,25 +96,45 @@ struct CameraPassCounters {
 // One iteration's points, indexed by pixel (row-major, row 0 at the top), sized once.
 struct MeasurementPoints {
   int width = 0, height = 0;
+  std::vector<HitKey> keys;
   std::vector<MeasurementPoint> points;
   std::vector<vec3> direct;  // emitted (seen directly or through delta bounces) + NEE, × W
+  // Filled when CameraPassSettings::footprints asks (the first iteration), empty otherwise.
+  std::vector<PointFootprint> footprints;
+  // Scene::materials as BSDF constants (kind, eta, specular): bsdf(j) adds the per-hit values.
+  std::vector<BsdfParams> materials;
   CameraPassCounters counters;
 
   void resize(int w, int h) {
     width = w;
     height = h;
-    points.resize(static_cast<size_t>(w) * h);
-    direct.resize(points.size());
+    keys.resize(static_cast<size_t>(w) * h);
+    points.resize(keys.size());
+    direct.resize(keys.size());
   }
-  size_t size() const { return points.size(); }
-  // Footprints indexed by pixel, 0 where the point is invalid (SppmFilm::initializeRadii).
-  std::vector<float> footprints() const {
-    std::vector<float> f(points.size(), 0.f);
-    for (size_t j = 0; j < points.size(); ++j)
-      if (points[j].valid) f[j] = points[j].footprint;
+  size_t size() const { return keys.size(); }
+  bool valid(size_t j) const { return keys[j].valid; }
+  BsdfParams bsdf(size_t j) const {
+    const MeasurementPoint& m = points[j];
+    BsdfParams p = materials[m.material];
+    p.baseColor = m.baseColor;
+    p.metallic = static_cast<float>(m.metallic) * (1.f / 65535.f);
+    p.alpha = m.alpha;
+    return p;
+  }
+  // Footprint radii indexed by pixel, 0 where the point is invalid (SppmFilm::initializeRadii).
+  std::vector<float> footprintRadii() const {
+    std::vector<float> f(keys.size(), 0.f);
+    for (size_t j = 0; j < footprints.size(); ++j)
+      if (keys[j].valid) f[j] = footprints[j].radius;
     return f;
   }
+  void releaseFootprints() { std::vector<PointFootprint>().swap(footprints); }
 };
+
+// Sets every key's radius r_j = radius[j] and its disc thickness (gather/hit_key.h), in
+// parallel inside `arena`: once per iteration, before the grid is built.
+void setKeyRadii(MeasurementPoints* points, std::span<const float> radius, tbb::task_arena& arena);
 
 // The jittered film position ∈ [0,1)² of pixel (x, y)'s camera ray in `iteration`: the first two
 // numbers of the pixel's stream (for tests and tools that retrace a camera path).

@@ -20,8 +20,8 @@ constexpr double kMaxCellsPerAxis = 1073741824.0;
 constexpr double kCellSlack = 1e-6;
 constexpr size_t kGrain = 1024;
 
-bool inserted(const MeasurementPoint& m, float r) {
-  return m.valid && r > 0.f && std::isfinite(r);
+bool inserted(const HitKey& k) {
+  return k.valid && k.radius > 0.f && std::isfinite(k.radius);
 }
 
 struct PointSummary {
@@ -85,65 +85,75 @@ uint64_t exclusiveScan(size_t n, Count&& count, Write&& write) {
 
 }  // namespace
 
+// The cells a key's kernel overlaps: those that meet both its enlarged sphere and its enlarged
+// slab |(y − p)·n| < h (hit_key.h: the kernel is the disc where the two meet). Both tests are
+// exact for a box grown by kCellSlack, so their conjunction keeps every cell holding a photon
+// the exact test accepts; the slab drops the cells a thin disc only passes near (on an
+// axis-aligned wall about half of its sphere's 4–8), which saves memory and candidates.
 template <class OnCell>
-void HashGrid::forEachOverlappedCell(const Level& level, vec3 p, float r, OnCell&& onCell) const {
-  const double rr = static_cast<double>(r) * (1.0 + kRadiusMargin);
-  const dvec3 pd(p);
+void HashGrid::forEachOverlappedCell(const Level& level, const HitKey& key, OnCell&& onCell) const {
+  const double rr = static_cast<double>(key.radius) * (1.0 + kRadiusMargin);
+  const double h = static_cast<double>(key.radius) *
+                   (static_cast<double>(key.thickness) * HitKey::kThicknessUnit);
+  const double hh = h * (1.0 + kRadiusMargin) + rr * kRadiusMargin;  // float rounding of d·n
+  const dvec3 pd(key.p), n(key.facingNormal);
+  const double half = (0.5 + kCellSlack) * level.cell;
+  const double slabReach = hh + half * (std::fabs(n.x) + std::fabs(n.y) + std::fabs(n.z));
   int64_t lo[3], hi[3];
   for (int a = 0; a < 3; ++a) {
     lo[a] = cellCoord(level, pd[a] - rr, a);
     hi[a] = cellCoord(level, pd[a] + rr, a);
   }
-  // Squared distance from p to the cell along one axis, the cell grown by kCellSlack.
+  // Squared distance from p to the cell along one axis, the cell grown by kCellSlack; the
+  // offset of the cell's centre from p along one axis.
   auto axisDistance2 = [&](int a, int64_t i) {
     const double cellLo = origin_[a] + (static_cast<double>(i) - kCellSlack) * level.cell;
     const double cellHi = origin_[a] + (static_cast<double>(i) + 1.0 + kCellSlack) * level.cell;
     const double d = std::max({0.0, cellLo - pd[a], pd[a] - cellHi});
     return d * d;
   };
+  auto centreOffset = [&](int a, int64_t i) {
+    return origin_[a] + (static_cast<double>(i) + 0.5) * level.cell - pd[a];
+  };
   const double r2 = rr * rr;
   for (int64_t z = lo[2]; z <= hi[2]; ++z) {
     const double dz = axisDistance2(2, z);
     if (dz > r2) continue;
+    const double sz = n.z * centreOffset(2, z);
     for (int64_t y = lo[1]; y <= hi[1]; ++y) {
       const double dyz = dz + axisDistance2(1, y);
       if (dyz > r2) continue;
+      const double syz = sz + n.y * centreOffset(1, y);
       for (int64_t x = lo[0]; x <= hi[0]; ++x)
-        if (dyz + axisDistance2(0, x) <= r2) onCell(x, y, z);
+        if (dyz + axisDistance2(0, x) <= r2 &&
+            std::fabs(syz + n.x * centreOffset(0, x)) <= slabReach)
+          onCell(x, y, z);
     }
   }
 }
 
-uint64_t HashGrid::countOverlappedCells(const Level& level, vec3 p, float r) const {
+uint64_t HashGrid::countOverlappedCells(const Level& level, const HitKey& key) const {
   uint64_t n = 0;
-  forEachOverlappedCell(level, p, r, [&](int64_t, int64_t, int64_t) { ++n; });
+  forEachOverlappedCell(level, key, [&](int64_t, int64_t, int64_t) { ++n; });
   return n;
 }
 
-void HashGrid::build(const MeasurementPoints& mps, std::span<const float> radius,
-                     tbb::task_arena& arena) {
-  const std::vector<MeasurementPoint>& pts = mps.points;
-  const size_t n = pts.size();
-  if (radius.size() != n) throw std::invalid_argument("HashGrid::build: one radius per point");
+void HashGrid::build(const MeasurementPoints& mps, tbb::task_arena& arena) {
+  const std::vector<HitKey>& keys = mps.keys;
+  const size_t n = keys.size();
   stats_ = HashGridStats{};
   levels_.clear();
-  keys_.resize(n);
 
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kGrain),
-                      [&](const tbb::blocked_range<size_t>& r) {
-                        for (size_t j = r.begin(); j != r.end(); ++j)
-                          keys_[j] = hitKeyOf(pts[j], radius[j]);
-                      });
     // Deterministic reduction: the radius sum is in floating point, and the cell size (hence
     // every candidate list) must not depend on the thread count.
     const PointSummary summary = tbb::parallel_deterministic_reduce(
         tbb::blocked_range<size_t>(0, n, kGrain), PointSummary{},
         [&](const tbb::blocked_range<size_t>& r, PointSummary s) {
           for (size_t j = r.begin(); j != r.end(); ++j) {
-            const float rj = radius[j];
-            if (!inserted(pts[j], rj)) continue;
-            const dvec3 p(pts[j].hit.p);
+            if (!inserted(keys[j])) continue;
+            const float rj = keys[j].radius;
+            const dvec3 p(keys[j].p);
             const double rr = static_cast<double>(rj) * (1.0 + kRadiusMargin);
             ++s.count;
             s.radiusSum += rj;
@@ -182,14 +192,14 @@ void HashGrid::build(const MeasurementPoints& mps, std::span<const float> radius
         tbb::blocked_range<size_t>(0, n, kGrain), LevelSummary{},
         [&](const tbb::blocked_range<size_t>& r, LevelSummary s) {
           for (size_t j = r.begin(); j != r.end(); ++j) {
-            const float rj = radius[j];
-            if (!inserted(pts[j], rj)) continue;
+            if (!inserted(keys[j])) continue;
+            const float rj = keys[j].radius;
             const double rr = static_cast<double>(rj) * (1.0 + kRadiusMargin);
             const int k = levelOf(rr, c0);
             pointLevel_[j] = static_cast<uint8_t>(k);
-            const dvec3 p(pts[j].hit.p);
+            const dvec3 p(keys[j].p);
             ++s.points[k];
-            s.insertions[k] += countOverlappedCells(all[k], pts[j].hit.p, rj);
+            s.insertions[k] += countOverlappedCells(all[k], keys[j]);
             s.lo[k] = glm::min(s.lo[k], p - rr);
             s.hi[k] = glm::max(s.hi[k], p + rr);
           }
@@ -242,10 +252,9 @@ void HashGrid::build(const MeasurementPoints& mps, std::span<const float> radius
     bucketStart_[tableSize] = static_cast<uint32_t>(total);
     entries_.resize(total);
     auto forEachBucket = [&](size_t j, auto&& onBucket) {
-      const float rj = radius[j];
-      if (!inserted(pts[j], rj)) return;
+      if (!inserted(keys[j])) return;
       const Level& level = levels_[levelSlot[pointLevel_[j]]];
-      forEachOverlappedCell(level, pts[j].hit.p, rj, [&](int64_t x, int64_t y, int64_t z) {
+      forEachOverlappedCell(level, keys[j], [&](int64_t x, int64_t y, int64_t z) {
         onBucket(bucketOf(level, x, y, z));
       });
     };

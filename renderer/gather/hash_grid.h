@@ -1,10 +1,11 @@
 #pragma once
 // Range search over one iteration's measurement points (method.md §2.2): a spatial hash grid in
-// which every point is inserted into every cell its sphere of radius r_j overlaps, so a photon
-// looks up one cell per level (below). Cells are hashed from their integer coordinates (Teschner et
-// al. 2003, "Optimized Spatial Hashing for Collision Detection of Deformable Objects") into a table
-// of ~2× the number of insertions; a hash collision only adds candidates, which the caller
-// tests exactly (photon_gather.h).
+// which every point is inserted into every cell its kernel overlaps (the disc of radius r_j and
+// half-thickness h_j of gather/hit_key.h, tested as the cells meeting both its sphere and its
+// slab), so a photon looks up one cell per level (below). Cells are hashed from their integer
+// coordinates (Teschner et al. 2003, "Optimized Spatial Hashing for Collision Detection of
+// Deformable Objects") into a table of ~2× the number of insertions; a hash collision only adds
+// candidates, which the caller tests exactly (photon_gather.h).
 //
 // Storage is flat (a counting sort: count per bucket, prefix sum, scatter), rebuilt every
 // iteration in parallel with the buffers reused. Each bucket's entries are sorted by point
@@ -46,10 +47,9 @@ struct HashGridStats {
 
 class HashGrid {
  public:
-  // radius[j] is r_j for points.points[j]; invalid points and radii ≤ 0 (or not finite) are
-  // left out (a zero radius contains nothing: the hit test is |y − x_j| < r_j).
-  void build(const MeasurementPoints& points, std::span<const float> radius,
-             tbb::task_arena& arena);
+  // From points.keys with their radii set (setKeyRadii); invalid points and radii ≤ 0 (or not
+  // finite) are left out (a zero radius contains nothing: the hit test is |y − x_j| < r_j).
+  void build(const MeasurementPoints& points, tbb::task_arena& arena);
 
   // Calls f(uint32_t pointIndex) once for each point stored in p's cell's bucket of every level,
   // level by level (finest first) and in increasing index within a level: a superset of the
@@ -71,8 +71,6 @@ class HashGrid {
   }
 
   const HashGridStats& stats() const { return stats_; }
-  // The hit-test data of every point (indexed like the points, invalid ones included).
-  std::span<const HitKey> keys() const { return keys_; }
 
   // Levels k = 0 .. kMaxLevels − 1; c_0 ≥ extent / 2^30 (hash_grid.cpp), so the top level's
   // cell spans the whole extent and any radius finds a level.
@@ -102,8 +100,8 @@ class HashGrid {
     return level.tableBegin + ((h * 0x9e3779b97f4a7c15ull) >> level.shift);
   }
   template <class OnCell>
-  void forEachOverlappedCell(const Level& level, vec3 p, float r, OnCell&& onCell) const;
-  uint64_t countOverlappedCells(const Level& level, vec3 p, float r) const;
+  void forEachOverlappedCell(const Level& level, const HitKey& key, OnCell&& onCell) const;
+  uint64_t countOverlappedCells(const Level& level, const HitKey& key) const;
 
   HashGridStats stats_;
   dvec3 origin_{0.0};          // lower corner of every level's cell 0
@@ -113,7 +111,6 @@ class HashGrid {
   std::vector<uint32_t> bucketStart_;
   std::vector<uint32_t> entries_;
   static constexpr uint32_t kDropped = ~0u;  // fills a bucket's tail after deduplication
-  std::vector<HitKey> keys_;                 // indexed like the points
   // Build scratch, kept for reuse across iterations.
   std::vector<uint8_t> pointLevel_;  // level index k of each point (unused if not inserted)
 };

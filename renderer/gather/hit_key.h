@@ -1,7 +1,9 @@
 #pragma once
 // What the exact hit-set test of method.md §1 reads of a measurement point, packed into 32
-// bytes. The hash grid keeps one per point, so a photon's candidates are tested without
-// touching the ~170-byte MeasurementPoints (one cache line per candidate instead of three).
+// bytes. The camera pass writes one per pixel (MeasurementPoints::keys) and the integrator sets
+// its radius each iteration (setKeyRadii); the hash grid and the gather read them in place, so
+// a photon's candidates are tested without touching the 64-byte shading records, and a point's
+// position and normal are stored once (issue 11: ≤ 300 B per pixel).
 //
 // Normals: the loader winds every triangle so that ng is the glTF front face, which says nothing
 // about the side a path arrives from on a double-sided surface. Both sides of the test therefore
@@ -17,7 +19,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "camera/measurement_points.h"
+#include "camera/surface_curvature.h"
+#include "integrator/path_depth.h"
 #include "math/vec.h"
 
 namespace quartet {
@@ -51,50 +54,44 @@ inline vec3 facingNormal(vec3 ng, vec3 w) {
   return glm::dot(ng, w) < 0.f ? -ng : ng;
 }
 
-// The facing normal of a measurement point: makeSurfaceHit's frontFace says whether the camera
-// path arrived on ng's side.
-inline vec3 facingNormal(const MeasurementPoint& m) {
-  return m.hit.frontFace ? m.hit.ng : -m.hit.ng;
-}
-
 // 32-byte aligned so a key never straddles two cache lines. h_j is stored as a 16-bit fraction
 // of kMaxDiscThickness·r_j (resolution 8e-6 r_j), which keeps the key at 32 bytes.
 struct alignas(32) HitKey {
-  vec3 p{0.f};
-  float radius = 0.f;
-  vec3 facingNormal{0.f};
-  uint16_t deltaDepth : 14 = 0;
-  uint16_t valid : 1 = 0;
-  uint16_t transmits : 1 = 0;
-  uint16_t thickness = 0;  // h_j = radius · thickness · kThicknessUnit
+  vec3 p{0.f};                   // x_j
+  float radius = 0.f;            // r_j (0 until setKeyRadii: such a key contains nothing)
+  vec3 facingNormal{0.f};        // x_j's geometric normal turned towards wo_j (above)
+  uint16_t deltaDepth : 13 = 0;  // d_j
+  uint16_t valid : 1 = 0;        // x_j exists, W_j > 0 and finite, and d_j + 1 ≤ maxDepth
+  uint16_t transmits : 1 = 0;    // x_j's BSDF has a transmission lobe
+  uint16_t frontFace : 1 = 0;    // the camera path arrived on ng's side: ng = ±facingNormal
+  uint16_t thickness = 0;        // h_j = radius · thickness · kThicknessUnit
 
   static constexpr float kThicknessUnit = kMaxDiscThickness / 65535.f;
+
+  vec3 geometricNormal() const { return frontFace ? facingNormal : -facingNormal; }
+  void setRadius(float r, const SurfaceCurvature& c) {
+    radius = r;
+    thickness =
+        static_cast<uint16_t>(std::ceil(discThicknessFraction(r, c) / HitKey::kThicknessUnit));
+  }
 };
 static_assert(sizeof(HitKey) == 32);
-static_assert(kMaxDepthLimit < (1 << 14), "HitKey::deltaDepth holds any d_j ≤ maxDepth");
-
-inline HitKey hitKeyOf(const MeasurementPoint& m, float radius) {
-  HitKey k;
-  k.p = m.hit.p;
-  k.radius = radius;
-  k.facingNormal = facingNormal(m);
-  k.deltaDepth = m.deltaDepth;
-  k.valid = m.valid;
-  k.transmits = m.transmits;
-  k.thickness = static_cast<uint16_t>(
-      std::ceil(discThicknessFraction(radius, m.curvature) / HitKey::kThicknessUnit));
-  return k;
-}
+static_assert(kMaxDepthLimit < (1 << 13), "HitKey::deltaDepth holds any d_j ≤ maxDepth");
 
 // (k, j) ∈ G(X) for a photon at photonPos with facing normal photonNg at depth k:
 // |y_k − x_j| < r_j, within h_j of x_j's tangent plane (above), facing normals agree
 // (see above), k + d_j ≤ maxDepth.
-inline bool keyInHitSet(const HitKey& key, vec3 photonPos, vec3 photonNg, int k, int maxDepth) {
-  if (!key.valid || k + static_cast<int>(key.deltaDepth) > maxDepth) return false;
+// The geometric part: photonPos lies in x_j's disc (what the hash grid's cells cover).
+inline bool keyKernelHolds(const HitKey& key, vec3 photonPos) {
   const vec3 d = photonPos - key.p;
   if (!(glm::dot(d, d) < key.radius * key.radius)) return false;
   const float h = key.radius * (static_cast<float>(key.thickness) * HitKey::kThicknessUnit);
-  if (!(std::fabs(glm::dot(d, key.facingNormal)) < h)) return false;
+  return std::fabs(glm::dot(d, key.facingNormal)) < h;
+}
+
+inline bool keyInHitSet(const HitKey& key, vec3 photonPos, vec3 photonNg, int k, int maxDepth) {
+  if (!key.valid || k + static_cast<int>(key.deltaDepth) > maxDepth) return false;
+  if (!keyKernelHolds(key, photonPos)) return false;
   const float agreement = glm::dot(photonNg, key.facingNormal);
   return agreement > kMinNormalAgreement || (key.transmits && agreement < -kMinNormalAgreement);
 }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "gather/hash_grid.h"
@@ -20,20 +21,22 @@ constexpr uint64_t kProbeChunk = 16384;
 
 std::vector<float> tangentClearance(const EmbreeBvh& bvh, const MeasurementPoints& points,
                                     float maxScale, tbb::task_arena& arena) {
+  if (points.footprints.size() != points.size())
+    throw std::invalid_argument("tangentClearance: the camera pass kept no footprints");
   std::vector<float> clearance(points.size(), 0.f);
   arena.execute([&] {
     tbb::parallel_for(
         tbb::blocked_range<size_t>(0, points.size(), 1024),
         [&](const tbb::blocked_range<size_t>& r) {
           for (size_t j = r.begin(); j != r.end(); ++j) {
-            const MeasurementPoint& mp = points.points[j];
-            const float fp = mp.footprint;
-            if (!mp.valid || !(fp > 0.f) || !std::isfinite(fp)) continue;
-            const vec3 n =
-                glm::dot(mp.hit.ng, mp.wo) >= 0.f ? mp.hit.ng : -mp.hit.ng;  // the camera's side
+            const HitKey& key = points.keys[j];
+            const float fp = points.footprints[j].radius;
+            if (!key.valid || !(fp > 0.f) || !std::isfinite(fp)) continue;
+            const vec3 n = key.facingNormal;  // the camera's side
             const Frame frame = Frame::fromNormal(n);
             const float reach = maxScale * fp;
-            const vec3 lifted = offsetRayOrigin(mp.hit.p, mp.hit.ng, n, mp.hit.errorMagnitude) +
+            const vec3 lifted = offsetRayOrigin(key.p, key.geometricNormal(), n,
+                                                points.footprints[j].errorMagnitude) +
                                 n * (kClearanceLift * fp);
             float nearest = reach;
             for (int k = 0; k < kClearanceRays; ++k) {
@@ -54,11 +57,12 @@ float cappedRadius(float footprint, float scale, float clearance) {
 }
 
 InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
-                                      const MeasurementPoints& points, uint64_t iterationPaths,
+                                      MeasurementPoints* pointsOut, uint64_t iterationPaths,
                                       int minDepth, int maxDepth, double photonsPerPoint,
                                       uint64_t seed, tbb::task_arena& arena,
                                       const ProbePieces* pieces, const ProbeBuffers* buffers) {
   const auto start = std::chrono::steady_clock::now();
+  MeasurementPoints& points = *pointsOut;
   const size_t pixels = points.size();
   // At most kMaxProbePaths traced; the counts are scaled to an iteration's M paths.
   const uint64_t paths = std::min(iterationPaths, kMaxProbePaths);
@@ -66,17 +70,17 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   std::vector<float> radius(pixels, 0.f);
   for (size_t j = 0; j < pixels; ++j)
     if (clearance[j] > 0.f)
-      radius[j] = cappedRadius(points.points[j].footprint, kProbeScale, clearance[j]);
+      radius[j] = cappedRadius(points.footprints[j].radius, kProbeScale, clearance[j]);
+  setKeyRadii(&points, radius, arena);
   HashGrid ownGrid;
   HashGrid& grid = buffers && buffers->grid ? *buffers->grid : ownGrid;
-  grid.build(points, radius, arena);
+  grid.build(points, arena);
 
   PhotonPassContext ctx;
   ctx.scene = &scene;
   ctx.bvh = &bvh;
   ctx.points = &points;
   ctx.grid = &grid;
-  ctx.radius = radius;
   std::vector<float> ones(pixels, 1.f);  // the probe needs no importance; T values are unused
   ctx.importanceS = ones;
   ctx.importanceSD = ones;
@@ -170,7 +174,7 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   for (size_t j = 0; j < pixels; ++j) {
     if (!(radius[j] > 0.f)) continue;
     const uint64_t count = sums.photons[j];
-    const double ratio = double(points.points[j].footprint) / radius[j];
+    const double ratio = double(points.footprints[j].radius) / radius[j];
     perPoint.push_back(double(count) * ratio * ratio * perIteration);
   }
   InitialRadiusProbe out;
@@ -188,7 +192,7 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   out.radius.assign(pixels, 0.f);
   for (size_t j = 0; j < pixels; ++j)
     if (clearance[j] > 0.f)
-      out.radius[j] = cappedRadius(points.points[j].footprint, out.scale, clearance[j]);
+      out.radius[j] = cappedRadius(points.footprints[j].radius, out.scale, clearance[j]);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

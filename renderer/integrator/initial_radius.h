@@ -82,13 +82,15 @@ static_assert(kProbeScale >= kMaxRadiusScale,
 inline constexpr double kDefaultPhotonsPerPoint = 3.0;
 
 // Per pixel, the distance to the nearest surface beside the point within maxScale × footprint
-// (maxScale × footprint when none); 0 for invalid points.
+// (maxScale × footprint when none); 0 for invalid points. Reads the points' footprints.
 std::vector<float> tangentClearance(const EmbreeBvh& bvh, const MeasurementPoints& points,
                                     float maxScale, tbb::task_arena& arena);
 float cappedRadius(float footprint, float scale, float clearance);
 
+// The points must carry their footprints (CameraPassSettings::footprints); their keys' radii
+// are left at the probe's discs (the caller sets the iteration's own before its grid).
 InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
-                                      const MeasurementPoints& points, uint64_t paths, int minDepth,
+                                      MeasurementPoints* points, uint64_t paths, int minDepth,
                                       int maxDepth, double photonsPerPoint, uint64_t seed,
                                       tbb::task_arena& arena, const ProbePieces* pieces = nullptr,
                                       const ProbeBuffers* buffers = nullptr);

@@ -27,7 +27,6 @@ struct PhotonPassContext {
   const EmbreeBvh* bvh = nullptr;
   const MeasurementPoints* points = nullptr;
   const HashGrid* grid = nullptr;
-  std::span<const float> radius;        // r_j
   std::span<const float> importanceS;   // I_2(j) = σ_S(j)/mean (method.md §2.3)
   std::span<const float> importanceSD;  // I_3(j) = σ_S(j)σ_D(j)/mean
   int maxDepth = kDefaultMaxDepth;
@@ -88,11 +87,11 @@ class PhotonEvaluator {
           if (v.k < c.minDepth) return;
           const vec3 ng = v.hit->frontFace ? v.hit->ng : -v.hit->ng;  // facing y_{k−1}
           const size_t before = out->deposits.size();
-          forEachHit(*c.grid, *c.points, c.radius, v.hit->p, ng, v.k, c.maxDepth, [&](uint32_t j) {
+          forEachHit(*c.grid, *c.points, v.hit->p, ng, v.k, c.maxDepth, [&](uint32_t j) {
             visible = true;  // V counts membership in G(X), whatever the BSDF value
             maxS = glm::max(maxS, c.importanceS[j]);
             maxSD = glm::max(maxSD, c.importanceSD[j]);
-            const vec3 f = photonContribution(c.points->points[j], v.wi, v.beta);
+            const vec3 f = photonContribution(*c.points, j, v.wi, v.beta);
             if (!isFinite(f) || f.x < 0.f || f.y < 0.f || f.z < 0.f) {
               ++counters_.droppedNonFinite;  // method.md §7.5: counted, never splatted
               return;

@@ -124,7 +124,7 @@ struct PhotonIntegrator::Impl {
   DensityClusters clusters;
   std::vector<vec3> clusterKeys;  // Image: pixel centres (World reads the points' positions)
   std::vector<uint8_t> validPoint;
-  std::vector<float> radius, importanceS, importanceSD;
+  std::vector<float> importanceS, importanceSD;
   PhotonAccumulators acc;                    // this iteration's sums, all workers
   std::vector<std::vector<dvec3>> phiChain;  // b_c/N_c Φ_c per chain, while chain images are on
   std::array<double, kChainCount> previousNorm{};  // b^(p); 0 where unknown
@@ -280,7 +280,6 @@ void PhotonIntegrator::releaseWorkingMemory() {
   points_ = MeasurementPoints{};
   m.grid = HashGrid{};
   m.acc = PhotonAccumulators{};
-  m.radius = {};
   m.importanceS = {};
   m.importanceSD = {};
   m.validPoint = {};
@@ -304,6 +303,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   cs.maxDepth = settings_.maxDepth;
   cs.directLight = settings_.direct;
   cs.directSamples = settings_.directSamples > 0 ? settings_.directSamples : m.autoDirectSamples;
+  cs.footprints = !film_.radiiInitialized();
   // Before the first iteration lands the viewer has nothing to show but this: the camera pass's
   // direct and emitted light, a useful image of the scene within the camera pass's time, shown
   // as the pass goes (the pixels not yet traced black) when it takes longer than a refresh.
@@ -334,7 +334,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     const float s0 = settings_.radiusScale;
     if (s0 > 0.f) {
       stats_.radiusScale = s0;
-      film_.initializeRadii(points_.footprints(), s0);
+      film_.initializeRadii(points_.footprintRadii(), s0);
     } else {
       // Watched or cancellable: the probe in pieces too (it costs up to one uniform light
       // pass), showing its own photons' image as it goes.
@@ -358,7 +358,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
       buffers.accumulators = &m.acc;
       for (auto& k : m.workers) buffers.evaluators.push_back(&k->evaluator);
       const InitialRadiusProbe probe = probeInitialRadius(
-          scene_, bvh_, points_, settings_.photonsPerIteration, minPhotonDepth(settings_.direct),
+          scene_, bvh_, &points_, settings_.photonsPerIteration, minPhotonDepth(settings_.direct),
           settings_.maxDepth, settings_.photonsPerPoint, settings_.seed, m.arena,
           control ? &pieces : nullptr, &buffers);
       if (probe.cancelled) return false;
@@ -367,15 +367,19 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
       stats_.probeMedianPhotons = probe.medianPhotons;
       film_.initializeRadii(probe.radius, 1.f);
     }
+    points_.releaseFootprints();
   }
   phase.cameraPass = since(start);
 
   // 2. Range search over the points with their current radii.
   auto t = Clock::now();
-  m.radius.resize(pixels);
-  forEachPixel(m.arena, pixels,
-               [&](size_t j) { m.radius[j] = static_cast<float>(film_.pixels()[j].radius); });
-  m.grid.build(points_, m.radius, m.arena);
+  // r_j lives in the points' keys (float: the film keeps the double), which every loop below
+  // reads for it.
+  forEachPixel(m.arena, pixels, [&](size_t j) {
+    points_.keys[j].setRadius(static_cast<float>(film_.pixels()[j].radius),
+                              points_.points[j].curvature);
+  });
+  m.grid.build(points_, m.arena);
   phase.gridBuild = since(t);
   t = Clock::now();
 
@@ -411,10 +415,11 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     });
   };
   const PointSums pointSums = reducePixels([&](size_t j, PointSums& sums) {
-    if (!points_.points[j].valid) return;
-    area[j] = kPi * m.radius[j] * m.radius[j];
+    const HitKey& key = points_.keys[j];
+    if (!key.valid) return;
+    area[j] = kPi * key.radius * key.radius;
     sums.areaMax = glm::max(sums.areaMax, area[j]);
-    sums.radius += m.radius[j];
+    sums.radius += key.radius;
     ++sums.valid;
   });
   const float areaMax = pointSums.areaMax;
@@ -427,7 +432,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     if (settings_.clusterSpace == ClusterSpace::Image && m.clusterKeys.empty())
       m.clusterKeys = DensityClusters::imageKeys(settings_.width, settings_.height);
     const KeyView keys = settings_.clusterSpace == ClusterSpace::World
-                             ? KeyView(&points_.points[0].hit.p, sizeof(MeasurementPoint), pixels)
+                             ? KeyView(&points_.keys[0].p, sizeof(HitKey), pixels)
                              : KeyView(m.clusterKeys);
     // The hierarchy is built once, over the first iteration's points (the paper builds it up
     // front); later points find their leaf by position.
@@ -469,7 +474,6 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   ctx.bvh = &bvh_;
   ctx.points = &points_;
   ctx.grid = &m.grid;
-  ctx.radius = m.radius;
   ctx.importanceS = m.importanceS;
   ctx.importanceSD = m.importanceSD;
   ctx.maxDepth = settings_.maxDepth;
@@ -532,7 +536,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
       const double n = double(done) * workerCount;
       for (size_t j = 0; j < pixels; ++j) {
         const dvec3 phi(m.acc.phi[0][j]);
-        const double area = kPi * double(m.radius[j]) * m.radius[j];
+        const double r = points_.keys[j].radius, area = kPi * r * r;
         const dvec3 l = dvec3(points_.direct[j]) + (area > 0.0 ? phi / (area * n) : dvec3(0.0));
         for (int c = 0; c < 3; ++c) progress.radiance[3 * j + c] = static_cast<float>(l[c]);
       }
@@ -649,7 +653,8 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   if (method_->chains[3]) {
     // I_2 is not read after the light pass: its storage takes A_j again.
     forEachPixel(m.arena, pixels, [&](size_t j) {
-      m.importanceS[j] = points_.points[j].valid ? kPi * m.radius[j] * m.radius[j] : 0.f;
+      const HitKey& key = points_.keys[j];
+      m.importanceS[j] = key.valid ? kPi * key.radius * key.radius : 0.f;
     });
     m.clusters.accumulateLeafSums(acc.psi[0][0], acc.psi[0][1], acc.splats, m.importanceS);
   }

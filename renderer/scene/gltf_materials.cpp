@@ -153,6 +153,11 @@ Material convertMaterial(Context& ctx, const tinygltf::Material& gm, int index) 
 
 void convertMaterials(Context& ctx) {
   const auto& materials = ctx.model.materials;
+  // A measurement point stores its material in 16 bits (camera/measurement_points.h), one index
+  // kept for the default material.
+  if (materials.size() > kMaxMaterials - 1)
+    ctx.fail(std::to_string(materials.size()) + " materials; at most " +
+             std::to_string(kMaxMaterials - 1) + " are supported");
   ctx.scene.materials.reserve(materials.size() + 1);
   for (size_t i = 0; i < materials.size(); ++i)
     ctx.scene.materials.push_back(convertMaterial(ctx, materials[i], static_cast<int>(i)));

@@ -17,6 +17,9 @@
 
 namespace quartet {
 
+// Scene::materials' size limit: a measurement point stores its material in 16 bits.
+inline constexpr size_t kMaxMaterials = 65536;
+
 struct Scene {
   std::string path;  // the file it came from, for messages
 

@@ -22,6 +22,7 @@ CameraPassSettings smallImage(int w, int h, int maxDepth = 16) {
   s.height = h;
   s.seed = 7;
   s.maxDepth = maxDepth;
+  s.footprints = true;
   return s;
 }
 
@@ -36,8 +37,8 @@ vec2 filmPositionOf(const Camera& c, vec3 p, float aspect) {
 
 // Half the larger central finite difference of the delta-chain end point per pixel, or −1 when
 // the four offset paths do not all end on the plane of `end` after the same delta depth.
-float finiteDifferenceFootprint(const LoadedScene& s, vec2 film, int w, int h, const PointHit& end,
-                                int deltaDepth, float deltaPixels) {
+float finiteDifferenceFootprint(const LoadedScene& s, vec2 film, int w, int h,
+                                const test::PointRecord& end, int deltaDepth, float deltaPixels) {
   const float aspect = static_cast<float>(w) / h;
   vec3 ends[4];
   const vec2 offsets[4] = {{deltaPixels / w, 0.f},
@@ -73,7 +74,7 @@ TEST(CameraPass, CornellBoxPointsAreDirectHitsOnSurfaces) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const size_t j = static_cast<size_t>(y) * w + x;
-      const MeasurementPoint& m = mp.points[j];
+      const test::PointRecord m = test::pointRecord(mp, j);
       RayHit primary;
       const bool hits = s.bvh.intersect(
           s.camera.generateRay(cameraPassFilmPosition(7, 0, x, y, w, h), aspect), &primary);
@@ -88,7 +89,7 @@ TEST(CameraPass, CornellBoxPointsAreDirectHitsOnSurfaces) {
       EXPECT_TRUE(std::isfinite(m.footprint));
       EXPECT_NEAR(glm::length(m.wo), 1.f, 1e-5f);
       // The camera sees x_j first: re-intersecting from the camera towards it lands on it.
-      const vec3 toPoint = m.hit.p - s.camera.position;
+      const vec3 toPoint = m.p - s.camera.position;
       const float dist = glm::length(toPoint);
       EXPECT_NEAR(glm::dot(m.wo, -toPoint / dist), 1.f, 1e-5f);
       Ray ray{s.camera.position, toPoint / dist};
@@ -97,7 +98,7 @@ TEST(CameraPass, CornellBoxPointsAreDirectHitsOnSurfaces) {
       EXPECT_NEAR(rh.t, dist, 1e-4f * dist) << x << "," << y;
       EXPECT_NEAR(primary.t, dist, 1e-4f * dist) << x << "," << y;
       // And the film position it comes from lies inside its own pixel.
-      const vec2 film = filmPositionOf(s.camera, m.hit.p, aspect);
+      const vec2 film = filmPositionOf(s.camera, m.p, aspect);
       EXPECT_EQ(static_cast<int>(film.x * w), x);
       EXPECT_EQ(static_cast<int>(film.y * h), y);
     }
@@ -112,11 +113,11 @@ TEST(CameraPass, DirectFootprintMatchesFiniteDifferencesAndGrowsWithDistance) {
   int compared = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const MeasurementPoint& m = mp.points[static_cast<size_t>(y) * w + x];
+      const test::PointRecord m = test::pointRecord(mp, static_cast<size_t>(y) * w + x);
       if (!m.valid) continue;
-      if (std::fabs(glm::dot(m.wo, m.hit.ng)) < 0.1f) continue;  // grazing: clamped on purpose
+      if (std::fabs(glm::dot(m.wo, m.ng)) < 0.1f) continue;  // grazing: clamped on purpose
       const vec2 film = cameraPassFilmPosition(7, 3, x, y, w, h);
-      const float fd = finiteDifferenceFootprint(s, film, w, h, m.hit, 0, 0.02f);
+      const float fd = finiteDifferenceFootprint(s, film, w, h, m, 0, 0.02f);
       if (fd < 0.f) continue;  // an offset ray crossed onto another surface
       ++compared;
       EXPECT_NEAR(m.footprint, fd, 0.01f * fd) << x << "," << y;
@@ -134,11 +135,11 @@ TEST(CameraPass, DirectFootprintMatchesFiniteDifferencesAndGrowsWithDistance) {
     const int size = 33;
     const MeasurementPoints c = runPass(moved, smallImage(size, size), 0);
     const vec2 film = filmPositionOf(moved.camera, vec3(0.278f, 0.45f, 0.559f), 1.f);
-    const MeasurementPoint& m =
-        c.points[static_cast<int>(film.y * size) * size + static_cast<int>(film.x * size)];
+    const test::PointRecord m = test::pointRecord(
+        c, static_cast<int>(film.y * size) * size + static_cast<int>(film.x * size));
     ASSERT_TRUE(m.valid);
-    const float dist = glm::length(m.hit.p - moved.camera.position);
-    const float cosine = std::fabs(glm::dot(m.wo, m.hit.ng));
+    const float dist = glm::length(m.p - moved.camera.position);
+    const float cosine = std::fabs(glm::dot(m.wo, m.ng));
     ASSERT_GT(cosine, 0.98f);
     // Off-axis by < 8°: the slant and the direction's derivative change the footprint by a
     // few percent, inside a 5% band.
@@ -170,7 +171,7 @@ TEST(CameraPass, CornellSpheresMirrorAndGlass) {
         same = same && name == first;
       }
       if (!same) continue;
-      const MeasurementPoint& m = mp.points[static_cast<size_t>(y) * w + x];
+      const test::PointRecord m = test::pointRecord(mp, static_cast<size_t>(y) * w + x);
       if (first == "mirror") {
         if (!m.valid) {
           ++mirrorEscapes;  // reflected out through the box's open front
@@ -178,7 +179,7 @@ TEST(CameraPass, CornellSpheresMirrorAndGlass) {
         }
         ++mirrorPixels;
         EXPECT_GE(m.deltaDepth, 1);
-        EXPECT_NE(s.materialName(m.hit), "mirror");
+        EXPECT_NE(s.materialName(m), "mirror");
         EXPECT_TRUE(isFinite(m.weight));
         EXPECT_GT(m.weight.x, 0.f);
         EXPECT_LE(maxComponent(m.weight), 1.f);
@@ -186,7 +187,7 @@ TEST(CameraPass, CornellSpheresMirrorAndGlass) {
         if (!m.valid) continue;  // e.g. a chain of internal reflections past maxDepth
         ++glassPixels;
         EXPECT_GE(m.deltaDepth, 1);
-        EXPECT_NE(s.materialName(m.hit), "glass");
+        EXPECT_NE(s.materialName(m), "glass");
         EXPECT_TRUE(isFinite(m.weight));
         // Fresnel picks the lobe, so each dielectric bounce weighs f/pdf = 1 for reflection and
         // 1/η² (in) or η² (out) for refraction (Radiance mode): a point outside colourless glass
@@ -215,14 +216,14 @@ TEST(CameraPass, DeltaFootprintsMatchFiniteDifferences) {
   int compared[2] = {0, 0}, agreed[2] = {0, 0};
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const MeasurementPoint& m = mp.points[static_cast<size_t>(y) * w + x];
+      const test::PointRecord m = test::pointRecord(mp, static_cast<size_t>(y) * w + x);
       if (!m.valid || m.deltaDepth == 0) continue;
       const vec2 film = cameraPassFilmPosition(7, 2, x, y, w, h);
       // Retrace the chain; only chains the forced-refraction tracer reproduces compare.
       test::DeltaChainEnd e = test::traceDeltaChain(s, film, 1.f);
-      if (!e.ok || e.deltaDepth != m.deltaDepth || glm::length(e.hit.p - m.hit.p) > 1e-4f) continue;
-      if (std::fabs(glm::dot(m.wo, m.hit.ng)) < 0.1f) continue;
-      const float fd = finiteDifferenceFootprint(s, film, w, h, m.hit, m.deltaDepth, 0.02f);
+      if (!e.ok || e.deltaDepth != m.deltaDepth || glm::length(e.hit.p - m.p) > 1e-4f) continue;
+      if (std::fabs(glm::dot(m.wo, m.ng)) < 0.1f) continue;
+      const float fd = finiteDifferenceFootprint(s, film, w, h, m, m.deltaDepth, 0.02f);
       if (fd < 0.f) continue;
       const int kind = m.deltaDepth == 1 ? 0 : 1;  // mirror vs through glass
       ++compared[kind];
@@ -247,8 +248,7 @@ TEST(CameraPass, MaxDepthCountsScatteringEvents) {
   // Light seen through delta bounces (the light in the mirror) reaches `direct`.
   double throughDelta = 0.0;
   for (size_t j = 0; j < full.size(); ++j)
-    if (full.points[j].valid && full.points[j].deltaDepth >= 1)
-      throughDelta += luminance(full.direct[j]);
+    if (full.valid(j) && full.keys[j].deltaDepth >= 1) throughDelta += luminance(full.direct[j]);
   EXPECT_GT(throughDelta, 0.0);
 
   // maxDepth 0: emission seen directly only, no measurement point can receive a photon.
@@ -256,8 +256,8 @@ TEST(CameraPass, MaxDepthCountsScatteringEvents) {
   const MeasurementPoints zero = runPass(s, photons, 0);
   EXPECT_EQ(zero.counters.valid, 0u);
   for (size_t j = 0; j < zero.size(); ++j) {
-    EXPECT_FALSE(zero.points[j].valid);
-    const vec3 expected = full.points[j].deltaDepth == 0 ? full.direct[j] : vec3(0.f);
+    EXPECT_FALSE(zero.valid(j));
+    const vec3 expected = full.keys[j].deltaDepth == 0 ? full.direct[j] : vec3(0.f);
     EXPECT_EQ(zero.direct[j], expected) << j;
   }
 
@@ -266,22 +266,20 @@ TEST(CameraPass, MaxDepthCountsScatteringEvents) {
   photons.maxDepth = 1;
   const MeasurementPoints one = runPass(s, photons, 0);
   for (size_t j = 0; j < one.size(); ++j) {
-    const MeasurementPoint& f = full.points[j];
+    const test::PointRecord f = test::pointRecord(full, j);
     if (!f.valid) continue;
-    EXPECT_EQ(one.points[j].valid, f.deltaDepth == 0) << j;
+    EXPECT_EQ(one.valid(j), f.deltaDepth == 0) << j;
     if (f.deltaDepth <= 1) {
       EXPECT_EQ(one.direct[j], full.direct[j]) << j;
     }
   }
 }
 
-bool samePoint(const MeasurementPoint& a, const MeasurementPoint& b) {
+// The three records bit for bit (the material constants are the scene's, the same in both).
+bool samePoint(const MeasurementPoints& a, const MeasurementPoints& b, size_t j) {
   auto bits = [](const auto& x, const auto& y) { return std::memcmp(&x, &y, sizeof(x)) == 0; };
-  return a.valid == b.valid && a.deltaDepth == b.deltaDepth && a.transmits == b.transmits &&
-         bits(a.hit.p, b.hit.p) && bits(a.hit.ng, b.hit.ng) && bits(a.hit.ns, b.hit.ns) &&
-         a.hit.triangle == b.hit.triangle && bits(a.wo, b.wo) && bits(a.weight, b.weight) &&
-         bits(a.footprint, b.footprint) && a.bsdf.kind == b.bsdf.kind &&
-         bits(a.bsdf.baseColor, b.bsdf.baseColor);
+  return bits(a.keys[j], b.keys[j]) && bits(a.points[j], b.points[j]) &&
+         bits(a.footprints[j], b.footprints[j]);
 }
 
 TEST(CameraPass, IdenticalWhateverTheThreadCount) {
@@ -291,7 +289,7 @@ TEST(CameraPass, IdenticalWhateverTheThreadCount) {
   const MeasurementPoints b = runPass(s, settings, 5, 2);
   ASSERT_EQ(a.size(), b.size());
   for (size_t j = 0; j < a.size(); ++j) {
-    ASSERT_TRUE(samePoint(a.points[j], b.points[j])) << j;
+    ASSERT_TRUE(samePoint(a, b, j)) << j;
     ASSERT_EQ(std::memcmp(&a.direct[j], &b.direct[j], sizeof(vec3)), 0) << j;
   }
   EXPECT_EQ(a.counters.valid, b.counters.valid);
@@ -300,7 +298,7 @@ TEST(CameraPass, IdenticalWhateverTheThreadCount) {
   // Another iteration draws other jitter: the points move.
   const MeasurementPoints c = runPass(s, settings, 6, 2);
   size_t moved = 0;
-  for (size_t j = 0; j < a.size(); ++j) moved += !samePoint(a.points[j], c.points[j]);
+  for (size_t j = 0; j < a.size(); ++j) moved += !samePoint(a, c, j);
   EXPECT_GT(moved, a.size() / 2);
 }
 
@@ -310,9 +308,11 @@ TEST(CameraPass, ReusesTheOutputAcrossIterations) {
   tbb::task_arena arena(2);
   MeasurementPoints mp;
   traceCameraPass(s.scene, s.bvh, s.camera, settings, 0, arena, &mp);
+  const HitKey* keys = mp.keys.data();
   const MeasurementPoint* data = mp.points.data();
   const uint64_t firstValid = mp.counters.valid;
   traceCameraPass(s.scene, s.bvh, s.camera, settings, 1, arena, &mp);
+  EXPECT_EQ(mp.keys.data(), keys);
   EXPECT_EQ(mp.points.data(), data);
   // Counters are per pass, not accumulated.
   const MeasurementPoints fresh = runPass(s, settings, 1);

@@ -7,6 +7,7 @@
 
 #include "camera/measurement_points.h"
 #include "material/bsdf_world.h"
+#include "point_record.h"
 #include "scene/camera_select.h"
 #include "scene/embree_bvh.h"
 #include "scene/gltf_loader.h"
@@ -26,9 +27,8 @@ struct LoadedScene {
   const std::string& materialName(const SurfaceHit& h) const {
     return scene.materials[h.material].name;
   }
-  // A measurement point keeps its triangle, not its material.
-  const std::string& materialName(const PointHit& h) const {
-    return scene.materials[scene.triMaterial[h.triangle]].name;
+  const std::string& materialName(const PointRecord& m) const {
+    return scene.materials[m.material].name;
   }
 };
 

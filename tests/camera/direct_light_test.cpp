@@ -156,14 +156,18 @@ TEST(DirectLight, PhotonModeAddsEmissionOnly) {
   const MeasurementPoints mp = test::runPass(s, settings, 0);
   int onLight = 0;
   for (size_t j = 0; j < mp.size(); ++j) {
-    const MeasurementPoint& m = mp.points[j];
+    const test::PointRecord m = test::pointRecord(mp, j);
     if (!m.valid) {
       EXPECT_EQ(mp.direct[j], vec3(0.f));  // escaped past the box's front edge
       continue;
     }
-    SurfaceHit hit;  // the point keeps no uv: the box's lights are not textured
-    hit.ng = m.hit.ng;
-    hit.light = s.scene.triLight[m.hit.triangle];
+    // The point keeps its material, not its triangle: the box's one light material has one
+    // untextured emission, so any of its emitting triangles stands for x_j's.
+    SurfaceHit hit;
+    hit.ng = m.ng;
+    hit.light = -1;
+    for (size_t t = 0; t < s.scene.triangles.size() && hit.light < 0; ++t)
+      if (s.scene.triMaterial[t] == m.material) hit.light = s.scene.triLight[t];
     const vec3 le = areaLightLe(s.scene, hit, m.wo);
     EXPECT_EQ(mp.direct[j], le) << j;
     onLight += !isBlack(le);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <vector>
 
+#include "../camera/point_record.h"
 #include "gather/hash_grid.h"
 #include "gather/photon_gather.h"
 #include "sampling/rng.h"
@@ -17,9 +18,17 @@
 namespace quartet {
 namespace {
 
+using test::PointRecord;
+
 struct RandomPoints {
-  MeasurementPoints points;
+  std::vector<PointRecord> recs;
   std::vector<float> radius;
+  // As the camera pass and setKeyRadii lay them out.
+  MeasurementPoints pack() const {
+    std::vector<PointRecord> withRadii = recs;
+    for (size_t j = 0; j < recs.size(); ++j) withRadii[j].radius = radius[j];
+    return test::packPoints(withRadii);
+  }
 };
 
 // n points in [offset, offset + extent]³ with a radius mixture: 10% zero, 5% tiny, 5% huge, the
@@ -27,14 +36,14 @@ struct RandomPoints {
 RandomPoints randomPoints(size_t n, uint64_t seed, vec3 offset, float extent) {
   Rng rng(seed);
   RandomPoints r;
-  r.points.resize(static_cast<int>(n), 1);
+  r.recs.resize(n);
   r.radius.resize(n);
   for (size_t j = 0; j < n; ++j) {
-    MeasurementPoint& m = r.points.points[j];
-    m.hit.p = offset + extent * vec3(rng.uniform(), rng.uniform(), rng.uniform());
-    m.hit.ng = sampleUniformSphere(vec2{rng.uniform(), rng.uniform()});
-    m.hit.frontFace = rng.uniform() < 0.5f;
-    m.deltaDepth = static_cast<uint16_t>(rng.uniform() < 0.7f ? 0 : 1 + rng.nextU32() % 3);
+    PointRecord& m = r.recs[j];
+    m.p = offset + extent * vec3(rng.uniform(), rng.uniform(), rng.uniform());
+    m.ng = sampleUniformSphere(vec2{rng.uniform(), rng.uniform()});
+    m.frontFace = rng.uniform() < 0.5f;
+    m.deltaDepth = static_cast<int>(rng.uniform() < 0.7f ? 0 : 1 + rng.nextU32() % 3);
     m.transmits = rng.uniform() < 0.2f;
     m.valid = rng.uniform() >= 0.1f;
     // Half flat (the thinnest disc), half curved (discs up to the r/2 cap).
@@ -49,30 +58,41 @@ RandomPoints randomPoints(size_t n, uint64_t seed, vec3 offset, float extent) {
   return r;
 }
 
-bool inSphere(const MeasurementPoint& m, float r, vec3 q) {
-  const vec3 d = q - m.hit.p;
+bool inSphere(const PointRecord& m, float r, vec3 q) {
+  const vec3 d = q - m.p;
   return m.valid && glm::dot(d, d) < r * r;
 }
 
-// Queries: uniform in the box, and points on or just inside and outside random spheres (half of
-// them in the sphere's tangent plane).
+// Queries: uniform in the box; points on or just inside and outside random spheres (half of
+// them in the sphere's tangent plane); and points inside a random disc at or just off the faces
+// of its slab (hit_key.h: the grid's cells cover the disc, not the sphere).
 std::vector<vec3> queries(const RandomPoints& r, size_t count, uint64_t seed, vec3 offset,
                           float extent) {
   Rng rng(seed);
   std::vector<vec3> q;
   for (size_t i = 0; i < count; ++i) {
-    if (i % 2 == 0) {
+    if (i % 3 == 0) {
       q.push_back(offset + extent * vec3(rng.uniform(), rng.uniform(), rng.uniform()));
       continue;
     }
-    const size_t j = rng.nextU32() % r.points.size();
+    const size_t j = rng.nextU32() % r.recs.size();
+    const vec3 ng = r.recs[j].ng;
     vec3 dir = sampleUniformSphere(vec2{rng.uniform(), rng.uniform()});
+    const vec3 inPlane = dir - glm::dot(dir, ng) * ng;
+    if (i % 3 == 2 && glm::length(inPlane) > 1e-3f) {
+      HitKey key;
+      key.setRadius(r.radius[j], r.recs[j].curvature);
+      const float h = key.radius * (static_cast<float>(key.thickness) * HitKey::kThicknessUnit);
+      const float height = std::array<float, 3>{0.999999f, 1.f, 1.000001f}[rng.nextU32() % 3];
+      const float side = rng.uniform() < 0.5f ? -1.f : 1.f;
+      q.push_back(r.recs[j].p + glm::normalize(inPlane) * (r.radius[j] * 0.8f * rng.uniform()) +
+                  ng * (side * height * h));
+      continue;
+    }
     // Half of these in the point's tangent plane, where its disc is (hit_key.h).
-    const vec3 ng = r.points.points[j].hit.ng;
-    if (rng.uniform() < 0.5f && glm::length(dir - glm::dot(dir, ng) * ng) > 1e-3f)
-      dir = glm::normalize(dir - glm::dot(dir, ng) * ng);
+    if (rng.uniform() < 0.5f && glm::length(inPlane) > 1e-3f) dir = glm::normalize(inPlane);
     const float scale = std::array<float, 4>{0.5f, 0.999999f, 1.f, 1.000001f}[rng.nextU32() % 4];
-    q.push_back(r.points.points[j].hit.p + dir * (r.radius[j] * scale));
+    q.push_back(r.recs[j].p + dir * (r.radius[j] * scale));
   }
   return q;
 }
@@ -80,8 +100,9 @@ std::vector<vec3> queries(const RandomPoints& r, size_t count, uint64_t seed, ve
 void checkAgainstBruteForce(const RandomPoints& r, const std::vector<vec3>& qs, int threads) {
   tbb::task_arena arena(threads);
   HashGrid grid;
-  grid.build(r.points, r.radius, arena);
-  const auto& pts = r.points.points;
+  const MeasurementPoints mps = r.pack();
+  grid.build(mps, arena);
+  const auto& pts = r.recs;
   size_t hits = 0, candidates = 0;
   Rng rng(5);
   for (const vec3& q : qs) {
@@ -93,7 +114,7 @@ void checkAgainstBruteForce(const RandomPoints& r, const std::vector<vec3>& qs, 
     ASSERT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end())
         << "duplicate candidate";
     for (size_t j = 0; j < pts.size(); ++j) {
-      if (!inSphere(pts[j], r.radius[j], q)) continue;
+      if (!(pts[j].valid && keyKernelHolds(mps.keys[j], q))) continue;
       ASSERT_TRUE(std::binary_search(sorted.begin(), sorted.end(), static_cast<uint32_t>(j)))
           << "point " << j << " missing, r = " << r.radius[j];
     }
@@ -102,12 +123,10 @@ void checkAgainstBruteForce(const RandomPoints& r, const std::vector<vec3>& qs, 
     const int k = 1 + static_cast<int>(rng.nextU32() % 3);
     const int maxDepth = 2 + static_cast<int>(rng.nextU32() % 3);
     std::vector<uint32_t> found, expected;
-    forEachHit(grid, r.points, r.radius, q, n, k, maxDepth,
-               [&](uint32_t j) { found.push_back(j); });
+    forEachHit(grid, mps, q, n, k, maxDepth, [&](uint32_t j) { found.push_back(j); });
     std::sort(found.begin(), found.end());  // forEachHit goes level by level
     for (size_t j = 0; j < pts.size(); ++j)
-      if (inHitSet(pts[j], r.radius[j], q, n, k, maxDepth))
-        expected.push_back(static_cast<uint32_t>(j));
+      if (inHitSet(mps, j, q, n, k, maxDepth)) expected.push_back(static_cast<uint32_t>(j));
     ASSERT_EQ(found, expected);
     hits += expected.size();
   }
@@ -138,7 +157,7 @@ TEST(HashGrid, EqualRadiiAndSingleThread) {
   checkAgainstBruteForce(r, queries(r, 3000, 7, vec3(0.f), 1.f), 1);
   tbb::task_arena arena(1);
   HashGrid grid;
-  grid.build(r.points, r.radius, arena);
+  grid.build(r.pack(), arena);
   // Cell = 2r: a sphere overlaps at most 8 cells.
   EXPECT_NEAR(grid.stats().cellSize, 0.06f, 1e-6f);
   EXPECT_EQ(grid.stats().levels, 1u);
@@ -155,11 +174,11 @@ TEST(HashGrid, OneHugeRadiusDoesNotBlowUpTheGrid) {
   RandomPoints r = randomPoints(4000, 8, vec3(0.f), 1.f);
   for (float& x : r.radius) x = 0.01f;
   r.radius[17] = 5.f;  // covers everything
-  r.points.points[17].valid = true;
+  r.recs[17].valid = true;
   checkAgainstBruteForce(r, queries(r, 2000, 9, vec3(0.f), 1.f), 2);
   tbb::task_arena arena(2);
   HashGrid grid;
-  grid.build(r.points, r.radius, arena);
+  grid.build(r.pack(), arena);
   // Two levels: the typical spheres in cells of 2 × the mean radius, the huge one in the level
   // whose cell is at least its diameter (8 cells at most, like every other sphere).
   EXPECT_EQ(grid.stats().levels, 2u);
@@ -176,13 +195,13 @@ TEST(HashGrid, MagnifiedFootprintsKeepCandidatesFew) {
   RandomPoints r = randomPoints(20000, 14, vec3(0.f), 1.f);
   Rng rng(15);
   for (size_t j = 0; j < r.radius.size(); ++j) {
-    r.points.points[j].valid = true;
+    r.recs[j].valid = true;
     r.radius[j] = j % 50 == 0 ? 0.05f + 0.25f * rng.uniform() : 0.003f + 0.002f * rng.uniform();
   }
   checkAgainstBruteForce(r, queries(r, 3000, 16, vec3(0.f), 1.f), 2);
   tbb::task_arena arena(2);
   HashGrid grid;
-  grid.build(r.points, r.radius, arena);
+  grid.build(r.pack(), arena);
   EXPECT_GE(grid.stats().levels, 4u);
   EXPECT_LE(grid.stats().insertions, 8 * grid.stats().points);
   // Uniform queries: a small sphere holds one with probability ~ (4/3)π(0.004)³ per point, so
@@ -194,8 +213,7 @@ TEST(HashGrid, MagnifiedFootprintsKeepCandidatesFew) {
   for (int i = 0; i < count; ++i) {
     const vec3 p(q.uniform(), q.uniform(), q.uniform());
     grid.forEachCandidate(p, [&](uint32_t) { ++candidates; });
-    for (size_t j = 0; j < r.radius.size(); ++j)
-      inside += inSphere(r.points.points[j], r.radius[j], p);
+    for (size_t j = 0; j < r.radius.size(); ++j) inside += inSphere(r.recs[j], r.radius[j], p);
   }
   // Within a level r ∈ (c/4, c/2]: the spheres overlapping a photon's cell have their centres in
   // a (c + 2r)³ box, (c + 2r)³ / (4/3 π r³) = 15–52 times the spheres holding it for points
@@ -208,8 +226,8 @@ TEST(HashGrid, SameCandidateOrderWhateverTheThreadCount) {
   const RandomPoints r = randomPoints(5000, 10, vec3(0.f), 1.f);
   tbb::task_arena one(1), two(2);
   HashGrid a, b;
-  a.build(r.points, r.radius, one);
-  b.build(r.points, r.radius, two);
+  a.build(r.pack(), one);
+  b.build(r.pack(), two);
   EXPECT_EQ(a.stats().cellSize, b.stats().cellSize);
   for (const vec3& q : queries(r, 2000, 11, vec3(0.f), 1.f)) {
     std::vector<uint32_t> ca, cb;
@@ -221,18 +239,18 @@ TEST(HashGrid, SameCandidateOrderWhateverTheThreadCount) {
 
 TEST(HashGrid, NoValidPointsMeansNoCandidates) {
   RandomPoints r = randomPoints(100, 12, vec3(0.f), 1.f);
-  for (MeasurementPoint& m : r.points.points) m.valid = false;
+  for (PointRecord& m : r.recs) m.valid = false;
   tbb::task_arena arena(2);
   HashGrid grid;
-  grid.build(r.points, r.radius, arena);
+  grid.build(r.pack(), arena);
   EXPECT_EQ(grid.stats().points, 0u);
   int calls = 0;
   grid.forEachCandidate(vec3(0.5f), [&](uint32_t) { ++calls; });
   EXPECT_EQ(calls, 0);
 
   // Rebuilding the same object with valid points works (buffers are reused).
-  for (MeasurementPoint& m : r.points.points) m.valid = true;
-  grid.build(r.points, r.radius, arena);
+  for (PointRecord& m : r.recs) m.valid = true;
+  grid.build(r.pack(), arena);
   EXPECT_GT(grid.stats().points, 0u);
   checkAgainstBruteForce(r, queries(r, 500, 13, vec3(0.f), 1.f), 2);
 }

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <string>
 
+#include "../camera/point_record.h"
 #include "gather/hash_grid.h"
 #include "gather/photon_gather.h"
 #include "scene/camera_select.h"
@@ -28,6 +29,7 @@ TEST(PassTiming, CornellBox256) {
   CameraPassSettings settings;
   settings.width = settings.height = 256;
   settings.maxDepth = 16;
+  settings.footprints = true;
   for (int threads : {1, 2}) {
     tbb::task_arena arena(threads);
     MeasurementPoints mp;
@@ -37,9 +39,9 @@ TEST(PassTiming, CornellBox256) {
       auto t0 = std::chrono::steady_clock::now();
       traceCameraPass(scene, bvh, camera, settings, i, arena, &mp);
       auto t1 = std::chrono::steady_clock::now();
-      const std::vector<float> radius = mp.footprints();  // r_0 with s0 = 1
+      setKeyRadii(&mp, mp.footprintRadii(), arena);  // r_0 with s0 = 1
       auto t2 = std::chrono::steady_clock::now();
-      grid.build(mp, radius, arena);
+      grid.build(mp, arena);
       auto t3 = std::chrono::steady_clock::now();
       pass.push_back(std::chrono::duration<double>(t1 - t0).count());
       build.push_back(std::chrono::duration<double>(t3 - t2).count());
@@ -56,12 +58,11 @@ TEST(PassTiming, CornellBox256) {
     RecordProperty("grid_build_ms_" + std::to_string(threads), std::to_string(b * 1e3));
 
     // A photon at each point itself (on its surface, from the camera's side) hits it.
-    const std::vector<float> radius = mp.footprints();
     for (size_t j = 0; j < mp.size(); j += 97) {
-      const MeasurementPoint& m = mp.points[j];
+      const test::PointRecord m = test::pointRecord(mp, j);
       if (!m.valid) continue;
       bool found = false;
-      forEachHit(grid, mp, radius, m.hit.p, facingNormal(m), 1, settings.maxDepth,
+      forEachHit(grid, mp, m.p, mp.keys[j].facingNormal, 1, settings.maxDepth,
                  [&](uint32_t i) { found = found || i == j; });
       ASSERT_TRUE(found) << j;
     }

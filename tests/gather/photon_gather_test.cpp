@@ -3,19 +3,22 @@
 
 #include <cmath>
 
+#include "../camera/point_record.h"
 #include "gather/photon_gather.h"
 #include "material/bsdf.h"
 
 namespace quartet {
 namespace {
 
+using test::PointRecord;
+
 // A Lambertian measurement point at the origin on the plane z = 0, seen from +z.
-MeasurementPoint lambertPoint(bool cameraOnFront = true) {
-  MeasurementPoint m;
-  m.hit.p = vec3(0.f);
-  m.hit.ng = vec3(0.f, 0.f, 1.f);
-  m.hit.ns = m.hit.ng;
-  m.hit.frontFace = cameraOnFront;
+PointRecord lambertPoint(bool cameraOnFront = true) {
+  PointRecord m;
+  m.p = vec3(0.f);
+  m.ng = vec3(0.f, 0.f, 1.f);
+  m.ns = m.ng;
+  m.frontFace = cameraOnFront;
   m.wo = glm::normalize(vec3(0.3f, 0.1f, cameraOnFront ? 1.f : -1.f));
   m.bsdf.kind = MaterialKind::Diffuse;
   m.bsdf.baseColor = vec3(0.5f, 0.25f, 1.f);
@@ -25,8 +28,20 @@ MeasurementPoint lambertPoint(bool cameraOnFront = true) {
   return m;
 }
 
+// The hit-set test on m packed as the camera pass packs it, with radius r.
+bool inHitSet(PointRecord m, float r, vec3 photonPos, vec3 photonNg, int k, int maxDepth) {
+  m.radius = r;
+  return inHitSet(test::packPoint(m), 0, photonPos, photonNg, k, maxDepth);
+}
+vec3 photonContribution(const PointRecord& m, vec3 wi, vec3 beta) {
+  return photonContribution(test::packPoint(m), 0, wi, beta);
+}
+vec3 facingNormalOf(const PointRecord& m) {
+  return test::packPoint(m).keys[0].facingNormal;
+}
+
 TEST(HitSet, RadiusIsStrict) {
-  const MeasurementPoint m = lambertPoint();
+  const PointRecord m = lambertPoint();
   const vec3 up(0.f, 0.f, 1.f);
   EXPECT_TRUE(inHitSet(m, 0.1f, vec3(0.099f, 0.f, 0.f), up, 1, 5));
   EXPECT_FALSE(inHitSet(m, 0.1f, vec3(0.1f, 0.f, 0.f), up, 1, 5));
@@ -36,22 +51,22 @@ TEST(HitSet, RadiusIsStrict) {
 TEST(HitSet, SameSideOfOneSurfacePassesOppositeSidesOfAThinWallFail) {
   const vec3 up(0.f, 0.f, 1.f);
   // Camera in front: a photon arriving from the front (incoming direction +z side) passes.
-  const MeasurementPoint front = lambertPoint(true);
+  const PointRecord front = lambertPoint(true);
   EXPECT_TRUE(inHitSet(front, 0.1f, vec3(0.01f, 0.f, 0.f), facingNormal(up, up), 1, 5));
   // The photon lit the back of a thin wall 1 mm behind: its facing normal is −z.
   EXPECT_FALSE(inHitSet(front, 0.1f, vec3(0.f, 0.f, -1e-3f), facingNormal(-up, -up), 1, 5));
   // Same wall with the geometric normal wound the other way: only the facing sides matter.
   EXPECT_FALSE(inHitSet(front, 0.1f, vec3(0.f, 0.f, -1e-3f), facingNormal(up, -up), 1, 5));
   // A double-sided surface seen from the back, lit from the back: passes.
-  const MeasurementPoint back = lambertPoint(false);
-  EXPECT_EQ(facingNormal(back), -up);
+  const PointRecord back = lambertPoint(false);
+  EXPECT_EQ(facingNormalOf(back), -up);
   EXPECT_TRUE(inHitSet(back, 0.1f, vec3(0.01f, 0.f, 0.f), facingNormal(up, -up), 1, 5));
   EXPECT_FALSE(inHitSet(back, 0.1f, vec3(0.01f, 0.f, 0.f), facingNormal(up, up), 1, 5));
   // Normals closer than 0.1 in cosine (a corner) fail.
   const vec3 tilted = glm::normalize(vec3(1.f, 0.f, 0.05f));
   EXPECT_FALSE(inHitSet(front, 0.1f, vec3(0.01f, 0.f, 0.f), tilted, 1, 5));
   // A transmitting point accepts light from its back side.
-  MeasurementPoint glass = front;
+  PointRecord glass = front;
   glass.transmits = true;
   EXPECT_TRUE(inHitSet(glass, 0.1f, vec3(0.f, 0.f, -1e-3f), -up, 1, 5));
 }
@@ -61,7 +76,7 @@ TEST(HitSet, SameSideOfOneSurfacePassesOppositeSidesOfAThinWallFail) {
 // 2 cm walls, seen from the floor beside it with r = 0.2 m (10× the wall) — while on a sphere
 // of radius R ≥ r through the point every photon of the ball is kept, up to the r/2 cap.
 TEST(HitSet, KernelIsADiscAroundTheTangentPlane) {
-  const MeasurementPoint m = lambertPoint();
+  const PointRecord m = lambertPoint();
   ASSERT_EQ(m.curvature.curvature, 0.f);
   const vec3 up(0.f, 0.f, 1.f);
   EXPECT_TRUE(inHitSet(m, 0.1f, vec3(0.01f, 0.f, 0.0049f), up, 1, 5));
@@ -71,7 +86,7 @@ TEST(HitSet, KernelIsADiscAroundTheTangentPlane) {
   // Photons lie on the tessellation (edge e) of a sphere of radius R tangent at the origin
   // (centre (0, 0, −R)); one at chord distance c from the origin is c²/(2R) below the plane.
   for (const float R : {0.1f, 0.3f, 1.f, 10.f}) {
-    MeasurementPoint curved = m;
+    PointRecord curved = m;
     curved.curvature = {1.f / R, 0.1f * R};
     const float r = 0.1f, c = 0.99f * r;
     const float depth = c * c / (2.f * R), x = std::sqrt(std::max(0.f, c * c - depth * depth));
@@ -103,7 +118,7 @@ TEST(SurfaceCurvature, IsTheInverseRadiusOnASphereAndZeroOnPlanes) {
 }
 
 TEST(HitSet, DepthBudgetCountsCameraDeltaBounces) {
-  MeasurementPoint m = lambertPoint();
+  PointRecord m = lambertPoint();
   m.deltaDepth = 2;
   const vec3 up(0.f, 0.f, 1.f);
   EXPECT_TRUE(inHitSet(m, 0.1f, vec3(0.f), up, 3, 5));
@@ -113,7 +128,7 @@ TEST(HitSet, DepthBudgetCountsCameraDeltaBounces) {
 }
 
 TEST(PhotonContribution, LambertIsWeightTimesAlbedoOverPiTimesFlux) {
-  const MeasurementPoint m = lambertPoint();
+  const PointRecord m = lambertPoint();
   const vec3 wi = glm::normalize(vec3(-0.5f, 0.2f, 0.4f));
   const vec3 beta(2.f, 3.f, 4.f);
   const vec3 c = photonContribution(m, wi, beta);
@@ -126,14 +141,15 @@ TEST(PhotonContribution, LambertIsWeightTimesAlbedoOverPiTimesFlux) {
 // With a shading normal tilted from ng the term is W f |wi·ns|/|wi·ng| β: flux per geometric
 // area turned into the shading-normal irradiance the path tracer integrates.
 TEST(PhotonContribution, ShadingNormalFactor) {
-  MeasurementPoint m = lambertPoint();
-  m.hit.ns = glm::normalize(vec3(0.2f, 0.f, 1.f));
+  PointRecord m = lambertPoint();
+  m.ns = glm::normalize(vec3(0.2f, 0.f, 1.f));
   m.wo = glm::normalize(vec3(0.f, 0.3f, 1.f));
   const vec3 wi = glm::normalize(vec3(-0.6f, 0.1f, 0.5f));
   const vec3 beta(1.f);
-  const vec3 f = bsdfEval(m.bsdf, m.hit.shading().toLocal(m.wo), m.hit.shading().toLocal(wi),
-                          TransportMode::Radiance);
-  const float ratio = std::fabs(glm::dot(wi, m.hit.ns)) / std::fabs(glm::dot(wi, m.hit.ng));
+  const Frame shading = Frame::fromNormal(m.ns);
+  const vec3 f =
+      bsdfEval(m.bsdf, shading.toLocal(m.wo), shading.toLocal(wi), TransportMode::Radiance);
+  const float ratio = std::fabs(glm::dot(wi, m.ns)) / std::fabs(glm::dot(wi, m.ng));
   const vec3 expected = m.weight * f * ratio;
   const vec3 c = photonContribution(m, wi, beta);
   ASSERT_GT(std::fabs(ratio - 1.f), 0.05f);

@@ -30,7 +30,7 @@ std::vector<bool> curvedPixels(const Scene& scene, const EmbreeBvh& bvh, const C
   traceCameraPass(scene, bvh, camera, settings, 0, arena, &mp);
   std::vector<bool> curved(mp.size());
   for (size_t j = 0; j < mp.size(); ++j)
-    curved[j] = mp.points[j].valid && mp.points[j].curvature.curvature > 0.f;
+    curved[j] = mp.valid(j) && mp.points[j].curvature.curvature > 0.f;
   return curved;
 }
 

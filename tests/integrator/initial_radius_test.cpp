@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "../camera/point_record.h"
 #include "camera/measurement_points.h"
 #include "integrator/initial_radius.h"
 #include "scene/camera_select.h"
@@ -24,10 +25,11 @@ struct Fixture {
   Fixture() {
     CameraPassSettings cs;
     cs.width = cs.height = 32;
+    cs.footprints = true;
     traceCameraPass(scene, bvh, camera, cs, 0, arena, &points);
   }
   InitialRadiusProbe probe(uint64_t paths) {
-    return probeInitialRadius(scene, bvh, points, paths, 2, kDefaultMaxDepth,
+    return probeInitialRadius(scene, bvh, &points, paths, 2, kDefaultMaxDepth,
                               kDefaultPhotonsPerPoint, 1, arena);
   }
 };
@@ -53,7 +55,7 @@ TEST(InitialRadius, EveryDiscStaysWithinItsBoundsAndItsClearance) {
   const std::vector<float> clearance = tangentClearance(f.bvh, f.points, p.scale, f.arena);
   size_t capped = 0, valid = 0;
   for (size_t j = 0; j < f.points.size(); ++j) {
-    const MeasurementPoint& m = f.points.points[j];
+    const test::PointRecord m = test::pointRecord(f.points, j);
     if (!m.valid) {
       EXPECT_EQ(p.radius[j], 0.f);
       continue;
