@@ -436,7 +436,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
                              : KeyView(m.clusterKeys);
     // The hierarchy is built once, over the first iteration's points (the paper builds it up
     // front); later points find their leaf by position.
-    if (!m.clusters.built()) m.clusters.build(keys, m.validPoint);
+    if (!m.clusters.built()) m.arena.execute([&] { m.clusters.build(keys, m.validPoint); });
     m.arena.execute([&] { m.clusters.assign(keys, m.validPoint); });
     if (m.acc.splats.size() != m.clusters.nodeCount())
       m.acc.allocateDensity(m.clusters.nodeCount());

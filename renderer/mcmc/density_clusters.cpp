@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 
 namespace quartet {
 
@@ -21,55 +22,86 @@ void DensityClusters::build(KeyView keys, std::span<const uint8_t> valid) {
   index.reserve(keys.size());
   for (size_t j = 0; j < keys.size(); ++j)
     if (valid[j] && isFinite(keys[j])) index.push_back(static_cast<uint32_t>(j));
-  // Counted first, so nodes_ is allocated once at its final size: grown by doubling and then
-  // shrunk, the tree's transient reached 3× its size and was the photon methods' peak at
-  // 1024² (issue 11's memory). A node's split depends only on its set of points, which the
-  // counting pass's reordering keeps, so both passes make the same tree.
-  size_t count = 1;
-  buildNode<true>(0, index, 0, index.size(), keys, &count);
+
+  // Level by level: the nodes of one level own disjoint ranges of `index`, so they are split in
+  // parallel (in the caller's arena), and their children are numbered in the level's order —
+  // children consecutive and after their parent, whatever the thread count. The topology grows
+  // in a deque (no reallocation: grown by doubling and shrunk, a vector of nodes reached 3× the
+  // tree's size and was the photon methods' peak at 1024², issue 11), and nodes_ is allocated
+  // once at the end.
+  struct Topology {
+    int32_t parent = -1, child = -1;
+    float split = 0.f;
+    uint8_t axis = 0;
+  };
+  struct Pending {
+    int32_t node;
+    uint32_t begin, end;
+  };
+  std::deque<Topology> topology(1);
+  std::vector<Pending> level{{0, 0, static_cast<uint32_t>(index.size())}}, next;
+  std::vector<Split> splits;
+  while (!level.empty()) {
+    splits.assign(level.size(), Split{});
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, level.size(), 1),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                        for (size_t i = r.begin(); i != r.end(); ++i)
+                          splits[i] = splitRange(index, level[i].begin, level[i].end, keys);
+                      });
+    next.clear();
+    for (size_t i = 0; i < level.size(); ++i) {
+      if (splits[i].cut == 0) continue;
+      const int32_t left = static_cast<int32_t>(topology.size());
+      Topology& self = topology[static_cast<size_t>(level[i].node)];
+      self.axis = splits[i].axis;
+      self.split = splits[i].split;
+      self.child = left;
+      topology.push_back({level[i].node, -1, 0.f, 0});
+      topology.push_back({level[i].node, -1, 0.f, 0});
+      next.push_back({left, level[i].begin, splits[i].cut});
+      next.push_back({left + 1, splits[i].cut, level[i].end});
+    }
+    level.swap(next);
+  }
+  std::vector<uint32_t>().swap(index);
+
   nodes_.clear();
   nodes_.shrink_to_fit();
-  nodes_.reserve(count);
-  nodes_.resize(1);
-  buildNode<false>(0, index, 0, index.size(), keys, nullptr);
+  nodes_.resize(topology.size());
+  for (size_t n = 0; n < topology.size(); ++n) {
+    nodes_[n].parent = topology[n].parent;
+    nodes_[n].child = topology[n].child;
+    nodes_[n].split = topology[n].split;
+    nodes_[n].axis = topology[n].axis;
+  }
   nodes_[0].inUse = true;
   leaf_.assign(keys.size(), -1);
 }
 
-template <bool kCount>
-void DensityClusters::buildNode(int32_t self, std::vector<uint32_t>& index, size_t begin,
-                                size_t end, const KeyView& keys, size_t* count) {
-  if (end - begin <= settings_.leafPoints) return;
+DensityClusters::Split DensityClusters::splitRange(std::vector<uint32_t>& index, uint32_t begin,
+                                                   uint32_t end, const KeyView& keys) const {
+  Split out;
+  if (end - begin <= settings_.leafPoints) return out;
   vec3 lo(INFINITY), hi(-INFINITY);
-  for (size_t i = begin; i < end; ++i)
+  for (uint32_t i = begin; i < end; ++i)
     lo = glm::min(lo, keys[index[i]]), hi = glm::max(hi, keys[index[i]]);
   const vec3 extent = hi - lo;
   const int axis =
       extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
-  if (!(extent[axis] > 0.f)) return;  // coincident points: one cluster
+  if (!(extent[axis] > 0.f)) return out;  // coincident points: one cluster
   // Median split; points equal to the median go right, so the split value separates them.
-  const size_t mid = begin + (end - begin) / 2;
+  const uint32_t mid = begin + (end - begin) / 2;
   std::nth_element(index.begin() + begin, index.begin() + mid, index.begin() + end,
                    [&](uint32_t a, uint32_t b) { return keys[a][axis] < keys[b][axis]; });
   const float split = keys[index[mid]][axis];
   const auto first = std::partition(index.begin() + begin, index.begin() + end,
                                     [&](uint32_t a) { return keys[a][axis] < split; });
-  const size_t cut = static_cast<size_t>(first - index.begin());
-  if (cut == begin || cut == end) return;
-  if constexpr (kCount) {
-    *count += 2;
-    buildNode<true>(-1, index, begin, cut, keys, count);
-    buildNode<true>(-1, index, cut, end, keys, count);
-  } else {
-    const int32_t left = static_cast<int32_t>(nodes_.size());
-    nodes_.resize(nodes_.size() + 2);  // children are consecutive and come after their parent
-    nodes_[self].axis = static_cast<uint8_t>(axis);
-    nodes_[self].split = split;
-    nodes_[self].child = left;
-    nodes_[left].parent = nodes_[left + 1].parent = self;
-    buildNode<false>(left, index, begin, cut, keys, nullptr);
-    buildNode<false>(left + 1, index, cut, end, keys, nullptr);
-  }
+  const auto cut = static_cast<uint32_t>(first - index.begin());
+  if (cut == begin || cut == end) return out;
+  out.cut = cut;
+  out.split = split;
+  out.axis = static_cast<uint8_t>(axis);
+  return out;
 }
 
 void DensityClusters::assign(KeyView keys, std::span<const uint8_t> valid) {

@@ -59,7 +59,8 @@ class DensityClusters {
   explicit DensityClusters(Settings s) : settings_(s) {}
 
   // Builds the hierarchy over keys[j] for the pixels with valid[j] (World: positions; Image:
-  // pixel centres, see imageKeys). Clears all statistics.
+  // pixel centres, see imageKeys), in parallel in the caller's arena; the tree is the same
+  // whatever the thread count. Clears all statistics.
   void build(KeyView keys, std::span<const uint8_t> valid);
   bool built() const { return !nodes_.empty(); }
 
@@ -102,11 +103,14 @@ class DensityClusters {
     double density() const { return area > 0.0 ? (psi[0] + psi[1]) / area : 0.0; }
   };
 
-  // Splits index[begin, end) below node self. With kCount, only counts the nodes the split
-  // makes (into *count), so that build() can size nodes_ exactly before it builds.
-  template <bool kCount>
-  void buildNode(int32_t self, std::vector<uint32_t>& index, size_t begin, size_t end,
-                 const KeyView& keys, size_t* count);
+  struct Split {
+    uint32_t cut = 0;  // index[begin, cut) goes to the first child; 0 when the range is a leaf
+    float split = 0.f;
+    uint8_t axis = 0;
+  };
+  // The median split of index[begin, end) along its widest axis (reorders that range only).
+  Split splitRange(std::vector<uint32_t>& index, uint32_t begin, uint32_t end,
+                   const KeyView& keys) const;
   bool qualifies(const Node& n) const;
 
   Settings settings_;

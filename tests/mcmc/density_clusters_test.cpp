@@ -3,6 +3,8 @@
 // random halves agree, and no region ever read as density 0 (the maximum importance).
 #include <gtest/gtest.h>
 
+#include <tbb/task_arena.h>
+
 #include <cmath>
 #include <vector>
 
@@ -67,6 +69,33 @@ TEST(DensityClusters, TreeIsAMedianSplitOverThePoints) {
   std::fill(g.valid.begin() + 128, g.valid.end(), 0);
   clusters.build(g.keys, g.valid);
   EXPECT_EQ(clusters.nodeCount(), 31u);
+}
+
+// The tree is split level by level in parallel: the same leaves, numbered alike, with one or
+// two threads, over random points with duplicates (coincident points stay in one leaf).
+TEST(DensityClusters, TreeIsTheSameWhateverTheThreadCount) {
+  Rng rng(3);
+  std::vector<vec3> keys(20000);
+  for (vec3& k : keys) k = vec3(rng.uniform(), rng.uniform(), 0.1f * rng.uniform());
+  for (size_t j = 0; j < keys.size(); j += 7) keys[j] = keys[j / 2];
+  std::vector<uint8_t> valid(keys.size(), 1);
+  for (size_t j = 0; j < valid.size(); j += 11) valid[j] = 0;
+  std::vector<int32_t> leaves[2];
+  size_t nodes[2] = {0, 0};
+  for (int t = 0; t < 2; ++t) {
+    tbb::task_arena arena(t + 1);
+    DensityClusters clusters;
+    arena.execute([&] {
+      clusters.build(keys, valid);
+      clusters.assign(keys, valid);
+    });
+    nodes[t] = clusters.nodeCount();
+    leaves[t].assign(clusters.leaves().begin(), clusters.leaves().end());
+  }
+  EXPECT_EQ(nodes[0], nodes[1]);
+  EXPECT_GT(nodes[0], 2 * keys.size() / 8 / 2);  // leaves of ≤ 8 points, most of > 4
+  EXPECT_EQ(leaves[0], leaves[1]);
+  for (size_t j = 0; j < keys.size(); ++j) EXPECT_EQ(leaves[0][j] >= 0, valid[j] != 0) << j;
 }
 
 TEST(DensityClusters, UniformDensityIsRecoveredAndTheTreeRefines) {
