@@ -111,7 +111,9 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
     // paths traced (photon counts are integers: their order of addition does not matter).
     uint64_t target = std::min<uint64_t>(paths, done + kProbeChunk);
     if (pieces) {
-      const double piece = pathsPerSecond > 0.0 ? pathsPerSecond * pieces->period : 512.0;
+      // Half a period at the last piece's rate: the probe's rate swings as its discs fill, and a
+      // piece sized to the whole period lasted up to 0.5 s (glass-mirror-room, issue 11).
+      const double piece = pathsPerSecond > 0.0 ? pathsPerSecond * 0.5 * pieces->period : 512.0;
       target = std::min<uint64_t>(target, done + std::max<uint64_t>(256, uint64_t(piece)));
     }
     const auto pieceStart = std::chrono::steady_clock::now();

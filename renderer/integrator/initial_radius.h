@@ -45,7 +45,7 @@ struct InitialRadiusProbe {
 // Called between pieces of the probe's light pass with the fraction traced and, when wantImage,
 // the probe's own image so far (direct light plus its uniform photons' density estimate with
 // the probe's discs: an honest SPPM image of one partial iteration, interleaved RGB); returning
-// false stops the probe (cancelled). The pieces last about `period` seconds each and do not
+// false stops the probe (cancelled). The pieces last about half `period` each and do not
 // change the result: each worker traces the same paths in the same order however the pass is
 // cut.
 class HashGrid;

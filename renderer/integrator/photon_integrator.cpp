@@ -507,8 +507,10 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   for (int done = 0; needSeed && done < candidatesPerWorker;) {
     int target = candidatesPerWorker;
     if (control) {
-      const double piece =
-          seedsPerSecond > 0.0 ? seedsPerSecond * control->progressPeriod / workerCount : 64.0;
+      // Half a period, as the probe's pieces (initial_radius.cpp).
+      const double piece = seedsPerSecond > 0.0
+                               ? seedsPerSecond * 0.5 * control->progressPeriod / workerCount
+                               : 64.0;
       target = std::min(candidatesPerWorker, done + std::max(64, int(piece)));
     }
     if (previewSeeds) target = std::min(target, done + kMaxPreviewSeedsPerWorker);
