@@ -14,14 +14,14 @@ namespace quartet {
 namespace {
 
 // Peak RSS (ru_maxrss) of quartet-render on the Cornell box, fourchain, 1024², 2048² and
-// 3840×2160, threads 1 and 2 (Debian 12, g++ 12, Release; 2026-12-17, after issue 11's cuts:
-// sums shared by the workers through deposit logs, compact measurement points, Ψ per density
-// cluster, a begin-only grid table at ~1 bucket per insertion): 393, 381 and 352 B per pixel
-// whatever the thread count (measurement points, the SPPM film, the shared sums, the hash grid,
-// the clusters, the importances); each worker adds its deposit log (~6 MB, bounded by the light
-// pass's chunks, not the image) and its chains' records. The path tracer at ~72 B per pixel
-// (double film, float image, PNG). Rounded up, so the estimate stays above the measurement.
-constexpr double kPhotonBytesPerPixel = 420.0;
+// 3840×2160, threads 1 and 2 (Debian 12, g++ 12, Release; 2026-12-17, session 8 of issue 11:
+// measurement points as three records, the grid's cells covering the disc, the clusters' tree
+// sized exactly): 302–305, 288–289 and 267 B per pixel whatever the thread count, 283 B/px of
+// growth from 1024² to 2048² (sppm and rapt less: 246–266); each worker adds its deposit log
+// (~6 MB, bounded by the light pass's chunks, not the image) and its chains' records. The path
+// tracer at ~72 B per pixel (double film, float image, PNG). Rounded up, so the estimate stays
+// above the measurement.
+constexpr double kPhotonBytesPerPixel = 330.0;
 constexpr double kPhotonBytesPerWorker = 16.0 * 1024 * 1024;
 constexpr double kPathTracerBytesPerPixel = 96.0;
 // A RenderSession keeps up to three frames alive (published, held by the GUI, being built),
