@@ -219,6 +219,8 @@ bool traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& cam
     out->footprints.resize(out->keys.size());
   else
     out->releaseFootprints();
+  if (settings.maxDepth > kMaxDepthLimit)  // HitKey::deltaDepth holds d_j ≤ kMaxDepthLimit
+    throw std::invalid_argument("traceCameraPass: maxDepth above kMaxDepthLimit");
   if (scene.materials.size() > kMaxMaterials)
     throw std::length_error("traceCameraPass: more materials than a measurement point can name");
   out->materials.resize(scene.materials.size());

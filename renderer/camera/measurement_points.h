@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "camera/surface_curvature.h"
@@ -60,9 +61,9 @@ struct CameraPassSettings {
 // A photon evaluates f_j without touching the scene: the per-hit values (textures looked up)
 // are here, the per-material constants in MeasurementPoints::materials. The BSDFs are isotropic
 // (bsdf.h: one GGX alpha), so the shading frame is rebuilt from ns.
-struct MeasurementPoint {
-  vec3 ns{0.f, 0.f, 1.f};      // shading normal at x_j, on the same side as ng
-  vec3 wo{0.f};                // unit, from x_j back along the camera path
+struct alignas(64) MeasurementPoint {  // aligned: each record in one cache line
+  vec3 ns{0.f, 0.f, 1.f};              // shading normal at x_j, on the same side as ng
+  vec3 wo{0.f};                        // unit, from x_j back along the camera path
   vec3 weight{0.f};            // W_j: product of the delta bounces' weights (box filter: 1 direct)
   vec3 baseColor{0.f};         // resolveBsdf's textured values at x_j ...
   float alpha = 1.f;           // ... GGX alpha
@@ -73,6 +74,7 @@ struct MeasurementPoint {
   Frame shading() const { return Frame::fromNormal(ns); }
 };
 static_assert(sizeof(MeasurementPoint) == 64);
+static_assert(kMaxMaterials - 1 <= UINT16_MAX, "MeasurementPoint::material names any material");
 
 inline uint16_t metallicUnorm(float metallic) {
   return static_cast<uint16_t>(std::lround(std::clamp(metallic, 0.f, 1.f) * 65535.f));
@@ -82,6 +84,7 @@ struct PointFootprint {
   float radius = 0.f;          // pixel footprint radius at x_j (ray differentials), for r_0
   float errorMagnitude = 1.f;  // scale of x_j's rounding error (math/ray_offset.h)
 };
+static_assert(sizeof(PointFootprint) == 8);
 
 struct CameraPassCounters {
   uint64_t valid = 0;           // pixels with a measurement point
@@ -124,6 +127,8 @@ struct MeasurementPoints {
   }
   // Footprint radii indexed by pixel, 0 where the point is invalid (SppmFilm::initializeRadii).
   std::vector<float> footprintRadii() const {
+    if (footprints.size() != keys.size())
+      throw std::logic_error("footprintRadii: the camera pass kept no footprints");
     std::vector<float> f(keys.size(), 0.f);
     for (size_t j = 0; j < footprints.size(); ++j)
       if (keys[j].valid) f[j] = footprints[j].radius;

@@ -4,8 +4,8 @@
 // half-thickness h_j of gather/hit_key.h, tested as the cells meeting both its sphere and its
 // slab), so a photon looks up one cell per level (below). Cells are hashed from their integer
 // coordinates (Teschner et al. 2003, "Optimized Spatial Hashing for Collision Detection of
-// Deformable Objects") into a table of ~2× the number of insertions; a hash collision only adds
-// candidates, which the caller tests exactly (photon_gather.h).
+// Deformable Objects") into a table of about one bucket per insertion; a hash collision only
+// adds candidates, which the caller tests exactly (gather/hit_key.h).
 //
 // Storage is flat (a counting sort: count per bucket, prefix sum, scatter), rebuilt every
 // iteration in parallel with the buffers reused. Each bucket's entries are sorted by point
@@ -53,7 +53,7 @@ class HashGrid {
 
   // Calls f(uint32_t pointIndex) once for each point stored in p's cell's bucket of every level,
   // level by level (finest first) and in increasing index within a level: a superset of the
-  // points whose sphere contains p, in an order that does not depend on the thread count.
+  // points whose kernel (disc) contains p, in an order that does not depend on the thread count.
   template <class F>
   void forEachCandidate(vec3 p, F&& f) const {
     for (const Level& level : levels_) {
@@ -76,8 +76,9 @@ class HashGrid {
   // cell spans the whole extent and any radius finds a level.
   static constexpr int kMaxLevels = 32;
 
-  // Relative enlargement of every sphere when choosing its cells, so float rounding in the exact
-  // test |y − x|² < r² (photon_gather.h) never admits a photon outside the cells of x.
+  // Relative enlargement of every sphere and slab when choosing its cells, so float rounding in
+  // the exact test (|y − x|² < r² and |(y − x)·n| < h, gather/hit_key.h) never admits a photon
+  // outside the cells of x.
   static constexpr double kRadiusMargin = 1e-5;
 
  private:

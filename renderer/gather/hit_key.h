@@ -78,10 +78,8 @@ struct alignas(32) HitKey {
 static_assert(sizeof(HitKey) == 32);
 static_assert(kMaxDepthLimit < (1 << 13), "HitKey::deltaDepth holds any d_j ≤ maxDepth");
 
-// (k, j) ∈ G(X) for a photon at photonPos with facing normal photonNg at depth k:
-// |y_k − x_j| < r_j, within h_j of x_j's tangent plane (above), facing normals agree
-// (see above), k + d_j ≤ maxDepth.
-// The geometric part: photonPos lies in x_j's disc (what the hash grid's cells cover).
+// The geometric part of the test below: photonPos lies in x_j's disc (what the hash grid's
+// cells cover).
 inline bool keyKernelHolds(const HitKey& key, vec3 photonPos) {
   const vec3 d = photonPos - key.p;
   if (!(glm::dot(d, d) < key.radius * key.radius)) return false;
@@ -89,6 +87,9 @@ inline bool keyKernelHolds(const HitKey& key, vec3 photonPos) {
   return std::fabs(glm::dot(d, key.facingNormal)) < h;
 }
 
+// (k, j) ∈ G(X) for a photon at photonPos with facing normal photonNg at depth k:
+// |y_k − x_j| < r_j, within h_j of x_j's tangent plane (above), facing normals agree
+// (see above), k + d_j ≤ maxDepth.
 inline bool keyInHitSet(const HitKey& key, vec3 photonPos, vec3 photonNg, int k, int maxDepth) {
   if (!key.valid || k + static_cast<int>(key.deltaDepth) > maxDepth) return false;
   if (!keyKernelHolds(key, photonPos)) return false;

@@ -80,7 +80,8 @@ struct IterationControl {
   const std::atomic<bool>* cancel = nullptr;
   // Called on the calling thread after the first iteration's camera pass and then after each
   // piece of the probe, the seeding and the light pass, pieces sized to last progressPeriod
-  // seconds at the last piece's rate, while the workers wait.
+  // seconds (the probe's and seeding's half of it) at the last piece's rate, while the workers
+  // wait.
   std::function<void(const IterationProgress&)> onProgress;
   double progressPeriod = 0.3;
 };

@@ -102,6 +102,7 @@ class DensityClusters {
     uint64_t splats = 0;
     double density() const { return area > 0.0 ? (psi[0] + psi[1]) / area : 0.0; }
   };
+  static_assert(sizeof(Node) == 48);
 
   struct Split {
     uint32_t cut = 0;  // index[begin, cut) goes to the first child; 0 when the range is a leaf

@@ -1,7 +1,7 @@
 // The hash grid against brute force: forEachCandidate returns a superset of the points whose
-// sphere holds the query (each candidate once), and forEachHit exactly the brute-force hit set,
-// for random points with zero, tiny, typical and huge radii, invalid points, and queries placed
-// on sphere boundaries.
+// kernel (disc) holds the query (each candidate once), and forEachHit exactly the brute-force
+// hit set, for random points with zero, tiny, typical and huge radii, invalid points, and
+// queries placed on sphere boundaries and on the faces of the discs' slabs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -83,7 +83,8 @@ std::vector<vec3> queries(const RandomPoints& r, size_t count, uint64_t seed, ve
       HitKey key;
       key.setRadius(r.radius[j], r.recs[j].curvature);
       const float h = key.radius * (static_cast<float>(key.thickness) * HitKey::kThicknessUnit);
-      const float height = std::array<float, 3>{0.999999f, 1.f, 1.000001f}[rng.nextU32() % 3];
+      // Factors a float apart at these coordinates (|p| ≤ 3, h ≥ 1e-3 of the radius).
+      const float height = std::array<float, 3>{0.9999f, 1.f, 1.0001f}[rng.nextU32() % 3];
       const float side = rng.uniform() < 0.5f ? -1.f : 1.f;
       q.push_back(r.recs[j].p + glm::normalize(inPlane) * (r.radius[j] * 0.8f * rng.uniform()) +
                   ng * (side * height * h));
@@ -253,6 +254,33 @@ TEST(HashGrid, NoValidPointsMeansNoCandidates) {
   grid.build(r.pack(), arena);
   EXPECT_GT(grid.stats().points, 0u);
   checkAgainstBruteForce(r, queries(r, 500, 13, vec3(0.f), 1.f), 2);
+}
+
+// Flat discs (κ = 0: h = r/20) on an axis-aligned plane: the slab keeps a disc out of the cell
+// layers above and below its plane, so it lands in the ~(1 + 2r/c)² = 2.25 cells of its own
+// layer (r/c = 1/4 at level 1 here) instead of the cells of two layers its sphere overlaps.
+// Measured 2.2 per point with the slab test and 3.5 without it, so the bound 2.8 fails if the
+// slab test is dropped.
+TEST(HashGrid, FlatDiscsOnAPlaneAreInsertedIntoTheirOwnLayerOfCells) {
+  Rng rng(9);
+  std::vector<PointRecord> recs(4000);
+  std::vector<float> radius(recs.size(), 0.01f);
+  for (PointRecord& m : recs) {
+    m.p = vec3(rng.uniform(), rng.uniform(), 0.3f + 0.001f * rng.uniform());
+    m.ng = vec3(0.f, 0.f, 1.f);
+    m.valid = true;
+  }
+  // The grid's origin is the lowest sphere's bottom: a point at z = 0 puts a boundary between
+  // cell layers (at −0.01 + 0.04 k) at z = 0.31, which every sphere of the plane crosses and
+  // no disc (h = 5e-4) reaches.
+  recs[0].p.z = 0.f;
+  const RandomPoints r{recs, radius};
+  tbb::task_arena arena(2);
+  HashGrid grid;
+  grid.build(r.pack(), arena);
+  const double perPoint = double(grid.stats().insertions) / double(grid.stats().points);
+  EXPECT_LT(perPoint, 2.8) << perPoint;
+  EXPECT_GE(perPoint, 1.0);
 }
 
 }  // namespace

@@ -138,6 +138,20 @@ TEST(PhotonContribution, LambertIsWeightTimesAlbedoOverPiTimesFlux) {
   EXPECT_EQ(photonContribution(m, vec3(wi.x, wi.y, -wi.z), beta), vec3(0.f));
 }
 
+// A double-sided surface seen from its back (frontFace false): the point's ng is minus its
+// facing normal, which the leak rule needs; the term is the same Lambert value from that side,
+// and nothing from the camera's opposite side.
+TEST(PhotonContribution, BackFaceSeenAndLitFromBehind) {
+  PointRecord m = lambertPoint(false);
+  m.ns = m.ng;  // ns on ng's side, as the camera pass stores it
+  const vec3 wi = glm::normalize(vec3(-0.5f, 0.2f, -0.4f));  // from the camera's side (−z)
+  const vec3 beta(2.f, 3.f, 4.f);
+  const vec3 c = photonContribution(m, wi, beta);
+  const vec3 expected = m.weight * m.bsdf.baseColor * kInvPi * beta;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(c[i], expected[i], 1e-5f * expected[i]);
+  EXPECT_EQ(photonContribution(m, vec3(wi.x, wi.y, -wi.z), beta), vec3(0.f));
+}
+
 // With a shading normal tilted from ng the term is W f |wi·ns|/|wi·ng| β: flux per geometric
 // area turned into the shading-normal irradiance the path tracer integrates.
 TEST(PhotonContribution, ShadingNormalFactor) {
