@@ -131,11 +131,15 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
         }
         PrimarySample u;
         PhotonRecord record;
+        // A copy on this worker's stack: the workers' 16-byte generators share a cache line,
+        // and writing them in place at every draw made the probe scale 1.35x on two threads.
+        Rng rng = rngs[static_cast<size_t>(w)];
         for (uint64_t i = share(w, done); i < share(w, target); ++i) {
           u.resetUniform();
-          e->evaluate(u, rngs[static_cast<size_t>(w)], &record);
+          e->evaluate(u, rng, &record);
           if (pieces && pieces->wantImage) e->splat(record, 0, 1.0, 0.0);  // for the image
         }
+        rngs[static_cast<size_t>(w)] = rng;
       });
     });
     const double seconds =
