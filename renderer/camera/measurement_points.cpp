@@ -213,12 +213,32 @@ bool traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& cam
                      const CameraPassSettings& settings, uint64_t iteration, tbb::task_arena& arena,
                      MeasurementPoints* out, const CameraPassBetween& between) {
   const int w = settings.width, h = settings.height;
-  if (out->width != w || out->height != h || out->keys.size() != static_cast<size_t>(w) * h)
-    out->resize(w, h);
-  if (settings.footprints)
-    out->footprints.resize(out->keys.size());
-  else
+  const size_t n = static_cast<size_t>(w) * h;
+  if (out->width != w || out->height != h || out->keys.size() != n) {
+    // Sized without initialisation (OverwriteVector), the old records not copied: the loop below
+    // writes every pixel's records, so their pages are first touched by its workers.
+    out->width = w;
+    out->height = h;
+    out->keys.clear();
+    out->keys.resize(n);
+    out->points.clear();
+    out->points.resize(n);
+    out->direct.clear();
+    out->direct.resize(n);
+    // Zeroed, and in parallel: a watched pass shows the pixels it has not traced yet black.
+    arena.execute([&] {
+      tbb::parallel_for(
+          tbb::blocked_range<size_t>(0, n, 16384), [&](const tbb::blocked_range<size_t>& r) {
+            std::fill(out->direct.begin() + r.begin(), out->direct.begin() + r.end(), vec3(0.f));
+          });
+    });
+  }
+  if (settings.footprints) {
+    out->footprints.clear();
+    out->footprints.resize(n);
+  } else {
     out->releaseFootprints();
+  }
   if (settings.maxDepth > kMaxDepthLimit)  // HitKey::deltaDepth holds d_j ≤ kMaxDepthLimit
     throw std::invalid_argument("traceCameraPass: maxDepth above kMaxDepthLimit");
   if (scene.materials.size() > kMaxMaterials)

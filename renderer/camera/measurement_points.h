@@ -19,6 +19,7 @@
 #include "gather/hit_key.h"
 #include "integrator/path_depth.h"
 #include "material/bsdf.h"
+#include "math/overwrite_allocator.h"
 #include "math/vec.h"
 #include "scene/camera.h"
 #include "scene/embree_bvh.h"
@@ -96,24 +97,28 @@ struct CameraPassCounters {
   uint64_t rays = 0, shadowRays = 0;
 };
 
-// One iteration's points, indexed by pixel (row-major, row 0 at the top), sized once.
+// One iteration's points, indexed by pixel (row-major, row 0 at the top), sized once. The
+// camera pass sizes the arrays without initialising them (math/overwrite_allocator.h), so their
+// pages are first touched by its workers; resize() gives default records.
 struct MeasurementPoints {
   int width = 0, height = 0;
-  std::vector<HitKey> keys;
-  std::vector<MeasurementPoint> points;
-  std::vector<vec3> direct;  // emitted (seen directly or through delta bounces) + NEE, × W
+  OverwriteVector<HitKey> keys;
+  OverwriteVector<MeasurementPoint> points;
+  OverwriteVector<vec3> direct;  // emitted (seen directly or through delta bounces) + NEE, × W
   // Filled when CameraPassSettings::footprints asks (the first iteration), empty otherwise.
-  std::vector<PointFootprint> footprints;
+  OverwriteVector<PointFootprint> footprints;
   // Scene::materials as BSDF constants (kind, eta, specular): bsdf(j) adds the per-hit values.
   std::vector<BsdfParams> materials;
   CameraPassCounters counters;
 
+  // Every record default-valued (an invalid point, no direct light).
   void resize(int w, int h) {
     width = w;
     height = h;
-    keys.resize(static_cast<size_t>(w) * h);
-    points.resize(keys.size());
-    direct.resize(keys.size());
+    const size_t n = static_cast<size_t>(w) * h;
+    keys.assign(n, HitKey{});
+    points.assign(n, MeasurementPoint{});
+    direct.assign(n, vec3(0.f));
   }
   size_t size() const { return keys.size(); }
   bool valid(size_t j) const { return keys[j].valid; }
@@ -134,7 +139,7 @@ struct MeasurementPoints {
       if (keys[j].valid) f[j] = footprints[j].radius;
     return f;
   }
-  void releaseFootprints() { std::vector<PointFootprint>().swap(footprints); }
+  void releaseFootprints() { OverwriteVector<PointFootprint>().swap(footprints); }
 };
 
 // Sets every key's radius r_j = radius[j] and its disc thickness (gather/hit_key.h), in

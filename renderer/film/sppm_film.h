@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "math/overwrite_allocator.h"
 #include "math/vec.h"
 
 namespace quartet {
@@ -24,7 +25,7 @@ struct SppmPixel {
 class SppmFilm {
  public:
   SppmFilm(int width, int height)
-      : width_(width), height_(height), pixels_(static_cast<size_t>(width) * height) {}
+      : width_(width), height_(height), pixels_(static_cast<size_t>(width) * height, SppmPixel{}) {}
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -63,9 +64,22 @@ class SppmFilm {
   void update(std::span<const vec3> phiHat, std::span<const uint32_t> photons, double nRef,
               double alpha, std::span<const vec3> direct,
               std::span<const std::vector<dvec3>> perChain = {}) {
-    if (!perChain.empty() && chainTau_.size() != perChain.size())
-      chainTau_.assign(perChain.size(), std::vector<dvec3>(pixels_.size(), dvec3(0.0)));
-    for (size_t j = 0; j < pixels_.size(); ++j) {
+    beginUpdate(perChain.size());
+    updatePixels(0, pixels_.size(), phiHat, photons, nRef, alpha, direct, perChain);
+    finishUpdate(nRef);
+  }
+
+  // The same update in parts, so a caller can split the image over threads: beginUpdate once,
+  // updatePixels over ranges that cover every pixel once (each pixel's update reads and writes
+  // only its own state, so the ranges may run concurrently), then finishUpdate once.
+  void beginUpdate(size_t chains) {
+    if (chains > 0 && chainTau_.size() != chains)
+      chainTau_.assign(chains, std::vector<dvec3>(pixels_.size(), dvec3(0.0)));
+  }
+  void updatePixels(size_t begin, size_t end, std::span<const vec3> phiHat,
+                    std::span<const uint32_t> photons, double nRef, double alpha,
+                    std::span<const vec3> direct, std::span<const std::vector<dvec3>> perChain) {
+    for (size_t j = begin; j < end; ++j) {
       SppmPixel& p = pixels_[j];
       const double m = photons[j];
       if (m > 0.0) {
@@ -75,6 +89,8 @@ class SppmFilm {
       }
       p = updated(p, dvec3(phiHat[j]), m, nRef, alpha, direct[j]);
     }
+  }
+  void finishUpdate(double nRef) {
     emitted_ += nRef;
     ++iterations_;
   }
@@ -161,7 +177,9 @@ class SppmFilm {
   }
 
   int width_, height_;
-  std::vector<SppmPixel> pixels_;
+  // An OverwriteVector for its large-page allocation (math/overwrite_allocator.h), filled
+  // with default pixels: 64 B per pixel faulted in 4 KiB pages cost ~40 ms at 512² here.
+  OverwriteVector<SppmPixel> pixels_;
   std::vector<std::vector<dvec3>> chainTau_;  // per chain, when update() is given per-chain fluxes
   uint64_t iterations_ = 0;
   double emitted_ = 0.0;

@@ -139,7 +139,7 @@ uint64_t HashGrid::countOverlappedCells(const Level& level, const HitKey& key) c
 }
 
 void HashGrid::build(const MeasurementPoints& mps, tbb::task_arena& arena) {
-  const std::vector<HitKey>& keys = mps.keys;
+  const auto& keys = mps.keys;
   const size_t n = keys.size();
   stats_ = HashGridStats{};
   levels_.clear();
@@ -248,9 +248,14 @@ void HashGrid::build(const MeasurementPoints& mps, tbb::task_arena& arena) {
     // scatter, each bucket's cursor counting down from its end to its begin, each point's cells
     // found again rather than stored (a few cells per point; stored buckets cost 4 B per
     // insertion).
-    bucketStart_.assign(tableSize + 1, 0u);
+    bucketStart_.resize(tableSize + 1);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, tableSize, 16 * kGrain),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                        std::fill(bucketStart_.begin() + r.begin(), bucketStart_.begin() + r.end(),
+                                  0u);
+                      });
     bucketStart_[tableSize] = static_cast<uint32_t>(total);
-    entries_.resize(total);
+    entries_.resize(total);  // every slot written by the scatter
     auto forEachBucket = [&](size_t j, auto&& onBucket) {
       if (!inserted(keys[j])) return;
       const Level& level = levels_[levelSlot[pointLevel_[j]]];

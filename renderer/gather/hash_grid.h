@@ -32,6 +32,7 @@
 
 #include "camera/measurement_points.h"
 #include "gather/hit_key.h"
+#include "math/overwrite_allocator.h"
 #include "math/vec.h"
 
 namespace quartet {
@@ -109,11 +110,13 @@ class HashGrid {
   std::vector<Level> levels_;  // the non-empty ones, finest first
   // Bucket b's entries are [bucketStart_[b], bucketStart_[b + 1]): 4 B per bucket (issue 11's
   // memory), the two reads one cache line apart at most.
-  std::vector<uint32_t> bucketStart_;
-  std::vector<uint32_t> entries_;
+  // Sized without initialisation (math/overwrite_allocator.h), then written by the build's
+  // parallel passes, which first-touch a grown table on every worker.
+  OverwriteVector<uint32_t> bucketStart_;
+  OverwriteVector<uint32_t> entries_;
   static constexpr uint32_t kDropped = ~0u;  // fills a bucket's tail after deduplication
   // Build scratch, kept for reuse across iterations.
-  std::vector<uint8_t> pointLevel_;  // level index k of each point (unused if not inserted)
+  OverwriteVector<uint8_t> pointLevel_;  // level k of each inserted point
 };
 
 }  // namespace quartet

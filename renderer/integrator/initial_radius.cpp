@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gather/hash_grid.h"
+#include "integrator/for_each_pixel.h"
 #include "integrator/photon_evaluator.h"
 
 namespace quartet {
@@ -19,11 +20,11 @@ constexpr uint64_t kProbeStream = 0x50524f42;  // "PROB"
 constexpr uint64_t kProbeChunk = 16384;
 }  // namespace
 
-std::vector<float> tangentClearance(const EmbreeBvh& bvh, const MeasurementPoints& points,
-                                    float maxScale, tbb::task_arena& arena) {
+OverwriteVector<float> tangentClearance(const EmbreeBvh& bvh, const MeasurementPoints& points,
+                                        float maxScale, tbb::task_arena& arena) {
   if (points.footprints.size() != points.size())
     throw std::invalid_argument("tangentClearance: the camera pass kept no footprints");
-  std::vector<float> clearance(points.size(), 0.f);
+  OverwriteVector<float> clearance(points.size());  // every element written below
   arena.execute([&] {
     tbb::parallel_for(
         tbb::blocked_range<size_t>(0, points.size(), 1024),
@@ -31,6 +32,7 @@ std::vector<float> tangentClearance(const EmbreeBvh& bvh, const MeasurementPoint
           for (size_t j = r.begin(); j != r.end(); ++j) {
             const HitKey& key = points.keys[j];
             const float fp = points.footprints[j].radius;
+            clearance[j] = 0.f;
             if (!key.valid || !(fp > 0.f) || !std::isfinite(fp)) continue;
             const vec3 n = key.facingNormal;  // the camera's side
             const Frame frame = Frame::fromNormal(n);
@@ -66,11 +68,13 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   const size_t pixels = points.size();
   // At most kMaxProbePaths traced; the counts are scaled to an iteration's M paths.
   const uint64_t paths = std::min(iterationPaths, kMaxProbePaths);
-  const std::vector<float> clearance = tangentClearance(bvh, points, kProbeScale, arena);
-  std::vector<float> radius(pixels, 0.f);
-  for (size_t j = 0; j < pixels; ++j)
-    if (clearance[j] > 0.f)
-      radius[j] = cappedRadius(points.footprints[j].radius, kProbeScale, clearance[j]);
+  const OverwriteVector<float> clearance = tangentClearance(bvh, points, kProbeScale, arena);
+  OverwriteVector<float> radius(pixels);
+  forEachPixel(arena, pixels, [&](size_t j) {
+    radius[j] = clearance[j] > 0.f
+                    ? cappedRadius(points.footprints[j].radius, kProbeScale, clearance[j])
+                    : 0.f;
+  });
   setKeyRadii(&points, radius, arena);
   HashGrid ownGrid;
   HashGrid& grid = buffers && buffers->grid ? *buffers->grid : ownGrid;
@@ -81,7 +85,8 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   ctx.bvh = &bvh;
   ctx.points = &points;
   ctx.grid = &grid;
-  std::vector<float> ones(pixels, 1.f);  // the probe needs no importance; T values are unused
+  OverwriteVector<float> ones(pixels);  // the probe needs no importance; T values are unused
+  forEachPixel(arena, pixels, [&](size_t j) { ones[j] = 1.f; });
   ctx.importanceS = ones;
   ctx.importanceSD = ones;
   ctx.maxDepth = maxDepth;
@@ -195,10 +200,12 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
       out.medianPhotons > 0.0 ? std::sqrt(photonsPerPoint / out.medianPhotons) : kMaxRadiusScale;
   out.scale = static_cast<float>(std::clamp(s, double(kMinRadiusScale), double(kMaxRadiusScale)));
   // The probe's clearance reached kProbeScale ≥ s0 footprints, so it caps the final discs too.
-  out.radius.assign(pixels, 0.f);
-  for (size_t j = 0; j < pixels; ++j)
-    if (clearance[j] > 0.f)
-      out.radius[j] = cappedRadius(points.footprints[j].radius, out.scale, clearance[j]);
+  out.radius.resize(pixels);
+  forEachPixel(arena, pixels, [&](size_t j) {
+    out.radius[j] = clearance[j] > 0.f
+                        ? cappedRadius(points.footprints[j].radius, out.scale, clearance[j])
+                        : 0.f;
+  });
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -34,8 +34,8 @@
 namespace quartet {
 
 struct InitialRadiusProbe {
-  float scale = 1.f;           // the chosen s0
-  std::vector<float> radius;   // r_0 per pixel (0 where the point is invalid)
+  float scale = 1.f;              // the chosen s0
+  OverwriteVector<float> radius;  // r_0 per pixel (0 where the point is invalid)
   double medianPhotons = 0.0;  // expected uniform photons per iteration at the median point, s0 = 1
   uint64_t probePaths = 0;
   double seconds = 0.0;
@@ -83,8 +83,8 @@ inline constexpr double kDefaultPhotonsPerPoint = 3.0;
 
 // Per pixel, the distance to the nearest surface beside the point within maxScale × footprint
 // (maxScale × footprint when none); 0 for invalid points. Reads the points' footprints.
-std::vector<float> tangentClearance(const EmbreeBvh& bvh, const MeasurementPoints& points,
-                                    float maxScale, tbb::task_arena& arena);
+OverwriteVector<float> tangentClearance(const EmbreeBvh& bvh, const MeasurementPoints& points,
+                                        float maxScale, tbb::task_arena& arena);
 float cappedRadius(float footprint, float scale, float clearance);
 
 // The points must carry their footprints (CameraPassSettings::footprints); their keys' radii

@@ -13,7 +13,7 @@ namespace {
 constexpr size_t kTargetBins = 64;
 
 template <class T>
-void fillParallel(tbb::task_arena& arena, std::vector<T>& v, T value) {
+void fillParallel(tbb::task_arena& arena, OverwriteVector<T>& v, T value) {
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, v.size(), 1 << 16),
                       [&](const tbb::blocked_range<size_t>& r) {

@@ -19,6 +19,7 @@
 #include <span>
 #include <vector>
 
+#include "math/overwrite_allocator.h"
 #include "math/vec.h"
 #include "mcmc/chain_mis.h"
 
@@ -28,19 +29,23 @@ namespace quartet {
 // L3 never feeds its own target).
 inline constexpr int kDensityChains = 3;
 
+// The sums are sized by allocate without initialisation and zeroed by clear, in parallel,
+// before every use (math/overwrite_allocator.h: a fresh array's pages are first touched on
+// every worker, not all on the allocating thread).
 struct PhotonAccumulators {
   // Φ_c: Σ weight · F over chain c's splats; empty for chains that do not splat.
-  std::array<std::vector<vec3>, kChainCount> phi;
-  std::vector<uint32_t> photons;  // M_j: distinct counted light paths that deposited at j
+  std::array<OverwriteVector<vec3>, kChainCount> phi;
+  OverwriteVector<uint32_t> photons;  // M_j: distinct counted light paths that deposited at j
   // Ψ_c per half (density MIS weight per deposit) and the splat count, summed per density
   // cluster leaf (indexed by node, DensityClusters::leaves), not per pixel: D_uni only ever reads
   // them per cluster, and a leaf holds several points (issue 11's memory). Empty unless D_uni is
   // estimated. leafOf: this iteration's leaf of each pixel (−1: none).
-  std::array<std::array<std::vector<float>, 2>, kDensityChains> psi;
-  std::vector<uint64_t> splats;
+  std::array<std::array<OverwriteVector<float>, 2>, kDensityChains> psi;
+  OverwriteVector<uint64_t> splats;
   std::span<const int32_t> leafOf;
 
-  // Sizes the per-pixel buffers; fluxChains[c]: Φ_c is kept.
+  // Sizes the per-pixel buffers (their values undefined until clear); fluxChains[c]: Φ_c is
+  // kept.
   void allocate(size_t pixels, const std::array<bool, kChainCount>& fluxChains);
   // Sizes the per-node buffers (once the clusters are built).
   void allocateDensity(size_t nodes);

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "gather/hash_grid.h"
+#include "integrator/for_each_pixel.h"
 #include "integrator/photon_accumulators.h"
 #include "integrator/photon_evaluator.h"
 #include "mcmc/density_clusters.h"
@@ -77,17 +78,6 @@ constexpr size_t kMaxRetainedEntriesPerBin = (1 << 18) / 16;
 // Seeding previews its candidates' photons through the same logs, merged after each piece.
 constexpr int kMaxPreviewSeedsPerWorker = 2048;
 
-// Calls f(j) for every pixel, split over the arena.
-template <class F>
-void forEachPixel(tbb::task_arena& arena, size_t pixels, F&& f) {
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, pixels, 4096),
-                      [&](const tbb::blocked_range<size_t>& r) {
-                        for (size_t j = r.begin(); j != r.end(); ++j) f(j);
-                      });
-  });
-}
-
 }  // namespace
 
 std::string validatePhotonSettings(const PhotonSettings& s) {
@@ -123,8 +113,9 @@ struct PhotonIntegrator::Impl {
   std::vector<std::unique_ptr<Worker>> workers;
   DensityClusters clusters;
   std::vector<vec3> clusterKeys;  // Image: pixel centres (World reads the points' positions)
-  std::vector<uint8_t> validPoint;
-  std::vector<float> importanceS, importanceSD;
+  // Sized without initialisation and written in parallel (math/overwrite_allocator.h).
+  OverwriteVector<uint8_t> validPoint;
+  OverwriteVector<float> importanceS, importanceSD;
   PhotonAccumulators acc;                    // this iteration's sums, all workers
   std::vector<std::vector<dvec3>> phiChain;  // b_c/N_c Φ_c per chain, while chain images are on
   std::array<double, kChainCount> previousNorm{};  // b^(p); 0 where unknown
@@ -386,9 +377,10 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   // 3. Per-point importances (method.md §2.3, §3.1): I_2 = σ_S, I_3 = σ_S σ_D, each / its mean.
   // A_j = π r_j² (0 at invalid points) waits in importanceS until σ_S replaces it, D_uni in
   // importanceSD until σ_S σ_D does: no per-pixel scratch of their own (issue 11's memory).
-  m.importanceS.assign(pixels, 0.f);
-  m.importanceSD.assign(pixels, 0.f);
-  std::vector<float>& area = m.importanceS;
+  m.importanceS.resize(pixels);
+  m.importanceSD.resize(pixels);
+  forEachPixel(m.arena, pixels, [&](size_t j) { m.importanceS[j] = m.importanceSD[j] = 0.f; });
+  OverwriteVector<float>& area = m.importanceS;
   // Sums by a deterministic reduction (the same association whatever the thread count), so
   // the means, and the chains' targets, do not depend on scheduling.
   struct PointSums {
@@ -443,7 +435,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     m.acc.leafOf = m.clusters.leaves();
     for (auto& k : m.workers) k->evaluator.log().setNodes(m.clusters.nodeCount());
   }
-  std::vector<float>& density = m.importanceSD;
+  OverwriteVector<float>& density = m.importanceSD;
   const bool haveDensity = method_->chains[3] &&
                            m.arena.execute([&] { return m.clusters.densities(density, &dMax); }) &&
                            dMax > 0.f;
@@ -649,9 +641,14 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     });
 
   // 7. SPPM update (method.md §2.7) with N_ref = M; 8. the D_uni estimate for the next iteration.
-  film_.update(acc.phi[0], acc.photons, M, settings_.alpha, points_.direct,
-               chainImages ? std::span<const std::vector<dvec3>>(m.phiChain)
-                           : std::span<const std::vector<dvec3>>());
+  const auto perChain = chainImages ? std::span<const std::vector<dvec3>>(m.phiChain)
+                                    : std::span<const std::vector<dvec3>>();
+  film_.beginUpdate(perChain.size());
+  forEachPixelRange(m.arena, pixels, [&](size_t begin, size_t end) {
+    film_.updatePixels(begin, end, acc.phi[0], acc.photons, M, settings_.alpha, points_.direct,
+                       perChain);
+  });
+  film_.finishUpdate(M);
   if (method_->chains[3]) {
     // I_2 is not read after the light pass: its storage takes A_j again.
     forEachPixel(m.arena, pixels, [&](size_t j) {

@@ -302,6 +302,65 @@ TEST(CameraPass, IdenticalWhateverTheThreadCount) {
   EXPECT_GT(moved, a.size() / 2);
 }
 
+// The pass sizes its arrays without initialising them (math/overwrite_allocator.h), so it must
+// write every byte of every pixel's records itself: over storage full of garbage, the same
+// records as a fresh pass.
+TEST(CameraPass, WritesEveryRecordOverGarbage) {
+  LoadedScene s("cornell-spheres.gltf");
+  const CameraPassSettings settings = smallImage(40, 24);
+  const MeasurementPoints fresh = runPass(s, settings, 3);
+  tbb::task_arena arena(2);
+  MeasurementPoints mp;
+  traceCameraPass(s.scene, s.bvh, s.camera, settings, 0, arena, &mp);
+  std::memset(static_cast<void*>(mp.keys.data()), 0xa5, mp.keys.size() * sizeof(HitKey));
+  std::memset(static_cast<void*>(mp.points.data()), 0xa5,
+              mp.points.size() * sizeof(MeasurementPoint));
+  std::memset(static_cast<void*>(mp.footprints.data()), 0xa5,
+              mp.footprints.size() * sizeof(PointFootprint));
+  std::memset(static_cast<void*>(mp.direct.data()), 0xa5, mp.direct.size() * sizeof(vec3));
+  traceCameraPass(s.scene, s.bvh, s.camera, settings, 3, arena, &mp);
+  ASSERT_EQ(mp.size(), fresh.size());
+  size_t valid = 0;
+  for (size_t j = 0; j < mp.size(); ++j) {
+    ASSERT_TRUE(samePoint(mp, fresh, j)) << j;
+    ASSERT_EQ(std::memcmp(&mp.direct[j], &fresh.direct[j], sizeof(vec3)), 0) << j;
+    valid += mp.valid(j);
+  }
+  EXPECT_GT(valid, mp.size() / 2);
+}
+
+// A watched first pass shows its direct light as it goes: the pixels it has not traced yet are
+// black (the pass zeroes `direct` when it sizes the arrays, the rest of the records it leaves
+// for the pass to write).
+TEST(CameraPass, UntracedPixelsAreBlackWhileWatched) {
+  LoadedScene s("cornell-box.gltf");
+  tbb::task_arena arena(2);
+  MeasurementPoints mp;
+  // A larger image first, so the watched pass resizes storage that holds lit pixels.
+  traceCameraPass(s.scene, s.bvh, s.camera, smallImage(64, 80), 0, arena, &mp);
+  const CameraPassSettings settings = smallImage(64, 64);
+  int calls = 0;
+  size_t litBefore = 0, litLastRowsEarly = 0;
+  traceCameraPass(s.scene, s.bvh, s.camera, settings, 0, arena, &mp, [&](double) {
+    if (calls++ == 0) {
+      // Tiles go in row-major tile order: after the first of 16 pieces (16 tiles of 16²) only
+      // the top tile row is traced, so the bottom 48 rows must still be black.
+      for (size_t j = 0; j < mp.size(); ++j) {
+        const bool lit = mp.direct[j] != vec3(0.f);
+        litBefore += lit;
+        if (j / 64 >= 16) litLastRowsEarly += lit;
+      }
+    }
+    return true;
+  });
+  EXPECT_GT(calls, 0);
+  EXPECT_GT(litBefore, 0u);
+  EXPECT_EQ(litLastRowsEarly, 0u);
+  size_t litAfter = 0;
+  for (size_t j = 16 * 64; j < mp.size(); ++j) litAfter += mp.direct[j] != vec3(0.f);
+  EXPECT_GT(litAfter, mp.size() / 4);  // the floor and walls, lit directly
+}
+
 TEST(CameraPass, ReusesTheOutputAcrossIterations) {
   LoadedScene s("cornell-box.gltf");
   const CameraPassSettings settings = smallImage(16, 16);

@@ -52,7 +52,7 @@ TEST(InitialRadius, ScaleGrowsAsPhotonsPerIterationFall) {
 TEST(InitialRadius, EveryDiscStaysWithinItsBoundsAndItsClearance) {
   Fixture f;
   const InitialRadiusProbe p = f.probe(2000);
-  const std::vector<float> clearance = tangentClearance(f.bvh, f.points, p.scale, f.arena);
+  const auto clearance = tangentClearance(f.bvh, f.points, p.scale, f.arena);
   size_t capped = 0, valid = 0;
   for (size_t j = 0; j < f.points.size(); ++j) {
     const test::PointRecord m = test::pointRecord(f.points, j);
