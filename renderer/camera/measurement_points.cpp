@@ -212,6 +212,11 @@ vec2 cameraPassFilmPosition(uint64_t seed, uint64_t iteration, int x, int y, int
 bool traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
                      const CameraPassSettings& settings, uint64_t iteration, tbb::task_arena& arena,
                      MeasurementPoints* out, const CameraPassBetween& between) {
+  // Checked before *out changes: a refused pass leaves it as it was.
+  if (settings.maxDepth > kMaxDepthLimit)  // HitKey::deltaDepth holds d_j ≤ kMaxDepthLimit
+    throw std::invalid_argument("traceCameraPass: maxDepth above kMaxDepthLimit");
+  if (scene.materials.size() > kMaxMaterials)
+    throw std::length_error("traceCameraPass: more materials than a measurement point can name");
   const int w = settings.width, h = settings.height;
   const size_t n = static_cast<size_t>(w) * h;
   if (out->width != w || out->height != h || out->keys.size() != n) {
@@ -239,10 +244,6 @@ bool traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& cam
   } else {
     out->releaseFootprints();
   }
-  if (settings.maxDepth > kMaxDepthLimit)  // HitKey::deltaDepth holds d_j ≤ kMaxDepthLimit
-    throw std::invalid_argument("traceCameraPass: maxDepth above kMaxDepthLimit");
-  if (scene.materials.size() > kMaxMaterials)
-    throw std::length_error("traceCameraPass: more materials than a measurement point can name");
   out->materials.resize(scene.materials.size());
   for (size_t i = 0; i < scene.materials.size(); ++i)
     out->materials[i] = resolveBsdf(scene.materials[i], {}, vec2(0.f), vec2(0.f));
@@ -256,8 +257,10 @@ bool traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& cam
   const int tiles = tilesX * tilesY;
   const int pieces = between ? std::min(tiles, kCameraPassPieces) : 1;
   bool stopped = false;
+  int tracedTiles = 0;
   for (int piece = 0; piece < pieces && !stopped; ++piece) {
     const int firstTile = tiles * piece / pieces, endTile = tiles * (piece + 1) / pieces;
+    tracedTiles = endTile;
     arena.execute([&] {
       tbb::parallel_for(
           tbb::blocked_range<int>(firstTile, endTile), [&](const tbb::blocked_range<int>& r) {
@@ -295,6 +298,27 @@ bool traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& cam
           });
     });
     if (piece + 1 < pieces) stopped = !between(double(endTile) / double(tiles));
+  }
+  if (stopped) {
+    // The records of the tiles not traced are storage the pass never wrote (OverwriteVector):
+    // made invalid points without light, so a stopped pass leaves a consistent, if partial, set.
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<int>(tracedTiles, tiles),
+                        [&](const tbb::blocked_range<int>& r) {
+                          for (int tile = r.begin(); tile != r.end(); ++tile) {
+                            const int x0 = (tile % tilesX) * kTileSize;
+                            const int y0 = (tile / tilesX) * kTileSize;
+                            for (int y = y0; y < glm::min(y0 + kTileSize, h); ++y)
+                              for (int x = x0; x < glm::min(x0 + kTileSize, w); ++x) {
+                                const size_t pixel = static_cast<size_t>(y) * w + x;
+                                out->keys[pixel] = HitKey{};
+                                out->points[pixel] = MeasurementPoint{};
+                                out->direct[pixel] = vec3(0.f);
+                                if (settings.footprints) out->footprints[pixel] = PointFootprint{};
+                              }
+                          }
+                        });
+    });
   }
   out->counters =
       CameraPassCounters{valid, escaped, deltaExhausted, zeroThroughput, dropped, rays, shadowRays};

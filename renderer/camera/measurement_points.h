@@ -152,7 +152,8 @@ vec2 cameraPassFilmPosition(uint64_t seed, uint64_t iteration, int x, int y, int
 
 // Called between pieces of a camera pass (kCameraPassPieces of them, in tile order) with the
 // fraction of the pixels traced, the workers idle; returning false stops the pass, leaving the
-// points incomplete. The pieces change no pixel: each pixel's stream is its own.
+// points of the tiles not traced invalid and unlit (default records). The pieces change no
+// pixel: each pixel's stream is its own.
 using CameraPassBetween = std::function<bool(double fraction)>;
 inline constexpr int kCameraPassPieces = 16;
 

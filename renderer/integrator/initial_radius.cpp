@@ -137,7 +137,7 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
         PrimarySample u;
         PhotonRecord record;
         // A copy on this worker's stack: the workers' 16-byte generators share a cache line,
-        // and writing them in place at every draw made the probe scale 1.35x on two threads.
+        // and writing them in place at every draw made the probe scale 1.33x on two threads.
         Rng rng = rngs[static_cast<size_t>(w)];
         for (uint64_t i = share(w, done); i < share(w, target); ++i) {
           u.resetUniform();

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "camera/measurement_points.h"
+#include "math/overwrite_allocator.h"
 #include "scene/embree_bvh.h"
 #include "scene/scene.h"
 

@@ -29,7 +29,7 @@ void PhotonAccumulators::allocate(size_t pixels, const std::array<bool, kChainCo
     if (fluxChains[c])
       phi[c].resize(pixels);
     else
-      phi[c] = {};
+      releaseStorage(phi[c]);
   }
   photons.resize(pixels);
 }
@@ -83,9 +83,9 @@ void DepositLog::release() {
 
 void DepositLog::trim(size_t maxEntriesPerBin) {
   for (Bin& b : bins_) {
-    if (b.flux.capacity() > maxEntriesPerBin) b.flux = {};
-    if (b.density.capacity() > maxEntriesPerBin) b.density = {};
-    if (b.photons.capacity() > maxEntriesPerBin) b.photons = {};
+    if (b.flux.capacity() > maxEntriesPerBin) releaseStorage(b.flux);
+    if (b.density.capacity() > maxEntriesPerBin) releaseStorage(b.density);
+    if (b.photons.capacity() > maxEntriesPerBin) releaseStorage(b.photons);
   }
 }
 

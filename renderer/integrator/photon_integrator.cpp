@@ -271,9 +271,9 @@ void PhotonIntegrator::releaseWorkingMemory() {
   points_ = MeasurementPoints{};
   m.grid = HashGrid{};
   m.acc = PhotonAccumulators{};
-  m.importanceS = {};
-  m.importanceSD = {};
-  m.validPoint = {};
+  releaseStorage(m.importanceS);
+  releaseStorage(m.importanceSD);
+  releaseStorage(m.validPoint);
   m.phiChain = {};
   for (auto& k : m.workers) k->evaluator.log().release();
 }

@@ -7,17 +7,22 @@
 //    ones 1.9x (issue 11). Sized this way, the pass's workers take those faults in parallel, each
 //    on the records it writes. Construction with arguments (assign, resize(n, value),
 //    push_back) is the usual one.
-//  - Arrays of at least kLargePageThreshold bytes are aligned to 2 MiB and offered to the kernel
-//    for transparent huge pages (madvise; Debian's THP setting is "madvise"). A 4 KiB page
-//    fault cost ~9.5 µs on the project's 2-core VM (a 256 MiB first touch: 0.61 s on one thread,
-//    0.39 s on two), a huge page ~0.2 µs per 4 KiB, and the render's faults dropped from
-//    11.6k to 7.4k at 512² (fourchain, one iteration). The cost: each array's last huge page
-//    partly used (fourchain's peak RSS +3 B per pixel at 1024², +6 at 2048², measured).
+//  - Arrays of at least kLargePageThreshold bytes are mapped on their own, 2 MiB-aligned, and
+//    offered to the kernel for transparent huge pages (madvise; THP is in "madvise" mode on the
+//    project's machines). A 4 KiB page fault cost ~9.5 µs on the project's 2-core VM (a 256 MiB
+//    first touch: 0.61 s on one thread, 0.39 s on two), a huge page ~0.2 µs per 4 KiB, and the
+//    render's faults dropped from 11.6k to 7.4k at 512² (fourchain, one iteration). Mapped
+//    directly rather than through malloc, they go back to the system when freed and the advice
+//    stays off the heap that other allocations reuse. The cost: each array's last huge page is
+//    partly used.
+// Not covered: std::vector<bool> (its own storage, zero-filled) and emplace_back() without
+// arguments (which, like resize, leaves the element unwritten).
 //
 // Only for implicit-lifetime element types (aggregates or trivially default-constructible, and
-// trivially destructible): storage from operator new already holds such objects, with
-// indeterminate values until assigned, so skipping the construction starts no lifetime late.
+// trivially destructible), whose bytes hold no invariant a constructor would set up; every
+// array of this kind is written in full by its owner before anything reads it.
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <new>
 #include <type_traits>
@@ -45,20 +50,35 @@ struct OverwriteAllocator {
   OverwriteAllocator(const OverwriteAllocator<U>&) noexcept {}
 
   T* allocate(std::size_t n) {
-    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
+    if (n > (std::size_t(-1) - 2 * kLargePage) / sizeof(T)) throw std::bad_array_new_length();
     if (!large(n)) return std::allocator<T>().allocate(n);
-    const std::size_t bytes = (n * sizeof(T) + kLargePage - 1) / kLargePage * kLargePage;
-    void* p = ::operator new(bytes, std::align_val_t(kLargePage));
 #if defined(__linux__)
-    madvise(p, bytes, MADV_HUGEPAGE);  // advice only: without THP the pages stay 4 KiB
+    // Over-map by one large page, then trim both ends to a 2 MiB-aligned run of whole pages.
+    const std::size_t bytes = mappedBytes(n);
+    void* map = mmap(nullptr, bytes + kLargePage, PROT_READ | PROT_WRITE,
+                     MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (map == MAP_FAILED) throw std::bad_alloc();
+    const auto base = reinterpret_cast<std::uintptr_t>(map);
+    const std::uintptr_t aligned = (base + kLargePage - 1) & ~std::uintptr_t(kLargePage - 1);
+    if (aligned > base) munmap(map, aligned - base);
+    const std::uintptr_t end = aligned + bytes, mapEnd = base + bytes + kLargePage;
+    if (mapEnd > end) munmap(reinterpret_cast<void*>(end), mapEnd - end);
+    madvise(reinterpret_cast<void*>(aligned), bytes, MADV_HUGEPAGE);  // advice: may stay 4 KiB
+    return reinterpret_cast<T*>(aligned);
+#else
+    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(kLargePage)));
 #endif
-    return static_cast<T*>(p);
   }
   void deallocate(T* p, std::size_t n) noexcept {
-    if (large(n))
-      ::operator delete(p, std::align_val_t(kLargePage));
-    else
+    if (!large(n)) {
       std::allocator<T>().deallocate(p, n);
+      return;
+    }
+#if defined(__linux__)
+    munmap(static_cast<void*>(p), mappedBytes(n));
+#else
+    ::operator delete(static_cast<void*>(p), std::align_val_t(kLargePage));
+#endif
   }
 
   template <class U>
@@ -77,10 +97,19 @@ struct OverwriteAllocator {
   static bool large(std::size_t n) {
     return n * sizeof(T) >= kLargePageThreshold;
   }
+  static std::size_t mappedBytes(std::size_t n) {
+    return (n * sizeof(T) + kLargePage - 1) / kLargePage * kLargePage;
+  }
 };
 
 // A vector whose resize(n) leaves the new elements for a parallel pass to write.
 template <class T>
 using OverwriteVector = std::vector<T, OverwriteAllocator<T>>;
+
+// Frees v's storage (v = {} would keep it: that is assign from an empty initializer list).
+template <class V>
+void releaseStorage(V& v) {
+  V().swap(v);
+}
 
 }  // namespace quartet

@@ -343,12 +343,12 @@ TEST(CameraPass, UntracedPixelsAreBlackWhileWatched) {
   size_t litBefore = 0, litLastRowsEarly = 0;
   traceCameraPass(s.scene, s.bvh, s.camera, settings, 0, arena, &mp, [&](double) {
     if (calls++ == 0) {
-      // Tiles go in row-major tile order: after the first of 16 pieces (16 tiles of 16²) only
-      // the top tile row is traced, so the bottom 48 rows must still be black.
+      // 16 tiles of 16² in 16 pieces: after the first piece only tile 0 (the top-left 16²) is
+      // traced, so every other pixel must still be black.
       for (size_t j = 0; j < mp.size(); ++j) {
         const bool lit = mp.direct[j] != vec3(0.f);
         litBefore += lit;
-        if (j / 64 >= 16) litLastRowsEarly += lit;
+        if (j / 64 >= 16 || j % 64 >= 16) litLastRowsEarly += lit;
       }
     }
     return true;
@@ -359,6 +359,26 @@ TEST(CameraPass, UntracedPixelsAreBlackWhileWatched) {
   size_t litAfter = 0;
   for (size_t j = 16 * 64; j < mp.size(); ++j) litAfter += mp.direct[j] != vec3(0.f);
   EXPECT_GT(litAfter, mp.size() / 4);  // the floor and walls, lit directly
+}
+
+// A stopped pass leaves the tiles it did not trace as invalid, unlit points, even where the
+// storage held an earlier pass's records.
+TEST(CameraPass, StoppedPassLeavesTheRestInvalid) {
+  LoadedScene s("cornell-box.gltf");
+  tbb::task_arena arena(2);
+  MeasurementPoints mp;
+  traceCameraPass(s.scene, s.bvh, s.camera, smallImage(64, 80), 0, arena, &mp);
+  EXPECT_FALSE(traceCameraPass(s.scene, s.bvh, s.camera, smallImage(64, 64), 1, arena, &mp,
+                               [](double) { return false; }));
+  size_t validInTile0 = 0, validElsewhere = 0, litElsewhere = 0;
+  for (size_t j = 0; j < mp.size(); ++j) {
+    const bool tile0 = j / 64 < 16 && j % 64 < 16;
+    (tile0 ? validInTile0 : validElsewhere) += mp.valid(j);
+    if (!tile0) litElsewhere += mp.direct[j] != vec3(0.f) || mp.keys[j].radius != 0.f;
+  }
+  EXPECT_GT(validInTile0, 0u);
+  EXPECT_EQ(validElsewhere, 0u);
+  EXPECT_EQ(litElsewhere, 0u);
 }
 
 TEST(CameraPass, ReusesTheOutputAcrossIterations) {
