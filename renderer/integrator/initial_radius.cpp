@@ -1,6 +1,7 @@
 #include "integrator/initial_radius.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <chrono>
@@ -18,6 +19,13 @@ namespace quartet {
 namespace {
 constexpr uint64_t kProbeStream = 0x50524f42;  // "PROB"
 constexpr uint64_t kProbeChunk = 16384;
+// The paths are split over max(32, 8 × threads) streams, each its own task (the light pass's
+// replica units, photon_integrator.cpp): a thread that finishes early takes the next, and up to
+// 4 threads the radii do not depend on the thread count (photon counts are integers, whichever
+// thread's log carries them).
+int probeUnitCount(int threads) {
+  return std::max(32, 8 * threads);
+}
 }  // namespace
 
 OverwriteVector<float> tangentClearance(const EmbreeBvh& bvh, const MeasurementPoints& points,
@@ -101,13 +109,23 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   std::vector<std::unique_ptr<PhotonEvaluator>> owned(static_cast<size_t>(workers));
   std::vector<PhotonEvaluator*> evaluators(static_cast<size_t>(workers), nullptr);
   if (buffers && buffers->evaluators.size() == evaluators.size()) evaluators = buffers->evaluators;
+  for (int w = 0; w < workers; ++w) {
+    PhotonEvaluator*& e = evaluators[static_cast<size_t>(w)];
+    if (!e) {
+      owned[static_cast<size_t>(w)] = std::make_unique<PhotonEvaluator>(pixels);
+      e = owned[static_cast<size_t>(w)].get();
+    }
+    e->beginIteration(&ctx);
+    e->setCountingPhotons(true);
+  }
+  const int units = probeUnitCount(workers);
   std::vector<Rng> rngs;
-  for (int w = 0; w < workers; ++w)
-    rngs.emplace_back(hashIndices(seed, kProbeStream, static_cast<uint64_t>(w)));
-  // Worker w's share of the first `total` paths: monotone in total, so the pieces add up to
+  for (int u = 0; u < units; ++u)
+    rngs.emplace_back(hashIndices(seed, kProbeStream, static_cast<uint64_t>(u)));
+  // Unit u's share of the first `total` paths: monotone in total, so the pieces add up to
   // exactly the paths of one piece.
-  auto share = [&](int w, uint64_t total) {
-    return total / workers + (static_cast<uint64_t>(w) < total % workers ? 1 : 0);
+  auto share = [&](int u, uint64_t total) {
+    return total / units + (static_cast<uint64_t>(u) < total % units ? 1 : 0);
   };
   uint64_t done = 0;
   double pathsPerSecond = 0.0;
@@ -123,29 +141,26 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
     }
     const auto pieceStart = std::chrono::steady_clock::now();
     arena.execute([&] {
-      tbb::parallel_for(0, workers, 1, [&](int w) {
-        enableFlushToZero();
-        PhotonEvaluator*& e = evaluators[static_cast<size_t>(w)];
-        if (done == 0) {
-          if (!e) {
-            owned[static_cast<size_t>(w)] = std::make_unique<PhotonEvaluator>(pixels);
-            e = owned[static_cast<size_t>(w)].get();
-          }
-          e->beginIteration(&ctx);
-          e->setCountingPhotons(true);
-        }
-        PrimarySample u;
-        PhotonRecord record;
-        // A copy on this worker's stack: the workers' 16-byte generators share a cache line,
-        // and writing them in place at every draw made the probe scale 1.33x on two threads.
-        Rng rng = rngs[static_cast<size_t>(w)];
-        for (uint64_t i = share(w, done); i < share(w, target); ++i) {
-          u.resetUniform();
-          e->evaluate(u, rng, &record);
-          if (pieces && pieces->wantImage) e->splat(record, 0, 1.0, 0.0);  // for the image
-        }
-        rngs[static_cast<size_t>(w)] = rng;
-      });
+      tbb::parallel_for(
+          tbb::blocked_range<int>(0, units, 1),
+          [&](const tbb::blocked_range<int>& r) {
+            enableFlushToZero();
+            PhotonEvaluator& e = *evaluators[tbb::this_task_arena::current_thread_index()];
+            PrimarySample sample;
+            PhotonRecord record;
+            for (int u = r.begin(); u != r.end(); ++u) {
+              // A copy on this thread's stack: the 16-byte generators share cache lines, and
+              // writing them in place at every draw made the probe scale 1.33x on two threads.
+              Rng rng = rngs[static_cast<size_t>(u)];
+              for (uint64_t i = share(u, done); i < share(u, target); ++i) {
+                sample.resetUniform();
+                e.evaluate(sample, rng, &record);
+                if (pieces && pieces->wantImage) e.splat(record, 0, 1.0, 0.0);  // for the image
+              }
+              rngs[static_cast<size_t>(u)] = rng;
+            }
+          },
+          tbb::simple_partitioner());
     });
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - pieceStart).count();

@@ -29,7 +29,11 @@ constexpr uint64_t kReplicaStream = 0x5245504c;  // "REPL"
 // few samples per point per iteration at 128² without taking much from the photons.
 constexpr double kDirectRayShare = 0.1;
 
-struct Worker {
+// One replica set with its evaluator (and so its deposit log) and counters: the unit of the light
+// pass's deterministic work. Units outnumber the threads and any thread runs any unit, so a
+// slower core runs fewer units instead of holding the others at every merge; the logs are
+// merged in unit order, so the image depends on the seed and the unit count only.
+struct ReplicaUnit {
   PhotonEvaluator evaluator;
   ReplicaSet<PhotonEvaluator> replicas;
   ReplicaCounters counters;
@@ -37,7 +41,7 @@ struct Worker {
   uint64_t seedCandidates = 0;
   ReplicaSet<PhotonEvaluator>::SeedReservoir reservoir;  // of this iteration's seeding
   uint64_t rounds = 0;  // rounds of seed Alg. 1 in this iteration's light pass
-  Worker(size_t pixels, const ChainConfig& config, uint64_t stream)
+  ReplicaUnit(size_t pixels, const ChainConfig& config, uint64_t stream)
       : evaluator(pixels), replicas(config, stream) {}
 };
 
@@ -64,19 +68,57 @@ ChainScales chainScales(const ReplicaCounters& pooled, const std::vector<int>& e
   return s;
 }
 
+// Replica units per render. Uniform SPPM's L0 carries no state from one path to the next, so its
+// paths are split into max(32, 8 × threads) streams that the threads take as they come free: a
+// chunk's end then waits on average half a unit, 1/16 of a thread's share, where one stream per
+// thread waited for the whole difference between the cores (session 9: one of the two shared
+// cores ran 5–25 % slower for whole runs, and the light pass scaled 1.64–2.0x). Up to 4 threads
+// the streams, and so the paths, do not depend on the thread count.
+// The MCMC methods keep one replica set per thread, each as long as it can be: a chain enters
+// every iteration out of equilibrium for the new targets (re-evaluated or stale states, §7.2),
+// and the shorter its share of the iteration the larger the bias no number of iterations
+// removes. On the IOR-1 furnace (8², M = 4800, 1000 iterations, 3 seeds) fourchain's relMSE
+// levelled off at ~0.001 with 8 sets of 600 paths, where 2 sets reached 0.0003–0.0004 and one
+// 0.0002–0.0003 (l0l3 the same; sppm and rapt were not affected).
+constexpr int kMinUniformUnits = 32, kUniformUnitsPerThread = 8;
+
+int replicaUnitCount(const PhotonMethod& method, int threads) {
+  for (int c = 1; c < kChainCount; ++c)
+    if (method.chains[c]) return threads;
+  return std::max(kMinUniformUnits, kUniformUnitsPerThread * threads);
+}
+
 // The light pass merges its deposit logs (photon_accumulators.h) at chunk boundaries that depend
 // only on what the chunks before traced, so the sums are added in the same order on every run.
-// A chunk ends when the logs would hold about kLogEntriesPerWorker entries (4–20 B each: a
-// few MB per worker whatever the image size) or the workers would have traced kChunkRaysPerWorker
-// rays (≈ 0.1 s: the viewer's running estimate is refreshed at merges), whichever comes first.
-constexpr double kLogEntriesPerWorker = 1 << 18;
-constexpr double kChunkRaysPerWorker = 1 << 19;
-// Per worker:
-constexpr uint64_t kMinChunkPaths = 128, kMaxChunkPaths = 1 << 13, kFirstChunkPaths = 4096;
-// A bin that held more than 4× its share of a full chunk is freed after the merge.
-constexpr size_t kMaxRetainedEntriesPerBin = (1 << 18) / 16;
+// A chunk ends when the logs would hold about kLogEntriesPerThread entries per thread (4–20 B
+// each: a few MB per thread whatever the image size) or the paths would have traced
+// kChunkRaysPerThread rays per thread (≈ 0.1 s: the viewer's running estimate is refreshed at
+// merges), whichever comes first.
+constexpr double kLogEntriesPerThread = 1 << 18;
+constexpr double kChunkRaysPerThread = 1 << 19;
+// Per thread:
+constexpr uint64_t kMinChunkPaths = 128, kMaxChunkPaths = 1 << 13;
+// The first chunk, in all:
+constexpr uint64_t kFirstChunkPaths = 4096;
+// A log's bin that held more than 4× its share of a full chunk is freed after the merge (64 bins
+// per log; the units share a chunk's entries).
+constexpr double kMaxRetainedEntriesPerBinPerThread = 4.0 * kLogEntriesPerThread / 64;
 // Seeding previews its candidates' photons through the same logs, merged after each piece.
-constexpr int kMaxPreviewSeedsPerWorker = 2048;
+constexpr int kMaxPreviewSeedsPerThread = 2048;
+
+// Runs body(u) for every unit, each its own task: a thread that finishes early takes the next.
+template <typename Body>
+void forEachUnit(tbb::task_arena& arena, int units, const Body& body) {
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, units, 1),
+        [&](const tbb::blocked_range<int>& r) {
+          enableFlushToZero();
+          for (int u = r.begin(); u != r.end(); ++u) body(u);
+        },
+        tbb::simple_partitioner());
+  });
+}
 
 }  // namespace
 
@@ -110,13 +152,13 @@ std::string validatePhotonSettings(const PhotonSettings& s) {
 struct PhotonIntegrator::Impl {
   mutable tbb::task_arena arena;  // execute() is not const; the running estimate uses it
   HashGrid grid;
-  std::vector<std::unique_ptr<Worker>> workers;
+  std::vector<std::unique_ptr<ReplicaUnit>> units;
   DensityClusters clusters;
   std::vector<vec3> clusterKeys;  // Image: pixel centres (World reads the points' positions)
   // Sized without initialisation and written in parallel (math/overwrite_allocator.h).
   OverwriteVector<uint8_t> validPoint;
   OverwriteVector<float> importanceS, importanceSD;
-  PhotonAccumulators acc;                    // this iteration's sums, all workers
+  PhotonAccumulators acc;                    // this iteration's sums, all units
   std::vector<std::vector<dvec3>> phiChain;  // b_c/N_c Φ_c per chain, while chain images are on
   std::array<double, kChainCount> previousNorm{};  // b^(p); 0 where unknown
   double previousMeanS = 0.0, previousMeanSD = 0.0;
@@ -129,12 +171,12 @@ struct PhotonIntegrator::Impl {
   explicit Impl(int threads) : arena(threads > 0 ? threads : tbb::task_arena::automatic) {}
   std::vector<DepositLog*> logs() const {
     std::vector<DepositLog*> out;
-    for (const auto& k : workers) out.push_back(&k->evaluator.log());
+    for (const auto& k : units) out.push_back(&k->evaluator.log());
     return out;
   }
   size_t logEntries() const {
     size_t n = 0;
-    for (const auto& k : workers) n += k->evaluator.log().entries();
+    for (const auto& k : units) n += k->evaluator.log().entries();
     return n;
   }
   void mergeLogs() {
@@ -142,28 +184,31 @@ struct PhotonIntegrator::Impl {
     mergeDepositLogs(arena, all, &acc);
   }
 
-  // Step 5's rounds (after beginPass): every worker's replica set advances to its share of
-  // cumulative path budgets. Chunks (kLogEntriesPerWorker) end in a merge of the logs and a call
+  // Step 5's rounds (after beginPass): every unit's replica set advances to its share of
+  // cumulative path budgets. Chunks (kLogEntriesPerThread) end in a merge of the logs and a call
   // of merged(fraction of the pass) when someone watches; when someone watches or may cancel,
   // a chunk is cut further into pieces of about the progress period at the last piece's rate
   // (a piece's end only polls the cancel flag: merging there would make the order of the sums
-  // depend on timing). Between pieces the workers are idle. False when cancelled.
+  // depend on timing). Between pieces the threads are idle. False when cancelled.
   bool runLightPass(uint64_t total, const IterationControl* control,
                     const std::function<void(double)>& merged) {
-    const int workerCount = static_cast<int>(workers.size());
-    auto workerBudget = [&](int w, uint64_t paths) {
-      return paths / workerCount + (static_cast<uint64_t>(w) < paths % workerCount ? 1 : 0);
+    const int unitCount = static_cast<int>(units.size());
+    auto unitBudget = [&](int u, uint64_t paths) {
+      return paths / unitCount + (static_cast<uint64_t>(u) < paths % unitCount ? 1 : 0);
     };
     const std::atomic<bool>* cancel = control ? control->cancel : nullptr;
     const bool inPieces = control && (control->onProgress || cancel);
     const double period = control && control->progressPeriod > 0.0 ? control->progressPeriod : 0.5;
     auto tracedSoFar = [&](uint64_t* paths, uint64_t* rays) {
       *paths = *rays = 0;
-      for (const auto& k : workers)
+      for (const auto& k : units)
         *paths += k->evaluator.counters().paths, *rays += k->evaluator.counters().rays;
     };
     uint64_t chunkPathsBefore = 0, chunkRaysBefore = 0;
     tracedSoFar(&chunkPathsBefore, &chunkRaysBefore);
+    const int threads = arena.max_concurrency();
+    const auto maxRetainedPerBin =
+        static_cast<size_t>(kMaxRetainedEntriesPerBinPerThread * threads / unitCount);
     uint64_t done = 0, chunkEnd = std::min(total, chunkPaths);
     double pathsPerSecond = lastPathsPerSecond;
     while (true) {
@@ -173,12 +218,9 @@ struct PhotonIntegrator::Impl {
         target = std::min<uint64_t>(target, done + std::max<uint64_t>(256, uint64_t(piece)));
       }
       const auto pieceStart = Clock::now();
-      arena.execute([&] {
-        tbb::parallel_for(0, workerCount, 1, [&](int w) {
-          enableFlushToZero();
-          Worker& k = *workers[w];
-          k.replicas.advance(k.evaluator, workerBudget(w, target), cancel);
-        });
+      forEachUnit(arena, unitCount, [&](int u) {
+        ReplicaUnit& k = *units[u];
+        k.replicas.advance(k.evaluator, unitBudget(u, target), cancel);
       });
       if (cancel && cancel->load()) return false;
       const double pieceSeconds = since(pieceStart);
@@ -193,14 +235,14 @@ struct PhotonIntegrator::Impl {
         const double entriesPerPath = std::max(1.0, double(logEntries()) / traced);
         const double raysPerPath = std::max(1.0, double(rays - chunkRaysBefore) / traced);
         const double next =
-            std::min(kLogEntriesPerWorker / entriesPerPath, kChunkRaysPerWorker / raysPerPath) *
-            workerCount;
-        chunkPaths = std::clamp(static_cast<uint64_t>(next), kMinChunkPaths * workerCount,
-                                kMaxChunkPaths * workerCount);
+            std::min(kLogEntriesPerThread / entriesPerPath, kChunkRaysPerThread / raysPerPath) *
+            threads;
+        chunkPaths = std::clamp(static_cast<uint64_t>(next), kMinChunkPaths * threads,
+                                kMaxChunkPaths * threads);
         chunkPathsBefore = paths;
         chunkRaysBefore = rays;
         mergeLogs();
-        for (const auto& k : workers) k->evaluator.log().trim(kMaxRetainedEntriesPerBin);
+        for (const auto& k : units) k->evaluator.log().trim(maxRetainedPerBin);
         if (done >= total) break;
         chunkEnd = std::min(total, done + chunkPaths);
         if (control && control->onProgress) merged(double(done) / double(total));
@@ -232,10 +274,10 @@ PhotonIntegrator::PhotonIntegrator(const Scene& scene, const EmbreeBvh& bvh, con
   config.burnIn = settings.burnIn;
   config.independentProposals = settings.independentProposals;
   config.exchangeInterval = settings.exchangeInterval;
-  const int workers = impl_->arena.max_concurrency();
-  for (int w = 0; w < workers; ++w)
-    impl_->workers.push_back(
-        std::make_unique<Worker>(pixels, config, hashIndices(settings.seed, kReplicaStream, w)));
+  const int units = replicaUnitCount(*method_, impl_->arena.max_concurrency());
+  for (int u = 0; u < units; ++u)
+    impl_->units.push_back(std::make_unique<ReplicaUnit>(
+        pixels, config, hashIndices(settings.seed, kReplicaStream, static_cast<uint64_t>(u))));
   allocateSums();
   stats_.method = settings.method;
   for (int c = 0; c < kChainCount; ++c) stats_.chains[c].enabled = method_->chains[c];
@@ -259,7 +301,7 @@ std::string PhotonIntegrator::applyProposalSettings(const PhotonSettings& s) {
   next.initialMutation = std::clamp(next.initialMutation, next.minMutation, next.maxMutation);
   if (std::string problem = validatePhotonSettings(next); !problem.empty()) return problem;
   settings_ = next;
-  for (auto& w : impl_->workers) {
+  for (auto& w : impl_->units) {
     w->replicas.setProposalSettings(next.targetAcceptance, next.minMutation, next.maxMutation);
     w->replicas.setExchangeInterval(next.exchangeInterval);
   }
@@ -275,14 +317,14 @@ void PhotonIntegrator::releaseWorkingMemory() {
   releaseStorage(m.importanceSD);
   releaseStorage(m.validPoint);
   m.phiChain = {};
-  for (auto& k : m.workers) k->evaluator.log().release();
+  for (auto& k : m.units) k->evaluator.log().release();
 }
 
 bool PhotonIntegrator::runIteration(const IterationControl* control) {
   Impl& m = *impl_;
   const auto start = Clock::now();
   const size_t pixels = static_cast<size_t>(settings_.width) * settings_.height;
-  const int workerCount = static_cast<int>(m.workers.size());
+  const int unitCount = static_cast<int>(m.units.size());
   PhaseSeconds phase;
   if (m.acc.photons.size() != pixels) allocateSums();
 
@@ -347,7 +389,9 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
       ProbeBuffers buffers;
       buffers.grid = &m.grid;
       buffers.accumulators = &m.acc;
-      for (auto& k : m.workers) buffers.evaluators.push_back(&k->evaluator);
+      // The probe's buffers are per thread: the first units' evaluators lend theirs.
+      for (int w = 0; w < m.arena.max_concurrency(); ++w)
+        buffers.evaluators.push_back(&m.units[static_cast<size_t>(w)]->evaluator);
       const InitialRadiusProbe probe = probeInitialRadius(
           scene_, bvh_, &points_, settings_.photonsPerIteration, minPhotonDepth(settings_.direct),
           settings_.maxDepth, settings_.photonsPerPoint, settings_.seed, m.arena,
@@ -433,7 +477,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     if (m.acc.splats.size() != m.clusters.nodeCount())
       m.acc.allocateDensity(m.clusters.nodeCount());
     m.acc.leafOf = m.clusters.leaves();
-    for (auto& k : m.workers) k->evaluator.log().setNodes(m.clusters.nodeCount());
+    for (auto& k : m.units) k->evaluator.log().setNodes(m.clusters.nodeCount());
   }
   OverwriteVector<float>& density = m.importanceSD;
   const bool haveDensity = method_->chains[3] &&
@@ -477,57 +521,51 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   bool needSeed = false;
   for (int c = 1; c < kChainCount; ++c)
     needSeed |= method_->chains[c] && !(m.previousNorm[c] > 0.0);
-  const int candidatesPerWorker = (settings_.seedCandidates + workerCount - 1) / workerCount;
+  // Only the MCMC methods seed: one unit per thread (replicaUnitCount).
+  const int candidatesPerUnit = (settings_.seedCandidates + unitCount - 1) / unitCount;
   m.acc.clear(m.arena);
-  m.arena.execute([&] {
-    tbb::parallel_for(0, workerCount, 1, [&](int w) {
-      enableFlushToZero();
-      Worker& k = *m.workers[w];
-      k.evaluator.beginIteration(&ctx);
-      k.evaluator.setCountingPhotons(false);
-      k.counters = {};
-      k.seedSums = {};
-      k.seedCandidates = 0;
-      k.reservoir = {};
-      if (m.iteration > 0) k.replicas.reevaluate(k.evaluator);
-    });
+  forEachUnit(m.arena, unitCount, [&](int u) {
+    ReplicaUnit& k = *m.units[u];
+    k.evaluator.beginIteration(&ctx);
+    k.evaluator.setCountingPhotons(false);
+    k.counters = {};
+    k.seedSums = {};
+    k.seedCandidates = 0;
+    k.reservoir = {};
+    if (m.iteration > 0) k.replicas.reevaluate(k.evaluator);
   });
   // Seeding costs about a uniform light pass: in pieces too when watched, the candidates'
   // uniform photons shown as a one-iteration image (then cleared from chain 0's sums).
   const bool previewSeeds = needSeed && control && control->onProgress;
   double seedsPerSecond = 0.0;
-  for (int done = 0; needSeed && done < candidatesPerWorker;) {
-    int target = candidatesPerWorker;
+  for (int done = 0; needSeed && done < candidatesPerUnit;) {
+    int target = candidatesPerUnit;
     if (control) {
       // Half a period, as the probe's pieces (initial_radius.cpp).
-      const double piece = seedsPerSecond > 0.0
-                               ? seedsPerSecond * 0.5 * control->progressPeriod / workerCount
-                               : 64.0;
-      target = std::min(candidatesPerWorker, done + std::max(64, int(piece)));
+      const double piece =
+          seedsPerSecond > 0.0 ? seedsPerSecond * 0.5 * control->progressPeriod / unitCount : 64.0;
+      target = std::min(candidatesPerUnit, done + std::max(64, int(piece)));
     }
-    if (previewSeeds) target = std::min(target, done + kMaxPreviewSeedsPerWorker);
+    if (previewSeeds) target = std::min(target, done + kMaxPreviewSeedsPerThread);
     const auto pieceStart = Clock::now();
-    m.arena.execute([&] {
-      tbb::parallel_for(0, workerCount, 1, [&](int w) {
-        enableFlushToZero();
-        Worker& k = *m.workers[w];
-        k.replicas.seed(k.evaluator, target - done, &k.seedSums, &k.reservoir, previewSeeds);
-        k.seedCandidates = target;
-      });
+    forEachUnit(m.arena, unitCount, [&](int u) {
+      ReplicaUnit& k = *m.units[u];
+      k.replicas.seed(k.evaluator, target - done, &k.seedSums, &k.reservoir, previewSeeds);
+      k.seedCandidates = target;
     });
     const double seconds = since(pieceStart);
-    if (seconds > 0.0) seedsPerSecond = double(target - done) * workerCount / seconds;
+    if (seconds > 0.0) seedsPerSecond = double(target - done) * unitCount / seconds;
     done = target;
     if (previewSeeds) m.mergeLogs();  // the preview's order does not matter: it is cleared
     if (control && control->cancel && control->cancel->load()) return false;
-    if (previewSeeds && done < candidatesPerWorker &&
+    if (previewSeeds && done < candidatesPerUnit &&
         since(lastProgress) >= 0.5 * control->progressPeriod) {
       // L_j = direct_j + Σ contributions / (π r_j² · candidates so far): one SPPM iteration.
       IterationProgress progress;
       progress.fraction = 0.0;
       progress.seeding = true;
       progress.radiance.assign(3 * pixels, 0.f);
-      const double n = double(done) * workerCount;
+      const double n = double(done) * unitCount;
       for (size_t j = 0; j < pixels; ++j) {
         const dvec3 phi(m.acc.phi[0][j]);
         const double r = points_.keys[j].radius, area = kPi * r * r;
@@ -542,7 +580,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   if (needSeed) {
     std::array<double, kChainCount> sums{};
     uint64_t candidates = 0;
-    for (const auto& k : m.workers) {
+    for (const auto& k : m.units) {
       for (int c = 0; c < kChainCount; ++c) sums[c] += k->seedSums[c];
       candidates += k->seedCandidates;
     }
@@ -556,7 +594,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   // its pass (../shared/peer: "10^5 traced light paths per pass (all chains together)"), so
   // an iteration costs about the same whichever method runs and every method shrinks its radii
   // and averages its direct light over the same number of iterations per traced path. A round of
-  // seed Alg. 1 traces tracedPathsPerRound paths; the rounds are split over the workers'
+  // seed Alg. 1 traces tracedPathsPerRound paths; the rounds are split over the units'
   // independent replica sets.
   std::vector<int> enabled;
   for (int c = 0; c < kChainCount; ++c)
@@ -580,7 +618,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   // Ψ's own MIS over the chains that feed D_uni (method.md §3.1: L0–L2, L3's weight 0).
   ChainMisContext densityMis = mis;
   for (int c = PhotonEvaluator::kDensityChains; c < kChainCount; ++c) densityMis.samples[c] = 0.0;
-  for (auto& k : m.workers) {
+  for (auto& k : m.units) {
     k->evaluator.setCountingPhotons(true);
     k->replicas.beginPass(mis, densityMis, &k->counters);
   }
@@ -591,7 +629,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
         lastProgress = Clock::now();
       });
   if (!finished) return false;  // cancelled: the caller drops this integrator's state
-  for (auto& k : m.workers) {
+  for (auto& k : m.units) {
     k->replicas.finishPass(k->evaluator);
     k->rounds = k->replicas.passRounds();
   }
@@ -603,7 +641,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   ReplicaCounters pooled;
   PhotonPassCounters passCounters;
   m.lastRounds = 0;
-  for (const auto& k : m.workers) {
+  for (const auto& k : m.units) {
     m.lastRounds += k->rounds;
     pooled.merge(k->counters);
     passCounters.merge(k->evaluator.counters());
@@ -700,8 +738,8 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     r.normalization = b[c];
     r.normalizationHistory.push_back(b[c]);
     double size = 0.0;
-    for (const auto& w : m.workers) size += w->replicas.adaptiveSize(c).size;
-    r.mutationSize = size / workerCount;
+    for (const auto& w : m.units) size += w->replicas.adaptiveSize(c).size;
+    r.mutationSize = size / unitCount;
   }
   for (int i = 0; i < last; ++i) {
     ExchangeReport& r = stats_.exchanges[i];
@@ -726,7 +764,7 @@ IterationProgress PhotonIntegrator::runningEstimate(double fraction,
                                                     const std::vector<int>& enabled) const {
   const Impl& m = *impl_;
   ReplicaCounters pooled;
-  for (const auto& k : m.workers) pooled.merge(k->counters);
+  for (const auto& k : m.units) pooled.merge(k->counters);
   const ChainScales scales = chainScales(pooled, enabled);
   const size_t pixels = points_.size();
   // Called at a merge, when the sums hold every path the counters count: Φ̂ is already per

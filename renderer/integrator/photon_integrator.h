@@ -28,8 +28,10 @@ struct PhotonSettings {
   std::string method = "fourchain";
   int width = 256, height = 256;
   uint64_t seed = 1;
-  int threads = 0;  // 0: all cores; each thread runs its own replica set
-  // M: light paths traced per iteration, all chains and workers together (the seed paper's
+  // 0: all cores. The MCMC methods run one replica set per thread; sppm splits its paths into
+  // max(32, 8 × threads) streams that any thread runs, the same streams up to 4 threads.
+  int threads = 0;
+  // M: light paths traced per iteration, all chains and replica sets together (the seed paper's
   // code's pass); a round of seed Alg. 1 traces tracedPathsPerRound(method) of them.
   uint64_t photonsPerIteration = 100000;
   double alpha = 0.7;  // SPPM radius reduction

@@ -5,6 +5,7 @@
 
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <string>
 
 #include "../camera/point_record.h"
@@ -71,6 +72,23 @@ TEST(InitialRadius, EveryDiscStaysWithinItsBoundsAndItsClearance) {
   // have been capped, and most not.
   EXPECT_GT(capped, 0u);
   EXPECT_LT(capped, valid / 2);
+}
+
+TEST(InitialRadius, ThreadCountChangesNoPhotonCount) {
+  // The probe's paths are split into the same 32 streams on one, two or three threads, taken by
+  // whichever thread is free; its result is integer photon counts, so it is exactly the same.
+  Fixture f;
+  const InitialRadiusProbe two = f.probe(6000);
+  for (int threads : {1, 3}) {
+    tbb::task_arena arena(threads);
+    const InitialRadiusProbe p = probeInitialRadius(
+        f.scene, f.bvh, &f.points, 6000, 2, kDefaultMaxDepth, kDefaultPhotonsPerPoint, 1, arena);
+    EXPECT_GT(p.medianPhotons, 0.0);
+    EXPECT_EQ(p.medianPhotons, two.medianPhotons) << threads;
+    EXPECT_EQ(p.scale, two.scale) << threads;
+    ASSERT_EQ(p.radius.size(), two.radius.size());
+    EXPECT_TRUE(std::equal(p.radius.begin(), p.radius.end(), two.radius.begin())) << threads;
+  }
 }
 
 }  // namespace
