@@ -130,7 +130,7 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   uint64_t done = 0;
   double pathsPerSecond = 0.0;
   while (done < paths || done == 0) {
-    // At most kProbeChunk paths between merges of the workers' logs, whose size follows the
+    // At most kProbeChunk paths between merges of the threads' logs, whose size follows the
     // paths traced (photon counts are integers: their order of addition does not matter).
     uint64_t target = std::min<uint64_t>(paths, done + kProbeChunk);
     if (pieces) {
@@ -145,7 +145,12 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
           tbb::blocked_range<int>(0, units, 1),
           [&](const tbb::blocked_range<int>& r) {
             enableFlushToZero();
-            PhotonEvaluator& e = *evaluators[tbb::this_task_arena::current_thread_index()];
+            // One evaluator per arena slot: a slot runs one task at a time. An arena shared with
+            // another outside thread could hand out a slot past max_concurrency().
+            const int slot = tbb::this_task_arena::current_thread_index();
+            if (slot < 0 || slot >= workers)
+              throw std::logic_error("probeInitialRadius: arena slot beyond its concurrency");
+            PhotonEvaluator& e = *evaluators[static_cast<size_t>(slot)];
             PrimarySample sample;
             PhotonRecord record;
             for (int u = r.begin(); u != r.end(); ++u) {

@@ -47,7 +47,7 @@ struct InitialRadiusProbe {
 // the probe's own image so far (direct light plus its uniform photons' density estimate with
 // the probe's discs: an honest SPPM image of one partial iteration, interleaved RGB); returning
 // false stops the probe (cancelled). The pieces last about half `period` each and do not
-// change the result: each worker traces the same paths in the same order however the pass is
+// change the result: each stream traces the same paths in the same order however the pass is
 // cut.
 class HashGrid;
 class PhotonEvaluator;

@@ -1,12 +1,12 @@
 #pragma once
 // One iteration's per-pixel photon sums (Φ_c per chain, Ψ's two halves, the splat and photon
-// counts M_j), shared by every worker, and the per-worker logs that feed them.
+// counts M_j), shared by every replica unit, and the per-unit logs that feed them.
 //
-// Why logs (issue 11: ≤ 300 B per pixel): a dense set of sums per worker costs ~88 B per pixel
-// per worker, more than the whole budget at two workers. A worker instead appends what it would
+// Why logs (issue 11: ≤ 300 B per pixel): a dense set of sums per thread costs ~88 B per pixel
+// per thread, more than the whole budget at two threads. A unit instead appends what it would
 // have added to a log whose size follows the light paths traced, not the image. The light pass
 // stops at chunk boundaries that depend only on the seed and the settings (photon_integrator.cpp)
-// and merges the logs there, worker by worker in a fixed order, so every pixel's float sums are
+// and merges the logs there, unit by unit in a fixed order, so every pixel's float sums are
 // added in the same order on every run with the same thread count: the result stays reproducible
 // (the chains' next targets read Ψ, so a rounding difference would change their paths).
 //

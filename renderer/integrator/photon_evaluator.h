@@ -4,8 +4,9 @@
 // in one pass, and returns all four targets T_0..T_3 (method.md §3.1) while recording the
 // path's deposits F_j so that a state can be splatted again without retracing it.
 //
-// One evaluator per worker: what it splats goes to its own deposit log, merged into the shared
-// per-pixel sums in a fixed order at chunk boundaries (integrator/photon_accumulators.h).
+// One evaluator per replica unit (photon_integrator.cpp; the probe: one per thread): what it
+// splats goes to its own deposit log, merged into the shared per-pixel sums in a fixed order at
+// chunk boundaries (integrator/photon_accumulators.h).
 #include <algorithm>
 #include <array>
 #include <span>
@@ -21,7 +22,7 @@
 
 namespace quartet {
 
-// Read-only inputs shared by all workers in one iteration.
+// Read-only inputs shared by all units in one iteration.
 struct PhotonPassContext {
   const Scene* scene = nullptr;
   const EmbreeBvh* bvh = nullptr;

@@ -70,16 +70,16 @@ ChainScales chainScales(const ReplicaCounters& pooled, const std::vector<int>& e
 
 // Replica units per render. Uniform SPPM's L0 carries no state from one path to the next, so its
 // paths are split into max(32, 8 × threads) streams that the threads take as they come free: a
-// chunk's end then waits on average half a unit, 1/16 of a thread's share, where one stream per
-// thread waited for the whole difference between the cores (session 9: one of the two shared
-// cores ran 5–25 % slower for whole runs, and the light pass scaled 1.64–2.0x). Up to 4 threads
-// the streams, and so the paths, do not depend on the thread count.
+// chunk's end then waits on average half a stream (1/32 of a thread's share at two threads)
+// where one stream per thread waited for whichever thread the host slowed (docs/performance.md,
+// session 10: ~2 % of the light pass in calm hours). Up to 4 threads the streams, and so the
+// paths, do not depend on the thread count.
 // The MCMC methods keep one replica set per thread, each as long as it can be: a chain enters
 // every iteration out of equilibrium for the new targets (re-evaluated or stale states, §7.2),
 // and the shorter its share of the iteration the larger the bias no number of iterations
-// removes. On the IOR-1 furnace (8², M = 4800, 1000 iterations, 3 seeds) fourchain's relMSE
-// levelled off at ~0.001 with 8 sets of 600 paths, where 2 sets reached 0.0003–0.0004 and one
-// 0.0002–0.0003 (l0l3 the same; sppm and rapt were not affected).
+// removes. On the IOR-1 furnace (8², 1000 iterations, 3 seeds) fourchain's relMSE levelled off
+// at ~0.001 with 8 sets of 600 paths per iteration, where one set of 4800 reached 0.0002–0.0003
+// (l0l3 the same; sppm and rapt were not affected).
 constexpr int kMinUniformUnits = 32, kUniformUnitsPerThread = 8;
 
 int replicaUnitCount(const PhotonMethod& method, int threads) {

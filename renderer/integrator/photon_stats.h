@@ -20,7 +20,7 @@ struct ChainReport {
   uint64_t proposalsIteration = 0, acceptsIteration = 0;
   uint64_t proposalsTotal = 0, acceptsTotal = 0;
   uint64_t staleSteps = 0;
-  double mutationSize = 0.0;   // mean over workers
+  double mutationSize = 0.0;   // mean over replica sets
   double normalization = 0.0;  // b_c this iteration (0: unknown)
   std::vector<double> normalizationHistory;
   double splatWeight = 0.0;  // expected-value weight splatted, all iterations

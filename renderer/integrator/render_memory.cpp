@@ -17,10 +17,10 @@ namespace {
 // 3840×2160, threads 1 and 2 (Debian 12, g++ 12, Release; 2026-12-17, session 8 of issue 11:
 // measurement points as three records, the grid's cells covering the disc, the clusters' tree
 // sized exactly): 302–305, 288–289 and 267 B per pixel whatever the thread count, 283 B/px of
-// growth from 1024² to 2048² (sppm and rapt less: 246–266); each worker adds its deposit log
-// (~6 MB, bounded by the light pass's chunks, not the image) and its chains' records. The path
-// tracer at ~72 B per pixel (double film, float image, PNG). Rounded up, so the estimate stays
-// above the measurement.
+// growth from 1024² to 2048² (sppm and rapt less: 246–266); each thread adds its share of the
+// deposit logs (~6 MB, bounded by the light pass's chunks, not the image) and its chains' records.
+// The path tracer at ~72 B per pixel (double film, float image, PNG). Rounded up, so the estimate
+// stays above the measurement.
 constexpr double kPhotonBytesPerPixel = 330.0;
 constexpr double kPhotonBytesPerWorker = 16.0 * 1024 * 1024;
 constexpr double kPathTracerBytesPerPixel = 96.0;

@@ -1,5 +1,5 @@
 #pragma once
-// Per-chain and per-exchange counters of one replica set, merged across workers at the end of
+// Per-chain and per-exchange counters of one replica set, merged across sets at the end of
 // an iteration (plain sums, like Tungsten's per-thread trackers).
 #include <algorithm>
 #include <array>

@@ -1,6 +1,6 @@
 #pragma once
 // One set of replica-exchange chains (seed Algorithms 1–4) over any path evaluator. Several
-// sets run side by side, one per worker; their counters and normalization sums are pooled at
+// sets run side by side, one per thread; their counters and normalization sums are pooled at
 // the end of an iteration.
 //
 // Evaluator requirements (static dispatch, no virtual calls in the hot loop):

@@ -1,6 +1,6 @@
 // Uniform SPPM splits its light paths into streams that do not depend on the thread count up to
 // 4 threads (photon_integrator.cpp, replicaUnitCount), and so does the radius probe
-// (initial_radius.cpp): one, two and three threads trace the same paths. The streams are taken
+// (initial_radius.cpp): one to four threads trace the same paths. The streams are taken
 // by whichever thread is free, so this also checks that no stream's result depends on where it
 // ran.
 #include <gtest/gtest.h>
@@ -32,9 +32,9 @@ Render render(int threads) {
   return {integrator.radiance(), integrator.stats()};
 }
 
-TEST(ThreadCount, SppmTracesTheSamePathsOnOneTwoAndThreeThreads) {
+TEST(ThreadCount, SppmTracesTheSamePathsOnOneToFourThreads) {
   const Render one = render(1);
-  for (int threads : {2, 3}) {
+  for (int threads : {2, 3, 4}) {
     const Render other = render(threads);
     // The same paths: the integer counts agree exactly, the probe's choice too.
     EXPECT_EQ(other.stats.lightPaths, one.stats.lightPaths) << threads;
