@@ -12,6 +12,7 @@
 
 #include "gather/hash_grid.h"
 #include "integrator/for_each_pixel.h"
+#include "integrator/for_each_stream.h"
 #include "integrator/photon_evaluator.h"
 
 namespace quartet {
@@ -140,32 +141,24 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
       target = std::min<uint64_t>(target, done + std::max<uint64_t>(256, uint64_t(piece)));
     }
     const auto pieceStart = std::chrono::steady_clock::now();
-    arena.execute([&] {
-      tbb::parallel_for(
-          tbb::blocked_range<int>(0, units, 1),
-          [&](const tbb::blocked_range<int>& r) {
-            enableFlushToZero();
-            // One evaluator per arena slot: a slot runs one task at a time. An arena shared with
-            // another outside thread could hand out a slot past max_concurrency().
-            const int slot = tbb::this_task_arena::current_thread_index();
-            if (slot < 0 || slot >= workers)
-              throw std::logic_error("probeInitialRadius: arena slot beyond its concurrency");
-            PhotonEvaluator& e = *evaluators[static_cast<size_t>(slot)];
-            PrimarySample sample;
-            PhotonRecord record;
-            for (int u = r.begin(); u != r.end(); ++u) {
-              // A copy on this thread's stack: the 16-byte generators share cache lines, and
-              // writing them in place at every draw made the probe scale 1.33x on two threads.
-              Rng rng = rngs[static_cast<size_t>(u)];
-              for (uint64_t i = share(u, done); i < share(u, target); ++i) {
-                sample.resetUniform();
-                e.evaluate(sample, rng, &record);
-                if (pieces && pieces->wantImage) e.splat(record, 0, 1.0, 0.0);  // for the image
-              }
-              rngs[static_cast<size_t>(u)] = rng;
-            }
-          },
-          tbb::simple_partitioner());
+    forEachStream(arena, units, [&](int u) {
+      // One evaluator per arena slot: a slot runs one task at a time. An arena shared with
+      // another outside thread could hand out a slot past max_concurrency().
+      const int slot = tbb::this_task_arena::current_thread_index();
+      if (slot < 0 || slot >= workers)
+        throw std::logic_error("probeInitialRadius: arena slot beyond its concurrency");
+      PhotonEvaluator& e = *evaluators[static_cast<size_t>(slot)];
+      PrimarySample sample;
+      PhotonRecord record;
+      // A copy on this thread's stack: the 16-byte generators share cache lines, and writing
+      // them in place at every draw made the probe scale 1.33x on two threads.
+      Rng rng = rngs[static_cast<size_t>(u)];
+      for (uint64_t i = share(u, done); i < share(u, target); ++i) {
+        sample.resetUniform();
+        e.evaluate(sample, rng, &record);
+        if (pieces && pieces->wantImage) e.splat(record, 0, 1.0, 0.0);  // for the image
+      }
+      rngs[static_cast<size_t>(u)] = rng;
     });
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - pieceStart).count();

@@ -10,6 +10,7 @@
 
 #include "gather/hash_grid.h"
 #include "integrator/for_each_pixel.h"
+#include "integrator/for_each_stream.h"
 #include "integrator/photon_accumulators.h"
 #include "integrator/photon_evaluator.h"
 #include "mcmc/density_clusters.h"
@@ -105,20 +106,6 @@ constexpr uint64_t kFirstChunkPaths = 4096;
 constexpr double kMaxRetainedEntriesPerBinPerThread = 4.0 * kLogEntriesPerThread / 64;
 // Seeding previews its candidates' photons through the same logs, merged after each piece.
 constexpr int kMaxPreviewSeedsPerThread = 2048;
-
-// Runs body(u) for every unit, each its own task: a thread that finishes early takes the next.
-template <typename Body>
-void forEachUnit(tbb::task_arena& arena, int units, const Body& body) {
-  arena.execute([&] {
-    tbb::parallel_for(
-        tbb::blocked_range<int>(0, units, 1),
-        [&](const tbb::blocked_range<int>& r) {
-          enableFlushToZero();
-          for (int u = r.begin(); u != r.end(); ++u) body(u);
-        },
-        tbb::simple_partitioner());
-  });
-}
 
 }  // namespace
 
@@ -218,7 +205,7 @@ struct PhotonIntegrator::Impl {
         target = std::min<uint64_t>(target, done + std::max<uint64_t>(256, uint64_t(piece)));
       }
       const auto pieceStart = Clock::now();
-      forEachUnit(arena, unitCount, [&](int u) {
+      forEachStream(arena, unitCount, [&](int u) {
         ReplicaUnit& k = *units[u];
         k.replicas.advance(k.evaluator, unitBudget(u, target), cancel);
       });
@@ -524,7 +511,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   // Only the MCMC methods seed: one unit per thread (replicaUnitCount).
   const int candidatesPerUnit = (settings_.seedCandidates + unitCount - 1) / unitCount;
   m.acc.clear(m.arena);
-  forEachUnit(m.arena, unitCount, [&](int u) {
+  forEachStream(m.arena, unitCount, [&](int u) {
     ReplicaUnit& k = *m.units[u];
     k.evaluator.beginIteration(&ctx);
     k.evaluator.setCountingPhotons(false);
@@ -548,7 +535,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     }
     if (previewSeeds) target = std::min(target, done + kMaxPreviewSeedsPerThread);
     const auto pieceStart = Clock::now();
-    forEachUnit(m.arena, unitCount, [&](int u) {
+    forEachStream(m.arena, unitCount, [&](int u) {
       ReplicaUnit& k = *m.units[u];
       k.replicas.seed(k.evaluator, target - done, &k.seedSums, &k.reservoir, previewSeeds);
       k.seedCandidates = target;
