@@ -11,6 +11,13 @@
 
 namespace quartet {
 
+// Streams of stateless (uniform) paths per pass: 32, or 8 per thread where that is more. Up to 4
+// threads the count, hence every stream's paths, does not depend on the thread count; 8 per
+// thread keep a pass's end waiting half a stream, a small share of a thread's.
+inline int uniformStreamCount(int threads) {
+  return threads > 4 ? 8 * threads : 32;
+}
+
 // Calls f(s) for every stream s < streams, one task each, with flush-to-zero on.
 template <class F>
 void forEachStream(tbb::task_arena& arena, int streams, F&& f) {

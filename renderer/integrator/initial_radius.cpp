@@ -20,13 +20,6 @@ namespace quartet {
 namespace {
 constexpr uint64_t kProbeStream = 0x50524f42;  // "PROB"
 constexpr uint64_t kProbeChunk = 16384;
-// The paths are split over max(32, 8 × threads) streams, each its own task (the light pass's
-// replica units, photon_integrator.cpp): a thread that finishes early takes the next, and up to
-// 4 threads the radii do not depend on the thread count (photon counts are integers, whichever
-// thread's log carries them).
-int probeUnitCount(int threads) {
-  return std::max(32, 8 * threads);
-}
 }  // namespace
 
 OverwriteVector<float> tangentClearance(const EmbreeBvh& bvh, const MeasurementPoints& points,
@@ -119,7 +112,9 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
     e->beginIteration(&ctx);
     e->setCountingPhotons(true);
   }
-  const int units = probeUnitCount(workers);
+  // uniformStreamCount streams, each its own task; photon counts are integers, whichever
+  // thread's log carries them, so the radii do not depend on the thread count up to 4 threads.
+  const int units = uniformStreamCount(workers);
   std::vector<Rng> rngs;
   for (int u = 0; u < units; ++u)
     rngs.emplace_back(hashIndices(seed, kProbeStream, static_cast<uint64_t>(u)));

@@ -81,12 +81,10 @@ ChainScales chainScales(const ReplicaCounters& pooled, const std::vector<int>& e
 // removes. On the IOR-1 furnace (8², 1000 iterations, 3 seeds) fourchain's relMSE levelled off
 // at ~0.001 with 8 sets of 600 paths per iteration, where one set of 4800 reached 0.0002–0.0003
 // (l0l3 the same; sppm and rapt were not affected).
-constexpr int kMinUniformUnits = 32, kUniformUnitsPerThread = 8;
-
 int replicaUnitCount(const PhotonMethod& method, int threads) {
   for (int c = 1; c < kChainCount; ++c)
     if (method.chains[c]) return threads;
-  return std::max(kMinUniformUnits, kUniformUnitsPerThread * threads);
+  return uniformStreamCount(threads);
 }
 
 // The light pass merges its deposit logs (photon_accumulators.h) at chunk boundaries that depend
