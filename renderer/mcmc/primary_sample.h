@@ -8,6 +8,7 @@
 // random-walk steps are all accepted in the chain's law; applying them at read time gives the
 // same distribution. A rejected proposal restores every coordinate it touched and does not
 // count as a step.
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -18,19 +19,40 @@ namespace quartet {
 
 // Kelemen mutation as RAPT uses it (Hachisuka & Jensen 2011): v' = v ± ξ^(1/d + 1), sign ½/½,
 // wrapped into [0,1). Larger d gives larger steps; d is a chain's adaptive mutation size.
-// `exponent` = 1/d + 1, computed once per proposal. One 32-bit draw gives both the sign (top
-// bit) and ξ (the next 24 bits): the mutation is the hot inner step of every chain update.
-inline float mutationExponent(float d) {
-  return 1.f / d + 1.f;
+// One 32-bit draw gives both the sign (top bit) and ξ (the next 24 bits): the mutation is the
+// hot inner step of every chain update, so what depends on d alone is computed once per
+// proposal (MutationKernel).
+struct MutationKernel {
+  float exponent = 0.f;  // 1/d + 1
+  // ξ's 24-bit integers below this give ξ^exponent < 2^-126, a subnormal or zero step. powf
+  // takes its slow path there (4-5x its normal cost: at d = 0.01 four in ten draws, at
+  // d = 0.03, L2's usual size, one in sixteen), and the step cannot move a coordinate
+  // v ≥ 2^-100 anyway (half its ulp is ≥ 2^-124): v ± δ rounds back to v. Such draws return v
+  // without the pow, bit for bit what the pow would have given.
+  uint32_t negligibleBelow = 0;
+};
+inline MutationKernel mutationKernel(float d) {
+  MutationKernel k;
+  k.exponent = 1.f / d + 1.f;
+  // (m 2^-24)^p < 2^-126  ⇔  m < 2^(24 − 126/p); two integers of margin for powf's rounding
+  // (its result moves by p/m ≤ 6e-4 relative per integer step, its error is an ulp).
+  const double m = std::floor(std::exp2(24.0 - 126.0 / double(k.exponent))) - 2.0;
+  k.negligibleBelow = m > 0.0 ? static_cast<uint32_t>(m) : 0u;
+  return k;
 }
-inline float mutateCoordinate(float v, float exponent, Rng& rng) {
+inline float mutateCoordinate(float v, const MutationKernel& k, Rng& rng) {
   const uint32_t bits = rng.nextU32();
-  const float xi = static_cast<float>((bits & 0x7fffffffu) >> 7) * 0x1p-24f;
-  const float delta = std::pow(xi, exponent);
-  float out = (bits >> 31) ? v + delta : v - delta;
-  out -= std::floor(out);
-  // floor wraps into [0,1], but rounding can give exactly 1 (v − tiny): fold it below 1.
-  return out < 1.f ? out : 0x1.fffffep-1f;
+  const uint32_t m = (bits & 0x7fffffffu) >> 7;
+  if (m < k.negligibleBelow && v >= 0x1p-100f) return v;
+  const float delta = std::pow(static_cast<float>(m) * 0x1p-24f, k.exponent);
+  // v − δ is v + (−δ) exactly: the sign comes from the top bit without a branch on it.
+  const float out =
+      v + std::bit_cast<float>(std::bit_cast<uint32_t>(delta) ^ (~bits & 0x80000000u));
+  // out − floor(out) for out in [−1, 2], without floor's call on baseline x86-64: the same
+  // subtractions of exact integers, so the same floats.
+  const float wrapped = out < 0.f ? out + 1.f : out - (out >= 2.f ? 2.f : out >= 1.f ? 1.f : 0.f);
+  // Rounding can give exactly 1 (v − tiny + 1): fold it below 1.
+  return wrapped < 1.f ? wrapped : 0x1.fffffep-1f;
 }
 
 class PrimarySample {
@@ -47,8 +69,10 @@ class PrimarySample {
   void beginProposal(float d) {
     touched_.clear();
     ++step_;
-    size_ = d;
-    exponent_ = mutationExponent(d);
+    if (d != size_) {
+      size_ = d;
+      kernel_ = mutationKernel(d);
+    }
     proposing_ = true;
   }
   void accept() {
@@ -103,9 +127,13 @@ class PrimarySample {
   float applyMutations(float v, uint64_t n, Rng& rng) const {
     constexpr uint64_t kExactSteps = 8;
     if (n <= kExactSteps) {
-      for (uint64_t k = 0; k < n; ++k) v = mutateCoordinate(v, exponent_, rng);
+      for (uint64_t k = 0; k < n; ++k) v = mutateCoordinate(v, kernel_, rng);
       return v;
     }
+    return wrappedNormalMutations(v, n, rng);
+  }
+  // Out of line: rare next to the exact branch, and its log, sqrt and cos would bloat get().
+  [[gnu::noinline]] float wrappedNormalMutations(float v, uint64_t n, Rng& rng) const {
     const double logMoment = static_cast<double>(n) * logFirstMoment();
     if (logMoment < -30.0) return rng.uniform();  // indistinguishable from uniform on the circle
     const double sigma =
@@ -151,7 +179,7 @@ class PrimarySample {
   std::vector<uint32_t> touched_;
   uint64_t step_ = 0;
   float size_ = 0.1f;
-  float exponent_ = mutationExponent(0.1f);
+  MutationKernel kernel_ = mutationKernel(0.1f);
   bool proposing_ = false;
   mutable float momentSize_ = -1.f;  // the size logMoment_ was computed for
   mutable double logMoment_ = 0.0;

@@ -1,6 +1,7 @@
 // Lazy mutation of primary samples against the eager process it stands for.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 
 #include "mcmc/primary_sample.h"
@@ -18,6 +19,49 @@ TEST(PrimarySample, RejectRestoresEveryCoordinateExactly) {
   (void)u.get(20, rng);  // a new coordinate created during the proposal
   u.reject();
   for (uint32_t i = 0; i < 8; ++i) EXPECT_EQ(u.get(i, rng), before[i]);
+}
+
+// mutateCoordinate skips powf where its result cannot move the coordinate and wraps without
+// floor; both must give the floats the textbook formula gives, v ± powf(ξ, 1/d + 1) minus its
+// floor, for every size the adaptive rule can reach and for coordinates at and near 0 (where a
+// subnormal step does move v and the pow must still be taken). Fails if the skip takes a draw
+// whose step moves v, or the wrap differs from floor at its rounding cases (v − tiny + 1 = 1);
+// the threshold's own checks below fail if it leaves the underflow's edge.
+TEST(PrimarySample, MutationIsTheTextbookFormulaBitForBit) {
+  auto textbook = [](float v, float d, uint32_t bits) {
+    const float xi = static_cast<float>((bits & 0x7fffffffu) >> 7) * 0x1p-24f;
+    const float delta = std::pow(xi, 1.f / d + 1.f);
+    float out = (bits >> 31) ? v + delta : v - delta;
+    out -= std::floor(out);
+    return out < 1.f ? out : 0x1.fffffep-1f;
+  };
+  uint64_t skipped = 0;
+  for (float d : {0.5f, 0.1f, 0.032f, 0.01f, 1e-3f, 1e-4f}) {
+    const MutationKernel k = mutationKernel(d);
+    Rng values(11), draws(12);
+    for (int i = 0; i < 400000; ++i) {
+      float v = values.uniform();
+      if (i % 97 == 0) v = 0.f;
+      if (i % 89 == 0) v = 0x1p-110f;
+      if (i % 83 == 0) v = 0x1.fffffep-1f;
+      Rng copy = draws;
+      const uint32_t bits = copy.nextU32();
+      const float expected = textbook(v, d, bits);
+      const float got = mutateCoordinate(v, k, draws);
+      ASSERT_EQ(std::bit_cast<uint32_t>(got), std::bit_cast<uint32_t>(expected))
+          << "d " << d << " v " << v << " bits " << bits;
+      skipped += ((bits & 0x7fffffffu) >> 7) < k.negligibleBelow;
+    }
+    // The threshold sits where the step underflows: just below it the step is under 2^-126,
+    // three integers above it no longer.
+    if (k.negligibleBelow > 0) {
+      const float below = static_cast<float>(k.negligibleBelow - 1) * 0x1p-24f;
+      EXPECT_LT(std::pow(below, k.exponent), 0x1p-126f) << d;
+      const float above = static_cast<float>(k.negligibleBelow + 3) * 0x1p-24f;
+      EXPECT_GE(std::pow(above, k.exponent), 0x1p-126f * 0.99f) << d;
+    }
+  }
+  EXPECT_GT(skipped, 0u);  // the fast path was exercised
 }
 
 TEST(PrimarySample, ValuesStayInTheUnitInterval) {
