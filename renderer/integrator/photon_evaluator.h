@@ -53,9 +53,13 @@ struct PhotonPassCounters {
   uint64_t uniformVisible = 0;
   uint64_t deposits = 0;
   uint64_t droppedNonFinite = 0;
-  uint64_t rays = 0;  // intersection rays of the traced light sub-paths
+  // Vertices y_0..y_k of the traced light sub-paths: the light pass's effort as the chunk sizing
+  // and the automatic direct-light samples measure it (photon_integrator.cpp; calibrated on
+  // this count, which runs ahead of the rays by the paths that end on a surface).
+  uint64_t vertices = 0;
+  uint64_t rays = 0;  // closest-hit rays of the traced light sub-paths
   void merge(const PhotonPassCounters& o) {
-    rays += o.rays;
+    vertices += o.vertices, rays += o.rays;
     paths += o.paths, visiblePaths += o.visiblePaths, uniformPaths += o.uniformPaths;
     uniformVisible += o.uniformVisible, deposits += o.deposits,
         droppedNonFinite += o.droppedNonFinite;
@@ -83,8 +87,8 @@ class PhotonEvaluator {
     float maxS = 0.f, maxSD = 0.f;
     bool visible = false;
     int depositingVertices = 0;
-    counters_.rays +=
-        1 + traceLightSubpath(*c.scene, *c.bvh, u, rng, c.maxDepth, [&](const LightVertex& v) {
+    const LightSubpathLength length =
+        traceLightSubpath(*c.scene, *c.bvh, u, rng, c.maxDepth, [&](const LightVertex& v) {
           if (v.k < c.minDepth) return;
           const vec3 ng = v.hit->frontFace ? v.hit->ng : -v.hit->ng;  // facing y_{k−1}
           const size_t before = out->deposits.size();
@@ -101,6 +105,8 @@ class PhotonEvaluator {
           });
           depositingVertices += out->deposits.size() > before;
         });
+    counters_.vertices += 1 + length.hits;
+    counters_.rays += length.rays;
     if (counting_) countPhotons(*out, depositingVertices);
     ++counters_.paths;
     counters_.visiblePaths += visible;

@@ -25,8 +25,8 @@ double since(Clock::time_point t) {
 }
 
 constexpr uint64_t kReplicaStream = 0x5245504c;  // "REPL"
-// Shadow rays per light-pass ray for automatic direct samples: the camera pass was ~1% of an
-// iteration with one sample per point; a tenth of the light pass's rays buys direct light a
+// Shadow rays per light-pass vertex (PhotonPassCounters::vertices) for automatic direct samples:
+// the camera pass was ~1% of an iteration with one sample per point; a tenth buys direct light a
 // few samples per point per iteration at 128² without taking much from the photons.
 constexpr double kDirectRayShare = 0.1;
 
@@ -187,7 +187,7 @@ struct PhotonIntegrator::Impl {
     auto tracedSoFar = [&](uint64_t* paths, uint64_t* rays) {
       *paths = *rays = 0;
       for (const auto& k : units)
-        *paths += k->evaluator.counters().paths, *rays += k->evaluator.counters().rays;
+        *paths += k->evaluator.counters().paths, *rays += k->evaluator.counters().vertices;
     };
     uint64_t chunkPathsBefore = 0, chunkRaysBefore = 0;
     tracedSoFar(&chunkPathsBefore, &chunkRaysBefore);
@@ -686,7 +686,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
 
   // Direct-light effort for the next iteration, tied to this light pass's effort.
   if (valid > 0) {
-    const double share = kDirectRayShare * double(passCounters.rays) / double(valid);
+    const double share = kDirectRayShare * double(passCounters.vertices) / double(valid);
     m.autoDirectSamples = static_cast<int>(std::clamp(std::lround(share), 1l, 64l));
   }
   stats_.directSamples = cs.directSamples;
@@ -697,6 +697,9 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   stats_.elapsedSeconds += since(start);
   stats_.lightPaths += passCounters.paths;
   stats_.deposits += passCounters.deposits;
+  stats_.lightPassRays += passCounters.rays;
+  stats_.cameraRays += points_.counters.rays;
+  stats_.cameraShadowRays += points_.counters.shadowRays;
   stats_.uniformPaths += passCounters.uniformPaths;
   stats_.uniformVisible += passCounters.uniformVisible;
   stats_.visibleFraction =

@@ -42,7 +42,8 @@ struct PhotonSettings {
   int maxDepth = kDefaultMaxDepth;
   DirectLight direct = DirectLight::NextEvent;
   // NEE light samples per measurement point per iteration; 0 = automatic: shadow rays about
-  // kDirectRayShare of the previous light pass's rays (at least 1, at most 64), so that at equal
+  // kDirectRayShare of the previous light pass's vertices (PhotonPassCounters::vertices, about its
+  // rays; at least 1, at most 64), so that at equal
   // time direct light gets the same effort whichever photon method runs (issue 10 item 4).
   int directSamples = 0;
   // Target acceptance of the adaptive mutation size: 0.5, as the seed paper's code; the 0.234

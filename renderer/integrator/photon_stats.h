@@ -53,6 +53,9 @@ struct PhotonStats {
   uint64_t iterations = 0;
   double elapsedSeconds = 0.0;
   uint64_t lightPaths = 0, deposits = 0;
+  // Rays traced, all iterations: the light pass's (closest-hit only: a light sub-path traces no
+  // shadow rays) and the camera pass's closest-hit and shadow rays (direct light).
+  uint64_t lightPassRays = 0, cameraRays = 0, cameraShadowRays = 0;
   uint64_t uniformPaths = 0, uniformVisible = 0;
   double visibleFraction = 0.0;  // of uniform paths, all iterations
   bool visiblePathFound = false;

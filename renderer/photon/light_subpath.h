@@ -24,28 +24,34 @@ struct LightVertex {
   int k;                  // y_0 is on the emitter, y_1 the first surface hit
 };
 
+struct LightSubpathLength {
+  int hits = 0;  // surface vertices y_1..y_k
+  int rays = 0;  // closest-hit queries: hits, plus one if the path ended by leaving the scene
+};
+
 // Traces X(u) and calls onVertex(const LightVertex&) for every non-delta surface vertex y_k,
-// k = 1..maxDepth. Returns the number of surface hits. No allocation.
+// k = 1..maxDepth. No allocation.
 template <class OnVertex>
-int traceLightSubpath(const Scene& scene, const EmbreeBvh& bvh, PrimarySample& u, Rng& rng,
-                      int maxDepth, OnVertex&& onVertex) {
+LightSubpathLength traceLightSubpath(const Scene& scene, const EmbreeBvh& bvh, PrimarySample& u,
+                                     Rng& rng, int maxDepth, OnVertex&& onVertex) {
   LightLeSample le;
   const float uLight = u.get(0, rng);
   const vec2 uPos(u.get(1, rng), u.get(2, rng));
   const vec2 uDir(u.get(3, rng), u.get(4, rng));
   if (!sampleLightLe(scene, uLight, uPos, uDir, &le) || isBlack(le.beta) || !isFinite(le.beta))
-    return 0;
+    return {};
   vec3 beta = le.beta;
   // Area lights emit from their surface: offset off it like any surface ray.
   const bool area = glm::dot(le.n, le.n) > 0.f;
   Ray ray{area ? offsetRayOrigin(le.p, le.n, le.dir, le.pErrorMagnitude) : le.p, le.dir};
-  int hits = 0;
+  LightSubpathLength length;
   const bool absorption = scene.effects.has(Effect::Absorption);
   const Material* medium = nullptr;  // the absorbing dielectric the photon travels inside
   for (int k = 1; k <= maxDepth; ++k) {
     RayHit rh;
+    ++length.rays;
     if (!bvh.intersect(ray, &rh)) break;
-    ++hits;
+    ++length.hits;
     const SurfaceHit hit = makeSurfaceHit(scene, ray, rh);
     if (absorption && medium) beta *= glm::exp(-medium->sigmaA() * rh.t);  // Beer–Lambert
     const vec3 wo = -ray.d;  // towards the light: Importance mode's "wo"
@@ -71,7 +77,7 @@ int traceLightSubpath(const Scene& scene, const EmbreeBvh& bvh, PrimarySample& u
       medium = hit.frontFace && m.absorbs() ? &m : nullptr;
     ray = spawnRay(hit, bs.wi);
   }
-  return hits;
+  return length;
 }
 
 }  // namespace quartet
