@@ -19,6 +19,7 @@
 #include "integrator/photon_accumulators.h"
 #include "mcmc/targets.h"
 #include "photon/light_subpath.h"
+#include "sampling/rng.h"
 
 namespace quartet {
 
@@ -44,6 +45,8 @@ struct PhotonDeposit {
 
 struct PhotonRecord {
   std::vector<PhotonDeposit> deposits;
+  // Chooses the Ψ half of each deposit (PhotonEvaluator::splat): one key per traced path.
+  uint64_t halfKey = 0;
 };
 
 struct PhotonPassCounters {
@@ -77,12 +80,15 @@ class PhotonEvaluator {
     log_.clear();
     counters_ = {};
   }
+  // Units draw their deposits' halves from distinct streams (splat).
+  void setHalfStream(uint64_t stream) { halfStream_ = mix64(stream) << 20; }
   // Light-pass paths count towards M_j; seeding and re-evaluation do not.
   void setCountingPhotons(bool on) { counting_ = on; }
 
   TargetValues evaluate(PrimarySample& u, Rng& rng, Record* out) {
     const PhotonPassContext& c = *ctx_;
     out->deposits.clear();
+    out->halfKey = halfStream_ + ++halfCounter_;
     const bool fresh = u.steps() == 0;
     float maxS = 0.f, maxSD = 0.f;
     bool visible = false;
@@ -126,6 +132,12 @@ class PhotonEvaluator {
   // deposit density behind D_uni (method.md §3.1: L3 never feeds its own target). Each deposit
   // goes to one of two halves at random, for the clusters' agreement test. Logged, added to the
   // shared sums at the next chunk boundary (photon_accumulators.h).
+  //
+  // A deposit's half is a function of its path and its index (the record's key), not a fresh
+  // draw per splat: every splat of one state sends a deposit's weight to the same half, so the
+  // halves are the two halves of the *samples*, as the agreement test means (a state splatted
+  // five times no longer lands in both and makes them look alike), and eager and lazy
+  // splatting put the same weight in the same half.
   void splat(const Record& r, int chain, double weight, double densityWeight) {
     if (weight > 0.0) {
       LoggedFlux e{};
@@ -141,11 +153,14 @@ class PhotonEvaluator {
       LoggedDensity e{};
       e.chain = static_cast<uint8_t>(chain);
       e.weight = static_cast<float>(densityWeight);
-      for (const PhotonDeposit& d : r.deposits) {
-        const int32_t leaf = ctx_->densityLeaf[d.pixel];
+      uint64_t halves = 0;
+      for (size_t i = 0; i < r.deposits.size(); ++i) {
+        if ((i & 63) == 0) halves = mix64(r.halfKey * 0x9e3779b97f4a7c15ull + (i >> 6));
+        const int32_t leaf = ctx_->densityLeaf[r.deposits[i].pixel];
+        e.half = static_cast<uint8_t>(halves & 1u);
+        halves >>= 1;
         if (leaf < 0) continue;  // not a clustered point (none receives photons)
         e.node = static_cast<uint32_t>(leaf);
-        e.half = static_cast<uint8_t>(nextHalf());
         log_.addDensity(e);
       }
     }
@@ -171,27 +186,12 @@ class PhotonEvaluator {
     for (auto it = pixelScratch_.begin(); it != end; ++it) log_.addPhoton(*it);
   }
 
-  // One random bit per deposit from a 64-bit word (splitmix64 of a counter): cheap, and
-  // independent of the chains' random streams so it cannot change any chain's path.
-  int nextHalf() {
-    if (halfBitsLeft_ == 0) {
-      uint64_t z = (halfCounter_ += 0x9e3779b97f4a7c15ull);
-      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-      z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-      halfBits_ = z ^ (z >> 31);
-      halfBitsLeft_ = 64;
-    }
-    --halfBitsLeft_;
-    const int h = static_cast<int>(halfBits_ & 1u);
-    halfBits_ >>= 1;
-    return h;
-  }
-
   const PhotonPassContext* ctx_ = nullptr;
   DepositLog log_;
   std::vector<uint32_t> pixelScratch_;
-  uint64_t halfBits_ = 0, halfCounter_ = 0;
-  int halfBitsLeft_ = 0;
+  // Record keys: a per-unit stream (setHalfStream) plus a counter, hashed per 64 deposits
+  // (splitmix64): independent of the chains' random streams, so they change no chain's path.
+  uint64_t halfStream_ = 0, halfCounter_ = 0;
   bool counting_ = false;
   PhotonPassCounters counters_;
 };

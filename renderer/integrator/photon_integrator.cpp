@@ -43,7 +43,9 @@ struct ReplicaUnit {
   ReplicaSet<PhotonEvaluator>::SeedReservoir reservoir;  // of this iteration's seeding
   uint64_t rounds = 0;  // rounds of seed Alg. 1 in this iteration's light pass
   ReplicaUnit(size_t pixels, const ChainConfig& config, uint64_t stream)
-      : evaluator(pixels), replicas(config, stream) {}
+      : evaluator(pixels), replicas(config, stream) {
+    evaluator.setHalfStream(stream);
+  }
 };
 
 // seed Alg. 4's normalizations from pooled accumulators, b_{e_i} = b_{e_{i−1}} · accum/samples
@@ -698,6 +700,8 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   stats_.lightPaths += passCounters.paths;
   stats_.deposits += passCounters.deposits;
   stats_.lightPassRays += passCounters.rays;
+  stats_.lastIterationLightPassRays = passCounters.rays;
+  stats_.lastIterationDeposits = passCounters.deposits;
   stats_.cameraRays += points_.counters.rays;
   stats_.cameraShadowRays += points_.counters.shadowRays;
   stats_.uniformPaths += passCounters.uniformPaths;
@@ -720,6 +724,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     r.acceptsTotal += k.accepts;
     r.staleSteps += k.staleSteps;
     r.splatWeight += k.splatWeight;
+    r.splatsTotal += k.splats;
     r.misWeightMin = std::min(r.misWeightMin, k.misWeightMin);
     r.misWeightMax = std::max(r.misWeightMax, k.misWeightMax);
     r.misWeightsOutOfRange += k.misWeightsOutOfRange;

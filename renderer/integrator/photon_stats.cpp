@@ -26,6 +26,7 @@ nlohmann::json toJson(const PhotonStats& s) {
                       {"normalization", r.normalization},
                       {"normalizationHistory", r.normalizationHistory},
                       {"splatWeight", r.splatWeight},
+                      {"splatsTotal", r.splatsTotal},
                       // JSON has no infinity: an empty range is written as [0, 0].
                       {"misWeightMin", r.misWeightMin <= r.misWeightMax ? r.misWeightMin : 0.0},
                       {"misWeightMax", r.misWeightMin <= r.misWeightMax ? r.misWeightMax : 0.0},

@@ -24,6 +24,7 @@ struct ChainReport {
   double normalization = 0.0;  // b_c this iteration (0: unknown)
   std::vector<double> normalizationHistory;
   double splatWeight = 0.0;  // expected-value weight splatted, all iterations
+  uint64_t splatsTotal = 0;  // records splatted, all iterations
   // Chain MIS weights applied, all iterations (min > max: none yet), and how many were outside
   // [0, 1] or NaN (must stay 0).
   double misWeightMin = std::numeric_limits<double>::infinity();
@@ -56,6 +57,7 @@ struct PhotonStats {
   // Rays traced, all iterations: the light pass's (closest-hit only: a light sub-path traces no
   // shadow rays) and the camera pass's closest-hit and shadow rays (direct light).
   uint64_t lightPassRays = 0, cameraRays = 0, cameraShadowRays = 0;
+  uint64_t lastIterationLightPassRays = 0, lastIterationDeposits = 0;
   uint64_t uniformPaths = 0, uniformVisible = 0;
   double visibleFraction = 0.0;  // of uniform paths, all iterations
   bool visiblePathFound = false;

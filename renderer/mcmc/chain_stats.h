@@ -16,6 +16,7 @@ struct ChainCounters {
   uint64_t samples = 0;      // updates made from a valid state (count towards N_c)
   uint64_t staleSteps = 0;   // updates from a state with T_c = 0 (method.md §7.2): no sample
   double splatWeight = 0.0;  // expected-value weight splatted (Σ a + Σ (1 − a))
+  uint64_t splats = 0;       // records splatted: ~2 per update eager, ~1 lazy
   double normAccum = 0.0;    // Σ T_c(X_{c−1}) / T_{c−1}(X_{c−1}) (seed Alg. 4), for c ≥ 1
   uint64_t normSamples = 0;  // number of terms in normAccum
   // Range of the chain MIS weights applied to splats (seed Alg. 5), and how many fell outside
@@ -31,7 +32,7 @@ struct ChainCounters {
   }
   void merge(const ChainCounters& o) {
     proposals += o.proposals, accepts += o.accepts, samples += o.samples;
-    staleSteps += o.staleSteps, splatWeight += o.splatWeight;
+    staleSteps += o.staleSteps, splatWeight += o.splatWeight, splats += o.splats;
     normAccum += o.normAccum, normSamples += o.normSamples;
     misWeightMin = std::min(misWeightMin, o.misWeightMin);
     misWeightMax = std::max(misWeightMax, o.misWeightMax);

@@ -42,8 +42,10 @@ struct ChainConfig {
   // alike on door-ajar (issue 10).
   float targetAcceptance = 0.5f;
   float minSize = 1e-4f, maxSize = 0.5f, initialSize = 0.1f;
-  bool lazySplat = false;  // accumulate a state's expected-value weight, splat when it leaves
-  int burnIn = 0;          // per chain per iteration: updates that neither splat nor count
+  // Accumulate a state's expected-value weight and splat it when the state leaves (method.md
+  // §3.2's lazy form): one splat per update instead of two, the same sums up to rounding.
+  bool lazySplat = false;
+  int burnIn = 0;  // per chain per iteration: updates that neither splat nor count
   // Every proposal a fresh uniform u (mutation size ∞: v ± ξ mod 1 is uniform): turns each
   // chain into an independence sampler, the check that the machinery reduces to plain Monte
   // Carlo (style.md, after Mitsuba and pbrt-v4).
@@ -222,7 +224,10 @@ class ReplicaSet {
     const double w = chainMisWeight(*mis_, s.T, c);
     counters_->chain[c].recordMisWeight(w);
     const double wd = densityMis_->samples[c] > 0.0 ? chainMisWeight(*densityMis_, s.T, c) : 0.0;
-    if (w > 0.0 || wd > 0.0) e.splat(s.record, c, weight * w / s.T.t[c], weight * wd / s.T.t[c]);
+    if (w > 0.0 || wd > 0.0) {
+      ++counters_->chain[c].splats;
+      e.splat(s.record, c, weight * w / s.T.t[c], weight * wd / s.T.t[c]);
+    }
   }
 
   void flush(Evaluator& e, int c) {
@@ -275,12 +280,13 @@ class ReplicaSet {
     // a = min(1, T(Y)/T(X)), and a = 0 without any division when T(Y) = 0 (method.md §3.2).
     const double a = ty.t[c] > 0.0 ? std::min(1.0, ty.t[c] / x.T.t[c]) : 0.0;
     const bool counts = countsThisUpdate(c);
+    const bool lazy = config_.lazySplat;
     if (counts) {
       ++k.samples;
-      splat(e, c, proposal_, a);
-      if (config_.lazySplat) {
+      if (lazy) {
         x.pendingWeight += 1.0 - a;
       } else {
+        splat(e, c, proposal_, a);
         splat(e, c, x, 1.0 - a);
       }
     }
@@ -288,9 +294,13 @@ class ReplicaSet {
     const bool accepted = a > 0.0 && rng_.uniformDouble() < a;
     if (accepted) {
       ++k.accepts;
-      if (config_.lazySplat) flush(e, c);
+      if (lazy) flush(e, c);  // X leaves with every weight it gathered
       acceptProposal(c);
+      // Lazy: Y's own weight a travels with it as the new state's first pending weight, so
+      // every update costs one splat (of whichever of X and Y leaves), not two.
+      if (lazy && counts) x.pendingWeight = a;
     } else {
+      if (lazy && counts) splat(e, c, proposal_, a);  // Y is dropped: its weight now
       x.u.reject();
     }
     if (!config_.independentProposals) size_[c].record(accepted);
