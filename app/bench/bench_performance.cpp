@@ -234,8 +234,32 @@ void measureScene(const PerformanceOptions& o, const fs::path& path,
                     0,
                     0,
                     {}});
+    const LightPassTotals& lp = m.lightPass;
+    if (lp.paths > 0)
+      for (const auto& [unit, count] :
+           {std::pair{"light_paths", lp.paths}, std::pair{"rays", lp.rays}})
+        rows.push_back({PerformanceKind::LightPass,
+                        name,
+                        m.probe.method,
+                        m.probe.threads,
+                        o.width,
+                        o.height,
+                        t.steps,
+                        count,
+                        unit,
+                        lp.wallSeconds,
+                        0.0,
+                        0,
+                        lp.deposits,
+                        {}});
     note(o, name + " " + m.probe.method + " " + std::to_string(m.probe.threads) +
-                " thread(s): " + fixed("%.3g", t.perWallSecond() * 1e-6) + " Mpaths/s");
+                " thread(s): " + fixed("%.3g", t.perWallSecond() * 1e-6) + " Mpaths/s" +
+                (lp.wallSeconds > 0.0
+                     ? ", light pass " + fixed("%.3g", double(lp.paths) / lp.wallSeconds * 1e-6) +
+                           " Mpaths/s, " + fixed("%.2f", double(lp.rays) / double(lp.paths)) +
+                           " rays and " + fixed("%.2f", double(lp.deposits) / double(lp.paths)) +
+                           " deposits per path"
+                     : std::string()));
   }
 }
 

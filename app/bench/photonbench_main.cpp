@@ -2,11 +2,13 @@
 // method, per scene and thread count. All methods and thread counts of a scene run interleaved
 // iteration by iteration (renderer/bench/throughput_probe.h), so that load from the other core
 // hits all alike. The cost ratio compares a method's iteration with a uniform SPPM iteration at
-// the same thread count that traces the same number of light paths.
+// the same thread count that traces the same number of light paths; "lp" columns are the light
+// passes alone (no camera pass, grid or film), with their rays and deposits per path.
 #include <CLI/CLI.hpp>
 
 #include "../cli_support.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -38,8 +40,9 @@ int main(int argc, char** argv) {
     if (t < 1 || t > 1024) return failWith("quartet-photonbench", "--threads must be in 1..1024");
   base.width = base.height = size;
   try {
-    std::printf("%-32s %-16s %3s %12s %10s %10s %12s %10s %10s\n", "scene", "method", "thr",
-                "paths/iter", "s/iter", "cpu s/iter", "Mpaths/s", "per-path", "vs 1st thr");
+    std::printf("%-32s %-16s %3s %12s %10s %10s %12s %10s %10s %12s %9s %9s\n", "scene", "method",
+                "thr", "paths/iter", "s/iter", "cpu s/iter", "Mpaths/s", "per-path", "vs 1st thr",
+                "lp Mpaths/s", "rays/path", "dep/path");
     for (const std::string& path : scenes) {
       const Scene scene = loadGltfScene(path);
       const EmbreeBvh bvh(scene);
@@ -62,9 +65,15 @@ int main(int argc, char** argv) {
         const auto sppm = sppmPerPath.find(r.probe.threads);
         const double perPath =
             sppm != sppmPerPath.end() ? (t.wallSeconds / t.count) / sppm->second : 0.0;
-        std::printf("%-32s %-16s %3d %12.0f %10.3f %10.3f %12.3f %10.2f %10.2f\n", path.c_str(),
-                    r.probe.method.c_str(), r.probe.threads, t.count / steps, t.wallSeconds / steps,
-                    t.cpuSeconds / steps, rate * 1e-6, perPath, rate / firstRate[r.probe.method]);
+        const LightPassTotals& lp = r.lightPass;
+        const double lpPaths = static_cast<double>(std::max<uint64_t>(lp.paths, 1));
+        std::printf(
+            "%-32s %-16s %3d %12.0f %10.3f %10.3f %12.3f %10.2f %10.2f %12.3f %9.2f %9.2f\n",
+            path.c_str(), r.probe.method.c_str(), r.probe.threads, t.count / steps,
+            t.wallSeconds / steps, t.cpuSeconds / steps, rate * 1e-6, perPath,
+            rate / firstRate[r.probe.method],
+            lp.wallSeconds > 0.0 ? double(lp.paths) / lp.wallSeconds * 1e-6 : 0.0,
+            double(lp.rays) / lpPaths, double(lp.deposits) / lpPaths);
       }
     }
   } catch (const std::exception& e) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 #include <set>
+#include <tuple>
 #include <utility>
 
 namespace quartet {
@@ -110,6 +111,63 @@ std::string throughputSection(const std::vector<const PerformanceRow*>& rows) {
           format("%.3g", r->wallSeconds) + " | " +
           format("%.3g", r->steps > 0 ? r->wallSeconds / static_cast<double>(r->steps) : 0.0) +
           " | " + millions(perWall(*r)) + " | " + millions(perCpu(*r)) + " | " + relative + " |\n";
+  }
+  return md;
+}
+
+// The light passes alone (PerformanceKind::LightPass), against uniform SPPM's light pass at the
+// same thread count and, per thread, against the raw Embree loop's rays per CPU-second on the
+// same scene (the Rays rows, one thread): how near a light pass runs to the traversal's rate.
+std::string lightPassSection(const std::vector<const PerformanceRow*>& rows,
+                             const std::vector<const PerformanceRow*>& rays) {
+  std::map<std::string, double> rawRate;
+  for (const PerformanceRow* r : rays)
+    if (r->method == "embree-raw") rawRate[r->scene] = perCpu(*r);
+  struct Side {
+    const PerformanceRow* paths = nullptr;
+    const PerformanceRow* rays = nullptr;
+  };
+  std::vector<std::tuple<std::string, std::string, int>> order;
+  std::map<std::tuple<std::string, std::string, int>, Side> sides;
+  for (const PerformanceRow* r : rows) {
+    const auto key = std::make_tuple(r->scene, r->method, r->threads);
+    if (!sides.count(key)) order.push_back(key);
+    (r->unit == "rays" ? sides[key].rays : sides[key].paths) = r;
+  }
+  std::map<std::pair<std::string, int>, const Side*> sppm;
+  for (const auto& [key, side] : sides)
+    if (std::get<1>(key) == "sppm" && side.paths)
+      sppm[{std::get<0>(key), std::get<2>(key)}] = &side;
+  std::string md =
+      "\n### The light pass alone\n\nThe same iterations' light passes only (the chains, the "
+      "gather and the splats; no camera pass, grid or film). \"Paths/s vs sppm\" is a method's "
+      "light-pass paths per second over uniform SPPM's at the same thread count; its paths are "
+      "longer and deposit more (the rays and deposits per path say by how much). \"vs raw "
+      "Embree\" is the light pass's rays per second per thread over the raw loop's rays per "
+      "CPU-second on the same scene (Rays per second above).\n\n"
+      "| scene | method | threads | light-pass s | Mpaths/s | paths/s vs sppm | rays per path | "
+      "deposits per path | Mrays/s | vs raw Embree |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& key : order) {
+    const Side& s = sides[key];
+    if (!s.paths) continue;
+    const PerformanceRow& p = *s.paths;
+    const double paths = static_cast<double>(p.count);
+    std::string relative = "–";
+    if (const auto base = sppm.find({p.scene, p.threads});
+        base != sppm.end() && perWall(*base->second->paths) > 0.0)
+      relative = format("%.2f", perWall(p) / perWall(*base->second->paths));
+    std::string rayRate = "–", vsRaw = "–", perPath = "–";
+    if (s.rays && paths > 0.0) {
+      perPath = format("%.2f", static_cast<double>(s.rays->count) / paths);
+      rayRate = millions(perWall(*s.rays));
+      if (const auto raw = rawRate.find(p.scene); raw != rawRate.end() && raw->second > 0.0)
+        vsRaw = format("%.2f", perWall(*s.rays) / p.threads / raw->second);
+    }
+    md += "| " + p.scene + " | " + p.method + " | " + std::to_string(p.threads) + " | " +
+          format("%.3g", p.wallSeconds) + " | " + millions(perWall(p)) + " | " + relative + " | " +
+          perPath + " | " +
+          (paths > 0.0 ? format("%.2f", static_cast<double>(p.deposits) / paths) : "–") + " | " +
+          rayRate + " | " + vsRaw + " |\n";
   }
   return md;
 }
@@ -302,6 +360,8 @@ std::string formatPerformanceReport(const std::vector<PerformanceRow>& rows,
     md += raysSection(rays, c.rayBounces);
   if (const auto paths = ofKind(rows, PerformanceKind::Throughput); !paths.empty()) {
     md += throughputSection(paths);
+    if (const auto light = ofKind(rows, PerformanceKind::LightPass); !light.empty())
+      md += lightPassSection(light, ofKind(rows, PerformanceKind::Rays));
     md += scalingSection(paths);
   }
   if (const auto gather = ofKind(rows, PerformanceKind::Gather); !gather.empty())

@@ -35,6 +35,8 @@ const char* performanceKindName(PerformanceKind kind) {
       return "effect_on";
     case PerformanceKind::EffectOff:
       return "effect_off";
+    case PerformanceKind::LightPass:
+      return "light_pass";
   }
   return "?";
 }
@@ -61,7 +63,8 @@ T parseNumber(const std::string& field, const char* column, const std::string& w
 PerformanceKind parseKind(const std::string& field, const std::string& where) {
   for (PerformanceKind k :
        {PerformanceKind::Rays, PerformanceKind::Throughput, PerformanceKind::Memory,
-        PerformanceKind::Gather, PerformanceKind::EffectOn, PerformanceKind::EffectOff})
+        PerformanceKind::Gather, PerformanceKind::EffectOn, PerformanceKind::EffectOff,
+        PerformanceKind::LightPass})
     if (field == performanceKindName(k)) return k;
   throw std::runtime_error(where + ": unknown kind '" + field + "'");
 }

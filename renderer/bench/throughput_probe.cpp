@@ -153,23 +153,47 @@ RayThroughput measureRayThroughput(const Scene& scene, const EmbreeBvh& bvh, con
   return RayThroughput{t[0], t[1], t[2]};
 }
 
-std::vector<ProbeTiming> measureSceneThroughput(const RunSettings& base,
-                                                const std::vector<SceneProbe>& probes,
-                                                const InterleaveBudget& budget) {
+namespace {
+
+// interleave() with each photon side's light-pass totals over its timed steps (the first call
+// of a side is interleave's untimed warm-up).
+std::vector<ProbeTiming> interleaveRuns(const RunSettings& base,
+                                        const std::vector<SceneProbe>& probes,
+                                        const InterleaveBudget& budget,
+                                        std::vector<LightPassTotals>* lightPasses) {
   std::vector<std::unique_ptr<ProgressiveRun>> runs;
   std::vector<Side> sides;
-  for (const SceneProbe& p : probes) {
+  lightPasses->assign(probes.size(), {});
+  for (std::size_t k = 0; k < probes.size(); ++k) {
+    const SceneProbe& p = probes[k];
     RunSettings s = base;
     s.method = p.probe.method;
     s.threads = p.probe.threads;
     runs.push_back(std::make_unique<ProgressiveRun>(*p.scene, *p.bvh, *p.camera, s));
-    sides.push_back([run = runs.back().get()] {
+    sides.push_back([run = runs.back().get(), totals = &(*lightPasses)[k], warm = true]() mutable {
       const uint64_t before = run->paths();
       run->step();
+      if (const PhotonIntegrator* photons = run->photonIntegrator(); photons && !warm) {
+        const PhotonStats& st = photons->stats();
+        totals->wallSeconds += st.phaseIteration.lightPass;
+        totals->paths += run->paths() - before;
+        totals->rays += st.lastIterationLightPassRays;
+        totals->deposits += st.lastIterationDeposits;
+      }
+      warm = false;
       return run->paths() - before;
     });
   }
   return interleave(sides, budget);
+}
+
+}  // namespace
+
+std::vector<ProbeTiming> measureSceneThroughput(const RunSettings& base,
+                                                const std::vector<SceneProbe>& probes,
+                                                const InterleaveBudget& budget) {
+  std::vector<LightPassTotals> lightPasses;
+  return interleaveRuns(base, probes, budget, &lightPasses);
 }
 
 std::vector<MethodThroughput> measureMethodThroughput(const Scene& scene, const EmbreeBvh& bvh,
@@ -178,9 +202,10 @@ std::vector<MethodThroughput> measureMethodThroughput(const Scene& scene, const 
                                                       const InterleaveBudget& budget) {
   std::vector<SceneProbe> sides;
   for (const MethodProbe& p : probes) sides.push_back({&scene, &bvh, &camera, p});
-  const std::vector<ProbeTiming> t = measureSceneThroughput(base, sides, budget);
+  std::vector<LightPassTotals> lightPasses;
+  const std::vector<ProbeTiming> t = interleaveRuns(base, sides, budget, &lightPasses);
   std::vector<MethodThroughput> out;
-  for (std::size_t k = 0; k < probes.size(); ++k) out.push_back({probes[k], t[k]});
+  for (std::size_t k = 0; k < probes.size(); ++k) out.push_back({probes[k], t[k], lightPasses[k]});
   return out;
 }
 

@@ -59,10 +59,18 @@ struct MethodProbe {
   int threads = 1;
 };
 
+// A photon method's light passes alone over the timed iterations (PhotonStats' phase timer and
+// counters): what a light sub-path costs without the camera pass, grid and film around it.
+struct LightPassTotals {
+  uint64_t paths = 0, rays = 0, deposits = 0;
+  double wallSeconds = 0.0;
+};
+
 // count: light sub-paths of a photon method, camera paths (samples) of the path tracer.
 struct MethodThroughput {
   MethodProbe probe;
   ProbeTiming timing;
+  LightPassTotals lightPass;  // photon methods only
 };
 
 // Every probe renders with `base` but its own method and thread count; all are alive at once

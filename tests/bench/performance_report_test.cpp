@@ -159,6 +159,46 @@ TEST(PerformanceReport, EffectCostIsTheRateWithoutOverTheRateWith) {
 // The growth column: (cost per path ÷ the smallest size's) ÷ (deposits per path ÷ the
 // smallest size's). 128²: 2 µs, 6 deposits; 1024²: 16 µs, 48 deposits → 8 ÷ 8 = 1.00; 512²:
 // 12 µs, 24 deposits → 6 ÷ 4 = 1.50.
+// The light pass alone: paths per second against sppm's at the same thread count, rays and
+// deposits per path, and rays per second per thread against the raw loop's per CPU-second.
+TEST(PerformanceReport, LightPassRatesComeFromTheLightPassRows) {
+  auto lightPass = [](const std::string& method, int threads, const char* unit, uint64_t count,
+                      double wall, uint64_t deposits) {
+    return PerformanceRow{PerformanceKind::LightPass,
+                          "box",
+                          method,
+                          threads,
+                          64,
+                          64,
+                          10,
+                          count,
+                          unit,
+                          wall,
+                          0.0,
+                          0,
+                          deposits,
+                          {}};
+  };
+  const std::vector<PerformanceRow> rows{
+      rays("embree-raw", 8000000, 1.0, 1.0),  // 8 Mrays per CPU-second
+      paths("sppm", 2, 1000000, 1.0),
+      paths("fourchain", 2, 1000000, 2.0),
+      lightPass("sppm", 2, "light_paths", 1000000, 0.5, 3000000),
+      lightPass("sppm", 2, "rays", 3000000, 0.5, 3000000),
+      lightPass("fourchain", 2, "light_paths", 1000000, 1.25, 6000000),
+      lightPass("fourchain", 2, "rays", 4000000, 1.25, 6000000),
+  };
+  PerformanceContext c;
+  const std::string md = formatPerformanceReport(rows, c);
+  EXPECT_TRUE(contains(md, "### The light pass alone")) << md;
+  // sppm: 2 Mpaths/s, 3 rays and 3 deposits per path, 6 Mrays/s = 3 per thread = 0.38 of raw.
+  EXPECT_TRUE(contains(md, "| box | sppm | 2 | 0.5 | 2 | 1.00 | 3.00 | 3.00 | 6 | 0.38 |")) << md;
+  // fourchain: 0.8 Mpaths/s = 0.40 of sppm's, 4 rays and 6 deposits per path, 3.2 Mrays/s.
+  EXPECT_TRUE(
+      contains(md, "| box | fourchain | 2 | 1.25 | 0.8 | 0.40 | 4.00 | 6.00 | 3.2 | 0.20 |"))
+      << md;
+}
+
 TEST(PerformanceReport, GatherGrowthIsCostGrowthOverDepositGrowth) {
   const std::string md =
       formatPerformanceReport({gather(128, 1000, 6000, 0.002), gather(512, 1000, 24000, 0.012),

@@ -93,6 +93,20 @@ std::vector<PerformanceRow> sampleRows() {
        0.9, 0.85, 0, 0, "alpha-mask"},
       {PerformanceKind::EffectOff, "blender-materials", "pt", 1, 128, 128, 3, 52000, "camera_paths",
        0.9, 0.88, 0, 0, "alpha-mask"},
+      {PerformanceKind::LightPass,
+       "door-ajar",
+       "fourchain",
+       2,
+       128,
+       128,
+       12,
+       1200000,
+       "rays",
+       0.75,
+       0.0,
+       0,
+       5400000,
+       {}},
   };
 }
 
