@@ -17,25 +17,33 @@ int main(int argc, char** argv) {
                  "reference: --box 2)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
+  bool boxReference = false;
+  app.add_flag("--box-reference", boxReference,
+               "filter REFERENCE by the same box: the two compared at a coarser scale, where noise "
+               "averages out and a bias between them stays (a reference's bias check)");
   CLI11_PARSE(app, argc, argv);
   try {
-    quartet::Image image = quartet::readExr(imagePath);
-    if (box > 1) {
-      if (image.width % box || image.height % box) {
+    // Box-filters img by box x box pixels in place (its size a multiple of box).
+    auto boxFilter = [box](quartet::Image& img, const std::string& path) {
+      if (img.width % box || img.height % box) {
         std::fprintf(stderr, "quartet-compare: %s is %dx%d, not a multiple of --box %d\n",
-                     imagePath.c_str(), image.width, image.height, box);
-        return 2;
+                     path.c_str(), img.width, img.height, box);
+        return false;
       }
-      quartet::Image small{image.width / box, image.height / box, {}};
+      quartet::Image small{img.width / box, img.height / box, {}};
       small.rgb.assign(size_t(small.width) * small.height * 3, 0.f);
-      for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x)
+      for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x)
           for (int c = 0; c < 3; ++c)
             small.rgb[(size_t(y / box) * small.width + x / box) * 3 + c] +=
-                image.rgb[(size_t(y) * image.width + x) * 3 + c] / float(box * box);
-      image = std::move(small);
-    }
-    const quartet::Image reference = quartet::readExr(referencePath);
+                img.rgb[(size_t(y) * img.width + x) * 3 + c] / float(box * box);
+      img = std::move(small);
+      return true;
+    };
+    quartet::Image image = quartet::readExr(imagePath);
+    if (box > 1 && !boxFilter(image, imagePath)) return 2;
+    quartet::Image reference = quartet::readExr(referencePath);
+    if (box > 1 && boxReference && !boxFilter(reference, referencePath)) return 2;
     if (image.width != reference.width || image.height != reference.height) {
       std::fprintf(stderr, "quartet-compare: %s is %dx%d but %s is %dx%d\n", imagePath.c_str(),
                    image.width, image.height, referencePath.c_str(), reference.width,

@@ -1,6 +1,7 @@
-// quartet-reference SCENE --method pt|sppm (--spp N | --iterations N) --width W --height H --out
-// DIR Renders SCENE twice with independent seeds, writes DIR/NAME.exr (the mean of the two halves),
-// DIR/NAME.png (a tone-mapped preview) and DIR/NAME.json (provenance and the error estimate).
+// quartet-reference SCENE --method pt|sppm|rapt (--spp N | --iterations N) --width W --height H
+// --out DIR Renders SCENE twice with independent seeds, writes DIR/NAME.exr (the mean of the two
+// halves), DIR/NAME.png (a tone-mapped preview) and DIR/NAME.json (provenance and the error
+// estimate).
 //
 // Error estimate: with halves a = t + e1, b = t + e2, e1 and e2 independent, zero-mean, of equal
 // variance s², E[(a − b)²] = 2 s² and the mean m = (a + b) / 2 has E[(m − t)²] = s² / 2, so
@@ -82,12 +83,15 @@ int main(int argc, char** argv) {
       "quartet-reference: a reference image as the mean of two independent halves, with the\n"
       "relMSE left in it estimated from their difference (written to DIR/NAME.json)."};
   app.add_option("scene", o.scene, "glTF scene")->required();
-  app.add_option("--method", o.method, "pt (path tracer) or sppm (uniform SPPM, for caustics)")
-      ->check(CLI::IsMember({"pt", "sppm"}))
+  app.add_option("--method", o.method,
+                 "pt (path tracer), sppm (uniform SPPM, for caustics) or rapt (visibility chain, "
+                 "for light that reaches the camera through a gap)")
+      ->check(CLI::IsMember({"pt", "sppm", "rapt"}))
       ->capture_default_str();
   app.add_option("--spp", o.spp, "samples per pixel per half (pt)");
-  app.add_option("--iterations", o.iterations, "iterations per half (sppm)");
-  app.add_option("--photons", o.photons, "light paths per iteration (sppm)")->capture_default_str();
+  app.add_option("--iterations", o.iterations, "iterations per half (sppm, rapt)");
+  app.add_option("--photons", o.photons, "light paths per iteration (sppm, rapt)")
+      ->capture_default_str();
   app.add_option("--width", o.width)->check(CLI::Range(1, 4096))->capture_default_str();
   app.add_option("--height", o.height)->check(CLI::Range(1, 4096))->capture_default_str();
   app.add_option("--max-depth", o.maxDepth)->check(CLI::Range(1, 1024))->capture_default_str();
@@ -96,8 +100,9 @@ int main(int argc, char** argv) {
   addEnvironmentOptions(app, o.environment);
   app.add_flag("--overwrite", o.overwrite, "replace an existing reference");
   if (auto code = parseCommandLine(app, argc, argv, "quartet-reference")) return *code;
-  if ((o.method == "pt") != (o.spp > 0) || (o.method == "sppm") != (o.iterations > 0))
-    return failWith("quartet-reference", "pt takes --spp N, sppm takes --iterations N (N > 0)");
+  if ((o.method == "pt") != (o.spp > 0) || (o.method != "pt") != (o.iterations > 0))
+    return failWith("quartet-reference",
+                    "pt takes --spp N, sppm and rapt take --iterations N (N > 0)");
 
   try {
     const std::string name = std::filesystem::path(o.scene).stem().string();
