@@ -16,11 +16,12 @@ mkdir -p "$out"
 
 # scene: method and per-half budget. The path tracer where it converges; uniform SPPM with many
 # photons where a caustic seen through diffuse bounces (caustic-glass) leaves the path tracer
-# with fireflies it cannot average away in the time.
+# with fireflies it cannot average away in the time; RAPT where light comes through a gap
+# (door-ajar: the path tracer's 2 x 8000 spp left relMSE 0.006, README.head.md has the checks).
 declare -A budget=(
   [cornell-box]="--method pt --spp 8000"
   [cornell-spheres]="--method pt --spp 4000"
-  [door-ajar]="--method pt --spp 8000"
+  [door-ajar]="--method rapt --iterations 4000 --photons 100000"
   [caustic-glass]="--method sppm --iterations 100 --photons 1000000"
   [furnace]="--method pt --spp 512 --max-depth 64"
 )

@@ -43,7 +43,7 @@ TEST(References, EveryShippedSceneHasAFiniteReferenceWithProvenance) {
     const nlohmann::json j = quartet::readJson(fs::path(base) += ".json");
     EXPECT_EQ(j.at("scene").get<std::string>(), name + ".gltf");
     const std::string method = j.at("method").get<std::string>();
-    EXPECT_TRUE(method == "pt" || method == "sppm") << method;
+    EXPECT_TRUE(method == "pt" || method == "sppm" || method == "rapt") << method;
     EXPECT_EQ(j.at("droppedNonFinite").get<uint64_t>(), 0u);
     // The mean the provenance records is the image's (float sums vs double: 1e-5 relative).
     EXPECT_NEAR(j.at("meanValue").get<double>(), meanValue(image), 1e-5 * meanValue(image) + 1e-9);
@@ -52,6 +52,21 @@ TEST(References, EveryShippedSceneHasAFiniteReferenceWithProvenance) {
     EXPECT_TRUE(std::isfinite(estimated) && estimated < 0.01) << estimated;
     EXPECT_NEAR(estimated, j.at("relMseBetweenHalves").get<double>() / 4.0, 1e-12);
   }
+}
+
+// door-ajar's reference is RAPT's (README.head.md): tight enough to judge 60-s runs (issue 22:
+// ≤ 0.0006), and its mean must agree with the unbiased path tracer's (door-ajar.pt.exr, kept for
+// this). The path tracer's per-pixel relMSE 0.006 gives its mean a relative sigma of about
+// sqrt(0.006) / 128 = 6e-4; the RAPT reference carries the light beyond 16 bounces that the
+// path tracer's lacks, measured +0.8%. So the difference must lie in (0, 2%): a photon
+// reference biased by a wrong kernel or normalization by more than a percent fails.
+TEST(References, DoorAjarReferenceIsTightAndAgreesWithThePathTracer) {
+  const nlohmann::json j = quartet::readJson(kAssets / "references" / "door-ajar.json");
+  EXPECT_LE(j.at("estimatedRelMse").get<double>(), 0.0006);
+  const double rapt = meanValue(quartet::readExr(kAssets / "references" / "door-ajar.exr"));
+  const double pt = meanValue(quartet::readExr(kAssets / "references" / "door-ajar.pt.exr"));
+  EXPECT_GT(rapt / pt - 1.0, 0.0);
+  EXPECT_LT(rapt / pt - 1.0, 0.02);
 }
 
 // The furnace's exact radiance is 2 everywhere (rho 0.5, Le 1). Its estimated per-pixel relMSE
