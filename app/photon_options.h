@@ -44,9 +44,9 @@ inline void addPhotonOptions(CLI::App& app, PhotonSettings& p, PhotonWords& word
       ->capture_default_str();
   app.add_option("--mis", words.mis,
                  "chain MIS heuristic: power or balance (default: the method's)");
-  app.add_flag(
-      "--lazy-splat", p.lazySplat,
-      "splat a state's expected-value weight when it leaves (default: eager, seed Alg. 2)");
+  app.add_flag("--lazy-splat,!--eager-splat", p.lazySplat,
+               "splat a state's expected-value weights once, when it leaves (the default: the "
+               "same sums as --eager-splat's two splats per update, seed Alg. 2, up to rounding)");
   app.add_option("--burn-in", p.burnIn,
                  "per chain per iteration: updates that neither splat nor count")
       ->capture_default_str();

@@ -75,8 +75,12 @@ class PhotonEvaluator {
 
   explicit PhotonEvaluator(size_t pixels) : log_(pixels) {}
 
-  void beginIteration(const PhotonPassContext* ctx) {
+  // `iteration` restarts the record keys (splat), so they follow this iteration's own sequence
+  // of paths: the radius probe borrows evaluators by thread slot, whichever thread ran which of
+  // its streams, and must not leave its count in the keys.
+  void beginIteration(const PhotonPassContext* ctx, uint64_t iteration = 0) {
     ctx_ = ctx;
+    halfCounter_ = iteration << 40;
     log_.clear();
     counters_ = {};
   }

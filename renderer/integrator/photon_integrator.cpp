@@ -513,7 +513,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   m.acc.clear(m.arena);
   forEachStream(m.arena, unitCount, [&](int u) {
     ReplicaUnit& k = *m.units[u];
-    k.evaluator.beginIteration(&ctx);
+    k.evaluator.beginIteration(&ctx, m.iteration);
     k.evaluator.setCountingPhotons(false);
     k.counters = {};
     k.seedSums = {};

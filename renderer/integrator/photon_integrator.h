@@ -52,7 +52,10 @@ struct PhotonSettings {
   float targetAcceptance = 0.5f;
   float minMutation = 1e-4f, maxMutation = 0.5f, initialMutation = 0.1f;
   std::optional<MisHeuristic> mis;  // default: the method's
-  bool lazySplat = false;
+  // Lazy splatting (mcmc/replica_set.h): the same sums as seed Alg. 2's eager splats up to
+  // rounding, one splat per update instead of two; measured 11% off fourchain's light pass on
+  // glass-mirror-room (11.7 deposits per path), within ±2% on the shipped scenes.
+  bool lazySplat = true;
   int burnIn = 0;
   bool independentProposals = false;  // chains as independence samplers (a test switch)
   int exchangeInterval = 1;           // replica exchanges every this many rounds (seed: 1)

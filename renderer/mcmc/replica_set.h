@@ -44,7 +44,8 @@ struct ChainConfig {
   float minSize = 1e-4f, maxSize = 0.5f, initialSize = 0.1f;
   // Accumulate a state's expected-value weight and splat it when the state leaves (method.md
   // §3.2's lazy form): one splat per update instead of two, the same sums up to rounding.
-  bool lazySplat = false;
+  // The default, as PhotonSettings'; false is seed Alg. 2 as written.
+  bool lazySplat = true;
   int burnIn = 0;  // per chain per iteration: updates that neither splat nor count
   // Every proposal a fresh uniform u (mutation size ∞: v ± ξ mod 1 is uniform): turns each
   // chain into an independence sampler, the check that the machinery reduces to plain Monte

@@ -204,6 +204,7 @@ TEST(ReplicaSet, DensityEstimateIsUnbiasedWhicheverChainsRun) {
 
 TEST(ReplicaSet, EagerAndLazySplattingAgree) {
   ChainConfig eager, lazy;
+  eager.lazySplat = false;
   lazy.lazySplat = true;
   Spread a = overRuns(30, [&](int i) { return runOnce(eager, 900 + i, 4000).estimate; });
   Spread b = overRuns(30, [&](int i) { return runOnce(lazy, 900 + i, 4000).estimate; });
