@@ -220,38 +220,37 @@ void measureScene(const PerformanceOptions& o, const fs::path& path,
   for (const MethodThroughput& m :
        measureMethodThroughput(scene, bvh, camera, base, probes, share(seconds * 2.0 / 3.0))) {
     const ProbeTiming& t = m.timing;
-    rows.push_back({PerformanceKind::Throughput,
-                    name,
-                    m.probe.method,
-                    m.probe.threads,
-                    o.width,
-                    o.height,
-                    t.steps,
-                    t.count,
-                    m.probe.method == "pt" ? "camera_paths" : "light_paths",
-                    t.wallSeconds,
-                    t.cpuSeconds,
-                    0,
-                    0,
-                    {}});
+    // One row of this side's iterations: kind, count, unit, seconds, deposits.
+    auto sideRow = [&](PerformanceKind kind, uint64_t count, std::string unit, double wall,
+                       double cpu, uint64_t deposits) {
+      rows.push_back({kind,
+                      name,
+                      m.probe.method,
+                      m.probe.threads,
+                      o.width,
+                      o.height,
+                      t.steps,
+                      count,
+                      std::move(unit),
+                      wall,
+                      cpu,
+                      0,
+                      deposits,
+                      {}});
+    };
+    sideRow(PerformanceKind::Throughput, t.count,
+            m.probe.method == "pt" ? "camera_paths" : "light_paths", t.wallSeconds, t.cpuSeconds,
+            0);
     const LightPassTotals& lp = m.lightPass;
-    if (lp.paths > 0)
-      for (const auto& [unit, count] :
-           {std::pair{"light_paths", lp.paths}, std::pair{"rays", lp.rays}})
-        rows.push_back({PerformanceKind::LightPass,
-                        name,
-                        m.probe.method,
-                        m.probe.threads,
-                        o.width,
-                        o.height,
-                        t.steps,
-                        count,
-                        unit,
-                        lp.wallSeconds,
-                        0.0,
-                        0,
-                        lp.deposits,
-                        {}});
+    if (lp.paths > 0) {
+      sideRow(PerformanceKind::LightPass, lp.paths, "light_paths", lp.wallSeconds, 0.0,
+              lp.deposits);
+      sideRow(PerformanceKind::LightPass, lp.rays, "rays", lp.wallSeconds, 0.0, lp.deposits);
+    }
+    for (int c = 0; c < kCostComponents; ++c)
+      if (m.costs[c] > 0)
+        sideRow(PerformanceKind::Cost, m.costs[c], costComponentName(static_cast<CostComponent>(c)),
+                0.0, 0.0, 0);
     note(o, name + " " + m.probe.method + " " + std::to_string(m.probe.threads) +
                 " thread(s): " + fixed("%.3g", t.perWallSecond() * 1e-6) + " Mpaths/s" +
                 (lp.wallSeconds > 0.0

@@ -1,5 +1,7 @@
 #include "bench/performance_report.h"
 
+#include "metrics/cost_profile.h"
+
 #include <cmath>
 
 #include <algorithm>
@@ -168,6 +170,69 @@ std::string lightPassSection(const std::vector<const PerformanceRow*>& rows,
           perPath + " | " +
           (paths > 0.0 ? format("%.2f", static_cast<double>(p.deposits) / paths) : "–") + " | " +
           rayRate + " | " + vsRaw + " |\n";
+  }
+  return md;
+}
+
+// The cost table (PerformanceKind::Cost): CPU µs per light path of each component, its share of
+// the samples times the CPU seconds of the same iterations (the throughput rows, which also give
+// the paths).
+std::string costSection(const std::vector<const PerformanceRow*>& costs,
+                        const std::vector<const PerformanceRow*>& throughput) {
+  using Key = std::tuple<std::string, std::string, int>;
+  std::map<Key, const PerformanceRow*> runs;
+  for (const PerformanceRow* r : throughput)
+    if (r->unit == "light_paths") runs[{r->scene, r->method, r->threads}] = r;
+  std::vector<Key> order;
+  std::map<Key, std::map<std::string, uint64_t>> samples;
+  for (const PerformanceRow* r : costs) {
+    const Key key{r->scene, r->method, r->threads};
+    if (!samples.count(key)) order.push_back(key);
+    samples[key][r->unit] += r->count;
+  }
+  std::vector<std::string> outside, inside;
+  // LightPass is a phase only: within it every sample takes its thread's mark.
+  for (int c = 0; c < kCostComponents; ++c)
+    if (c != static_cast<int>(CostComponent::LightPass))
+      (c < static_cast<int>(CostComponent::LightPass) ? outside : inside)
+          .push_back(costComponentName(static_cast<CostComponent>(c)));
+  std::string md =
+      "\n### Where a light path's time goes\n\nCPU µs per light path of each component over the "
+      "timed iterations above: CPU-time samples (SIGPROF) give each component's share of the "
+      "iterations' CPU seconds; the light pass's threads mark the component they are in with one "
+      "byte store (renderer/metrics/cost_profile.h). \"Outside\" is the camera pass, radius "
+      "probe, grid, importances, seeding and film update per light path; the rest is the light "
+      "pass (primary samples: fresh draws or mutations; gather: grid candidates, the hit test and "
+      "each deposit's contribution; targets: T_c and photon counts). A share of n samples is "
+      "good to about ±√n.\n\n| scene | method | threads | samples | outside |";
+  for (const std::string& c : inside) addCell(md, c);
+  md += " light pass |\n|---|---|---|---|---|";
+  for (size_t i = 0; i <= inside.size(); ++i) md += "---|";
+  md += "\n";
+  for (const Key& key : order) {
+    const auto run = runs.find(key);
+    if (run == runs.end() || run->second->count == 0) continue;
+    const std::map<std::string, uint64_t>& n = samples[key];
+    uint64_t total = 0;
+    for (const auto& [name, count] : n) total += count;
+    if (total == 0) continue;
+    const double usPerSample =
+        run->second->cpuSeconds * 1e6 / double(total) / double(run->second->count);
+    auto perPath = [&](uint64_t count) { return format("%.3f", double(count) * usPerSample); };
+    uint64_t out = 0, light = 0;
+    for (const std::string& c : outside)
+      if (const auto it = n.find(c); it != n.end()) out += it->second;
+    std::string row = "| " + std::get<0>(key) + " | " + std::get<1>(key) + " | " +
+                      std::to_string(std::get<2>(key)) + " | " + std::to_string(total) + " |";
+    addCell(row, perPath(out));
+    for (const std::string& c : inside) {
+      const auto it = n.find(c);
+      const uint64_t count = it != n.end() ? it->second : 0;
+      light += count;
+      addCell(row, perPath(count));
+    }
+    addCell(row, perPath(light));
+    md += row + "\n";
   }
   return md;
 }
@@ -360,8 +425,11 @@ std::string formatPerformanceReport(const std::vector<PerformanceRow>& rows,
     md += raysSection(rays, c.rayBounces);
   if (const auto paths = ofKind(rows, PerformanceKind::Throughput); !paths.empty()) {
     md += throughputSection(paths);
-    if (const auto light = ofKind(rows, PerformanceKind::LightPass); !light.empty())
+    if (const auto light = ofKind(rows, PerformanceKind::LightPass); !light.empty()) {
       md += lightPassSection(light, ofKind(rows, PerformanceKind::Rays));
+      if (const auto costs = ofKind(rows, PerformanceKind::Cost); !costs.empty())
+        md += costSection(costs, paths);
+    }
     md += scalingSection(paths);
   }
   if (const auto gather = ofKind(rows, PerformanceKind::Gather); !gather.empty())

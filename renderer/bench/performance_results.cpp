@@ -37,6 +37,8 @@ const char* performanceKindName(PerformanceKind kind) {
       return "effect_off";
     case PerformanceKind::LightPass:
       return "light_pass";
+    case PerformanceKind::Cost:
+      return "cost";
   }
   return "?";
 }
@@ -64,7 +66,7 @@ PerformanceKind parseKind(const std::string& field, const std::string& where) {
   for (PerformanceKind k :
        {PerformanceKind::Rays, PerformanceKind::Throughput, PerformanceKind::Memory,
         PerformanceKind::Gather, PerformanceKind::EffectOn, PerformanceKind::EffectOff,
-        PerformanceKind::LightPass})
+        PerformanceKind::LightPass, PerformanceKind::Cost})
     if (field == performanceKindName(k)) return k;
   throw std::runtime_error(where + ": unknown kind '" + field + "'");
 }

@@ -15,9 +15,21 @@ namespace quartet {
 // (issue 22: what a chain path costs against a uniform one), two rows per side: unit
 // "light_paths" (count = paths, deposits = their deposits) and unit "rays" (count = their
 // closest-hit rays), both with wallSeconds = the light passes' time.
+// Cost: the throughput rows' iterations' CPU-time samples of one component (metrics/
+// cost_profile.h), unit = its name (costComponentName), count = samples: phases outside the
+// light pass, and within it where the threads were. Shares of the throughput row's CPU seconds.
 // EffectOn / EffectOff: one method's paths on a scene that uses `effect` and on the same scene
 // with that effect stripped (issue 12: what each effect costs the scenes that call for it).
-enum class PerformanceKind { Rays, Throughput, Memory, Gather, EffectOn, EffectOff, LightPass };
+enum class PerformanceKind {
+  Rays,
+  Throughput,
+  Memory,
+  Gather,
+  EffectOn,
+  EffectOff,
+  LightPass,
+  Cost
+};
 
 struct PerformanceRow {
   PerformanceKind kind = PerformanceKind::Throughput;

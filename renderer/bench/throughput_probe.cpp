@@ -170,19 +170,23 @@ std::vector<ProbeTiming> interleaveRuns(const RunSettings& base,
     s.method = p.probe.method;
     s.threads = p.probe.threads;
     runs.push_back(std::make_unique<ProgressiveRun>(*p.scene, *p.bvh, *p.camera, s));
-    sides.push_back([run = runs.back().get(), totals = &(*lightPasses)[k], warm = true]() mutable {
-      const uint64_t before = run->paths();
-      run->step();
-      if (const PhotonIntegrator* photons = run->photonIntegrator(); photons && !warm) {
-        const PhotonStats& st = photons->stats();
-        totals->wallSeconds += st.phaseIteration.lightPass;
-        totals->paths += run->paths() - before;
-        totals->rays += st.lastIterationLightPassRays;
-        totals->deposits += st.lastIterationDeposits;
-      }
-      warm = false;
-      return run->paths() - before;
-    });
+    const int side = static_cast<int>(k);
+    sides.push_back(
+        [run = runs.back().get(), totals = &(*lightPasses)[k], warm = true, side]() mutable {
+          const uint64_t before = run->paths();
+          setCostSide(warm ? -1 : side);  // the warm-up is not timed, so not sampled either
+          run->step();
+          setCostSide(-1);
+          if (const PhotonIntegrator* photons = run->photonIntegrator(); photons && !warm) {
+            const PhotonStats& st = photons->stats();
+            totals->wallSeconds += st.phaseIteration.lightPass;
+            totals->paths += run->paths() - before;
+            totals->rays += st.lastIterationLightPassRays;
+            totals->deposits += st.lastIterationDeposits;
+          }
+          warm = false;
+          return run->paths() - before;
+        });
   }
   return interleave(sides, budget);
 }
@@ -203,9 +207,19 @@ std::vector<MethodThroughput> measureMethodThroughput(const Scene& scene, const 
   std::vector<SceneProbe> sides;
   for (const MethodProbe& p : probes) sides.push_back({&scene, &bvh, &camera, p});
   std::vector<LightPassTotals> lightPasses;
-  const std::vector<ProbeTiming> t = interleaveRuns(base, sides, budget, &lightPasses);
+  const bool sampled = sides.size() <= static_cast<std::size_t>(kCostSides) && startCostSampler();
+  std::vector<ProbeTiming> t;
+  try {
+    t = interleaveRuns(base, sides, budget, &lightPasses);
+  } catch (...) {
+    if (sampled) stopCostSampler();
+    throw;
+  }
+  if (sampled) stopCostSampler();
   std::vector<MethodThroughput> out;
-  for (std::size_t k = 0; k < probes.size(); ++k) out.push_back({probes[k], t[k], lightPasses[k]});
+  for (std::size_t k = 0; k < probes.size(); ++k)
+    out.push_back({probes[k], t[k], lightPasses[k],
+                   sampled ? costSamples(static_cast<int>(k)) : CostSamples{}});
   return out;
 }
 

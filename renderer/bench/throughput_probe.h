@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bench/progressive_run.h"
+#include "metrics/cost_profile.h"
 #include "scene/camera.h"
 #include "scene/embree_bvh.h"
 #include "scene/scene.h"
@@ -71,6 +72,11 @@ struct MethodThroughput {
   MethodProbe probe;
   ProbeTiming timing;
   LightPassTotals lightPass;  // photon methods only
+  // CPU-time samples of the timed iterations per component (metrics/cost_profile.h; shares of
+  // timing.cpuSeconds):
+  // phases, and within the light pass where each thread was. All zero if the sampler could not
+  // run (another one active, more than kCostSides sides).
+  CostSamples costs{};
 };
 
 // Every probe renders with `base` but its own method and thread count; all are alive at once

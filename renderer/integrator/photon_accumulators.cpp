@@ -1,5 +1,7 @@
 #include "integrator/photon_accumulators.h"
 
+#include "metrics/cost_profile.h"
+
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -94,6 +96,7 @@ void mergeDepositLogs(tbb::task_arena& arena, std::span<DepositLog* const> logs,
   if (logs.empty()) return;
   arena.execute([&] {
     tbb::parallel_for(size_t(0), kTargetBins, [&](size_t b) {
+      markCost(CostComponent::Merge);
       for (DepositLog* log : logs) {
         DepositLog::Bin& bin = log->bins_[b];
         for (const LoggedFlux& d : bin.flux) acc->phi[d.chain][d.pixel] += d.flux;

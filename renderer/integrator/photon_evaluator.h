@@ -117,6 +117,7 @@ class PhotonEvaluator {
         });
     counters_.vertices += 1 + length.hits;
     counters_.rays += length.rays;
+    markCost(CostComponent::Targets);
     if (counting_) countPhotons(*out, depositingVertices);
     ++counters_.paths;
     counters_.visiblePaths += visible;
@@ -143,6 +144,7 @@ class PhotonEvaluator {
   // five times no longer lands in both and makes them look alike), and eager and lazy
   // splatting put the same weight in the same half.
   void splat(const Record& r, int chain, double weight, double densityWeight) {
+    markCost(CostComponent::MisSplat);
     if (weight > 0.0) {
       LoggedFlux e{};
       e.chain = static_cast<uint32_t>(chain);

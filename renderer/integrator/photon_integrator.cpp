@@ -15,6 +15,7 @@
 #include "integrator/photon_evaluator.h"
 #include "mcmc/density_clusters.h"
 #include "mcmc/replica_set.h"
+#include "metrics/cost_profile.h"
 
 namespace quartet {
 namespace {
@@ -316,6 +317,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   if (m.acc.photons.size() != pixels) allocateSums();
 
   // 1. Camera pass (method.md §2.1).
+  markPhase(CostComponent::CameraPass);
   CameraPassSettings cs;
   cs.width = settings_.width;
   cs.height = settings_.height;
@@ -373,6 +375,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
         }
         return true;
       };
+      markPhase(CostComponent::RadiusProbe);
       ProbeBuffers buffers;
       buffers.grid = &m.grid;
       buffers.accumulators = &m.acc;
@@ -394,6 +397,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   phase.cameraPass = since(start);
 
   // 2. Range search over the points with their current radii.
+  markPhase(CostComponent::GridBuild);
   auto t = Clock::now();
   // r_j lives in the points' keys (float: the film keeps the double), which every loop below
   // reads for it.
@@ -403,6 +407,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   });
   m.grid.build(points_, m.arena);
   phase.gridBuild = since(t);
+  markPhase(CostComponent::Importances);
   t = Clock::now();
 
   // 3. Per-point importances (method.md §2.3, §3.1): I_2 = σ_S, I_3 = σ_S σ_D, each / its mean.
@@ -510,6 +515,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     needSeed |= method_->chains[c] && !(m.previousNorm[c] > 0.0);
   // Only the MCMC methods seed: one unit per thread (replicaUnitCount).
   const int candidatesPerUnit = (settings_.seedCandidates + unitCount - 1) / unitCount;
+  markPhase(CostComponent::Seeding);
   m.acc.clear(m.arena);
   forEachStream(m.arena, unitCount, [&](int u) {
     ReplicaUnit& k = *m.units[u];
@@ -609,6 +615,9 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
     k->evaluator.setCountingPhotons(true);
     k->replicas.beginPass(mis, densityMis, &k->counters);
   }
+  phase.chainSetup = since(t);
+  t = Clock::now();
+  markPhase(CostComponent::LightPass);
   const bool finished =
       m.runLightPass(settings_.photonsPerIteration, control, [&](double fraction) {
         if (since(lastProgress) < 0.5 * control->progressPeriod) return;
@@ -622,6 +631,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   }
   m.mergeLogs();  // the lazy splats finishPass flushed
   phase.lightPass = since(t);
+  markPhase(CostComponent::FilmUpdate);
   t = Clock::now();
 
   // 6. Normalizations from the pooled accumulators (seed Alg. 4, chainScales).
@@ -694,6 +704,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
   stats_.directSamples = cs.directSamples;
 
   // Statistics.
+  markPhase(CostComponent::Other);
   ++m.iteration;
   stats_.iterations = m.iteration;
   stats_.elapsedSeconds += since(start);
@@ -748,6 +759,7 @@ bool PhotonIntegrator::runIteration(const IterationControl* control) {
                  g.points ? double(g.insertions) / double(g.points) : 0.0, g.tableSize};
   stats_.phaseTotal.cameraPass += phase.cameraPass;
   stats_.phaseTotal.gridBuild += phase.gridBuild;
+  stats_.phaseTotal.chainSetup += phase.chainSetup;
   stats_.phaseTotal.lightPass += phase.lightPass;
   stats_.phaseTotal.filmUpdate += phase.filmUpdate;
   return true;

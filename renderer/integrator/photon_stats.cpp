@@ -46,6 +46,7 @@ nlohmann::json toJson(const PhotonStats& s) {
   auto phase = [](const PhaseSeconds& p) {
     return json{{"cameraPass", p.cameraPass},
                 {"gridBuild", p.gridBuild},
+                {"chainSetup", p.chainSetup},
                 {"lightPass", p.lightPass},
                 {"filmUpdate", p.filmUpdate}};
   };

@@ -37,8 +37,10 @@ struct ExchangeReport {
   uint64_t attemptsTotal = 0, acceptsTotal = 0;
 };
 
+// chainSetup: the per-point importances, D_uni's clusters, re-evaluating and seeding the chains,
+// between the grid and the light pass (which it was counted in before).
 struct PhaseSeconds {
-  double cameraPass = 0, gridBuild = 0, lightPass = 0, filmUpdate = 0;
+  double cameraPass = 0, gridBuild = 0, chainSetup = 0, lightPass = 0, filmUpdate = 0;
 };
 
 // The last iteration's hash grid (gather/hash_grid.h): what a slow gather is made of.

@@ -32,6 +32,7 @@
 #include "mcmc/chain_stats.h"
 #include "mcmc/primary_sample.h"
 #include "mcmc/targets.h"
+#include "metrics/cost_profile.h"
 
 namespace quartet {
 
@@ -172,6 +173,7 @@ class ReplicaSet {
       if (cancel && passRounds_ % kCancelPoll == 0 && cancel->load(std::memory_order_relaxed))
         return;
       ++passRounds_;
+      markCost(CostComponent::ChainStep);
       const bool exchanges =
           ++round_ % static_cast<uint64_t>(std::max(1, config_.exchangeInterval)) == 0;
       stepUniform(e);  // seed Alg. 1 line 3
@@ -220,6 +222,7 @@ class ReplicaSet {
   bool countsThisUpdate(int c) { return ++updatesThisIteration_[c] > config_.burnIn; }
 
   void splat(Evaluator& e, int c, const State& s, double weight) {
+    markCost(CostComponent::MisSplat);
     if (!(weight > 0.0) || !(s.T.t[c] > 0.0)) return;
     counters_->chain[c].splatWeight += weight;
     const double w = chainMisWeight(*mis_, s.T, c);
@@ -256,6 +259,7 @@ class ReplicaSet {
 
   // Metropolis–Hastings update of chain c (seed Alg. 2). Returns whether it produced a sample.
   bool step(Evaluator& e, int c) {
+    markCost(CostComponent::ChainStep);
     State& x = states_[c];
     ChainCounters& k = counters_->chain[c];
     if (x.u.size() == 0 && !(x.T.t[c] > 0.0)) {
@@ -265,6 +269,7 @@ class ReplicaSet {
     const bool stale = !(x.T.t[c] > 0.0);
     x.u.beginProposal(config_.independentProposals ? kInfinity : size_[c].size);
     const TargetValues ty = e.evaluate(x.u, rng_, &proposal_.record);
+    markCost(CostComponent::ChainStep);
     ++traced_;
     proposal_.T = ty;
     if (stale) {
@@ -334,6 +339,7 @@ class ReplicaSet {
   // Burn-in suppresses splats only: the normalization keeps every valid update, so discarding
   // contributions cannot upset it (method.md §7.3).
   void accumulateNormalization(int c, int next) {
+    markCost(CostComponent::Exchange);
     const State& x = states_[c];
     if (!(x.T.t[c] > 0.0)) return;
     ChainCounters& k = counters_->chain[next];
@@ -347,6 +353,7 @@ class ReplicaSet {
   // the ratio's denominator is 0 there, and swapping would leave chain c stale in turn.
   // Returns whether chain n received chain c's state.
   bool exchange(Evaluator& e, int c, int n) {
+    markCost(CostComponent::Exchange);
     State& xc = states_[c];
     State& xn = states_[n];
     if (!(xn.T.t[n] > 0.0)) {

@@ -9,6 +9,7 @@
 
 #include "material/bsdf_world.h"
 #include "mcmc/primary_sample.h"
+#include "metrics/cost_profile.h"
 #include "scene/embree_bvh.h"
 #include "scene/light_sampler.h"
 
@@ -35,9 +36,11 @@ template <class OnVertex>
 LightSubpathLength traceLightSubpath(const Scene& scene, const EmbreeBvh& bvh, PrimarySample& u,
                                      Rng& rng, int maxDepth, OnVertex&& onVertex) {
   LightLeSample le;
+  markCost(CostComponent::PrimarySamples);
   const float uLight = u.get(0, rng);
   const vec2 uPos(u.get(1, rng), u.get(2, rng));
   const vec2 uDir(u.get(3, rng), u.get(4, rng));
+  markCost(CostComponent::Emission);
   if (!sampleLightLe(scene, uLight, uPos, uDir, &le) || isBlack(le.beta) || !isFinite(le.beta))
     return {};
   vec3 beta = le.beta;
@@ -50,20 +53,28 @@ LightSubpathLength traceLightSubpath(const Scene& scene, const EmbreeBvh& bvh, P
   for (int k = 1; k <= maxDepth; ++k) {
     RayHit rh;
     ++length.rays;
+    markCost(CostComponent::Trace);
     if (!bvh.intersect(ray, &rh)) break;
     ++length.hits;
+    markCost(CostComponent::SurfaceHit);
     const SurfaceHit hit = makeSurfaceHit(scene, ray, rh);
     if (absorption && medium) beta *= glm::exp(-medium->sigmaA() * rh.t);  // Beer–Lambert
     const vec3 wo = -ray.d;  // towards the light: Importance mode's "wo"
     const Material& m = scene.materials[hit.material];
+    markCost(CostComponent::Bsdf);
     const BsdfParams bsdf = resolveBsdf(m, scene.textures, hit.uv0, hit.uv1, hit.vertexColor);
-    if (!bsdfIsDeltaOnly(bsdf)) onVertex(LightVertex{&hit, wo, beta, k});
+    if (!bsdfIsDeltaOnly(bsdf)) {
+      markCost(CostComponent::Gather);
+      onVertex(LightVertex{&hit, wo, beta, k});
+    }
     if (k == maxDepth) break;
 
     const uint32_t base = kEmitterCoordinates + kBounceCoordinates * static_cast<uint32_t>(k - 1);
+    markCost(CostComponent::PrimarySamples);
     const float uLobe = u.get(base, rng);
     const vec2 uBsdf(u.get(base + 1, rng), u.get(base + 2, rng));
     const float uRoulette = u.get(base + 3, rng);
+    markCost(CostComponent::Bsdf);
     BsdfWorldSample bs;
     if (!bsdfSampleWorld(bsdf, hit, wo, uLobe, uBsdf, TransportMode::Importance, &bs)) break;
     const vec3 next = beta * bs.weight;

@@ -199,6 +199,29 @@ TEST(PerformanceReport, LightPassRatesComeFromTheLightPassRows) {
       << md;
 }
 
+// The cost table: CPU µs per light path = a component's share of the samples × the throughput
+// row's CPU seconds / its paths; phases outside the light pass summed into one column. Here
+// 2 CPU-s over 1e6 paths and 800 samples: 0.0025 µs per sample per path.
+TEST(PerformanceReport, CostTableIsSamplesPerLightPath) {
+  auto row = [](PerformanceKind kind, const std::string& unit, uint64_t count) {
+    return PerformanceRow{kind, "box", "fourchain", 1, 64, 64, 10, count, unit, 1.0, 0.0, 0, 0, {}};
+  };
+  const std::vector<PerformanceRow> rows{
+      paths("fourchain", 1, 1000000, 2.0),
+      row(PerformanceKind::LightPass, "light_paths", 1000000),
+      row(PerformanceKind::LightPass, "rays", 3000000),
+      row(PerformanceKind::Cost, "camera pass", 100),  // 0.1 µs per path
+      row(PerformanceKind::Cost, "film update", 50),   // + 0.05
+      row(PerformanceKind::Cost, "trace", 400),        // 0.4
+      row(PerformanceKind::Cost, "gather", 250),       // 0.25
+  };
+  const std::string md = formatPerformanceReport(rows, PerformanceContext{});
+  EXPECT_TRUE(contains(md, "### Where a light path's time goes")) << md;
+  EXPECT_TRUE(contains(md, "| box | fourchain | 1 | 800 | 0.375 | 0.000 | 0.000 | 1.000 |")) << md;
+  EXPECT_TRUE(contains(md, "| 0.625 |")) << md;
+  EXPECT_TRUE(contains(md, " 1.625 |\n")) << md;  // the light pass's total
+}
+
 TEST(PerformanceReport, GatherGrowthIsCostGrowthOverDepositGrowth) {
   const std::string md =
       formatPerformanceReport({gather(128, 1000, 6000, 0.002), gather(512, 1000, 24000, 0.012),
