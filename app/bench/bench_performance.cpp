@@ -246,11 +246,11 @@ void measureScene(const PerformanceOptions& o, const fs::path& path,
       sideRow(PerformanceKind::LightPass, lp.paths, "light_paths", lp.wallSeconds, 0.0,
               lp.deposits);
       sideRow(PerformanceKind::LightPass, lp.rays, "rays", lp.wallSeconds, 0.0, lp.deposits);
-    }
-    for (int c = 0; c < kCostComponents; ++c)
-      if (m.costs[c] > 0)
+      // Every component, sampled or not, so the file's shape does not depend on timing.
+      for (int c = 0; c < kCostComponents; ++c)
         sideRow(PerformanceKind::Cost, m.costs[c], costComponentName(static_cast<CostComponent>(c)),
                 0.0, 0.0, 0);
+    }
     note(o, name + " " + m.probe.method + " " + std::to_string(m.probe.threads) +
                 " thread(s): " + fixed("%.3g", t.perWallSecond() * 1e-6) + " Mpaths/s" +
                 (lp.wallSeconds > 0.0
