@@ -28,6 +28,10 @@ TEST(Defaults, PhotonSettingsAreTheMeasuredOnes) {
   EXPECT_FALSE(s.mis.has_value());
   EXPECT_EQ(s.clusterSpace, ClusterSpace::World);  // the paper's spatial D_uni clusters
   EXPECT_EQ(s.direct, DirectLight::NextEvent);
+  // Lazy splatting: the same sums as seed Alg. 2's eager form up to rounding, 11% off
+  // fourchain's light pass on glass-mirror-room; the chains' own default agrees.
+  EXPECT_TRUE(s.lazySplat);
+  EXPECT_EQ(ChainConfig{}.lazySplat, s.lazySplat);
 }
 
 // Balance for every method that splats more than one chain (fourchain: −15% relMSE against the
