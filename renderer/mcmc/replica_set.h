@@ -140,21 +140,12 @@ class ReplicaSet {
     }
   }
 
-  // Rounds of seed Algorithm 1 until `pathBudget` light paths have been traced (at least one
-  // round), with MIS context `mis` for the image and `densityMis` for the density estimate (its
-  // samples[c] = 0 for chains that do not feed D_uni); counts into `counters`. Returns the
-  // number of rounds run.
-  uint64_t run(Evaluator& e, uint64_t pathBudget, const ChainMisContext& mis,
-               const ChainMisContext& densityMis, ReplicaCounters* counters) {
-    beginPass(mis, densityMis, counters);
-    advance(e, pathBudget);
-    finishPass(e);
-    return passRounds_;
-  }
-
-  // run() in pieces, so a long light pass can stop for the viewer's running estimate or be
-  // cancelled (issue 11): beginPass, advance to growing cumulative budgets, finishPass. The
-  // pieces make exactly the rounds one run() to the last budget makes.
+  // One light pass: beginPass, advance to growing cumulative budgets, finishPass. Rounds of seed
+  // Algorithm 1 until the pass has traced the last budget's light paths (at least one round),
+  // with MIS context `mis` for the image and `densityMis` for the density estimate (its
+  // samples[c] = 0 for chains that do not feed D_uni), counted into `counters`. The pieces let a
+  // long pass stop for the viewer's running estimate or be cancelled, and make exactly the
+  // rounds one advance to the last budget makes.
   void beginPass(const ChainMisContext& mis, const ChainMisContext& densityMis,
                  ReplicaCounters* counters) {
     mis_ = &mis;

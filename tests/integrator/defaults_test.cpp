@@ -51,18 +51,15 @@ TEST(Defaults, UniformSampleReplacesTheMutationAsInTheSeedCode) {
   EXPECT_TRUE(ChainConfig{}.uniformReplacesMutation);
 }
 
-// One depth bound for every estimator, so they converge to the same image; the viewer's session
-// starts from the same photon settings as quartet-render.
+// One depth bound for every estimator, so they converge to the same image: three settings
+// structs that each carry their own default. The viewer's session holds a PhotonSettings, so its
+// photon defaults are PhotonSettings' by construction (compared field by field before, which
+// could not fail); what it chooses itself is the method.
 TEST(Defaults, EveryEstimatorAndTheViewerShareThem) {
   EXPECT_EQ(PathTracerSettings{}.maxDepth, kDefaultMaxDepth);
   EXPECT_EQ(CameraPassSettings{}.maxDepth, kDefaultMaxDepth);
   EXPECT_EQ(PhotonSettings{}.maxDepth, kDefaultMaxDepth);
-  const SessionSettings session;
-  EXPECT_EQ(session.method, "fourchain");
-  EXPECT_EQ(session.photon.targetAcceptance, PhotonSettings{}.targetAcceptance);
-  EXPECT_EQ(session.photon.maxDepth, PhotonSettings{}.maxDepth);
-  EXPECT_EQ(session.photon.radiusScale, PhotonSettings{}.radiusScale);
-  EXPECT_EQ(session.photon.mis, PhotonSettings{}.mis);
+  EXPECT_EQ(SessionSettings{}.method, "fourchain");
 }
 
 }  // namespace

@@ -51,7 +51,23 @@ std::array<double, kChainCount> normalizations(const std::vector<int>& enabled,
   return b;
 }
 
-// `paths`: the run's budget of traced paths (ReplicaSet::run), as the integrator's M.
+// One light pass as the integrator runs it (photon_integrator.cpp, runLightPass): beginPass,
+// advance to growing cumulative budgets (its chunks; here up to four pieces), finishPass.
+// Returns the pass's rounds.
+uint64_t runPass(ReplicaSet<Evaluator>& set, Evaluator& e, uint64_t paths,
+                 const ChainMisContext& mis, const ChainMisContext& densityMis,
+                 ReplicaCounters* counters) {
+  set.beginPass(mis, densityMis, counters);
+  const uint64_t piece = std::max<uint64_t>(1, paths / 4);
+  for (uint64_t budget = std::min(paths, piece);; budget = std::min(paths, budget + piece)) {
+    set.advance(e, budget);
+    if (budget == paths) break;
+  }
+  set.finishPass(e);
+  return set.passRounds();
+}
+
+// `paths`: the pass's budget of traced paths, as the integrator's M.
 RunResult runOnce(const ChainConfig& cfg, uint64_t seed, uint64_t paths,
                   MisHeuristic h = MisHeuristic::Power) {
   const uint64_t rounds = paths;  // the MIS weights' planned N_c: any positive values are unbiased
@@ -61,7 +77,7 @@ RunResult runOnce(const ChainConfig& cfg, uint64_t seed, uint64_t paths,
   set.seed(e, 1000, &sumT);
   ChainMisContext mis = misFor(cfg, rounds, h);
   RunResult r;
-  r.rounds = set.run(e, paths, mis, densityMisFor(mis), &r.counters);
+  r.rounds = runPass(set, e, paths, mis, densityMisFor(mis), &r.counters);
   r.traced = set.tracedPaths();
   r.b = normalizations(set.enabledChains(), r.counters);
   for (int c : set.enabledChains()) {
@@ -117,7 +133,7 @@ void expectStatesFollowTargets(bool frozen) {
     ChainMisContext mis = misFor(cfg, 1, MisHeuristic::Power);
     ReplicaCounters k;
     for (int t = 0; t < 2000; ++t) {
-      set.run(e, 1, mis, densityMisFor(mis), &k);
+      runPass(set, e, 1, mis, densityMisFor(mis), &k);
       if (t % 50 != 49) continue;
       ++total;
       for (int c = 1; c < kChainCount; ++c) {
@@ -229,7 +245,7 @@ TEST(ReplicaSet, AdaptiveSizeDrivesAcceptanceToTheTarget) {
   set.seed(e, 1000, nullptr);
   ReplicaCounters k;
   const ChainMisContext mis = misFor(cfg, 20000, MisHeuristic::Power);
-  set.run(e, 20000, mis, densityMisFor(mis), &k);
+  runPass(set, e, 20000, mis, densityMisFor(mis), &k);
   EXPECT_FLOAT_EQ(set.adaptiveSize(3).size, cfg.maxSize);
 }
 
