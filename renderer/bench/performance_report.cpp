@@ -191,17 +191,21 @@ std::string costSection(const std::vector<const PerformanceRow*>& costs,
     samples[key][r->unit] += r->count;
   }
   std::vector<std::string> outside, inside;
-  // LightPass is a phase only: within it every sample takes its thread's mark.
-  for (int c = 0; c < kCostComponents; ++c)
-    if (c != static_cast<int>(CostComponent::LightPass))
-      (c < static_cast<int>(CostComponent::LightPass) ? outside : inside)
-          .push_back(costComponentName(static_cast<CostComponent>(c)));
+  // LightPass is a phase only: within it every sample takes its thread's mark. Other is the
+  // phase outside every marked one (statistics, between iterations): outside too.
+  for (int c = 0; c < kCostComponents; ++c) {
+    if (c == static_cast<int>(CostComponent::LightPass)) continue;
+    const bool out = c < static_cast<int>(CostComponent::LightPass) ||
+                     c == static_cast<int>(CostComponent::Other);
+    (out ? outside : inside).push_back(costComponentName(static_cast<CostComponent>(c)));
+  }
   std::string md =
       "\n### Where a light path's time goes\n\nCPU µs per light path of each component over the "
       "timed iterations above: CPU-time samples (SIGPROF) give each component's share of the "
       "iterations' CPU seconds; the light pass's threads mark the component they are in with one "
       "byte store (renderer/metrics/cost_profile.h). \"Outside\" is the camera pass, radius "
-      "probe, grid, importances, seeding and film update per light path; the rest is the light "
+      "probe, grid, importances, seeding, film update and statistics per light path; the rest is "
+      "the light "
       "pass (primary samples: fresh draws or mutations; gather: grid candidates, the hit test and "
       "each deposit's contribution; targets: T_c and photon counts). A share of n samples is "
       "good to about ±√n.\n\n| scene | method | threads | samples | outside |";

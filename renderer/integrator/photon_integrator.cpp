@@ -772,9 +772,11 @@ IterationProgress PhotonIntegrator::runningEstimate(double fraction,
   for (const auto& k : m.units) pooled.merge(k->counters);
   const ChainScales scales = chainScales(pooled, enabled);
   const size_t pixels = points_.size();
-  // Called at a merge, when the sums hold every path the counters count: Φ̂ is already per
-  // traced path (b_c/N_c over the samples so far); M_j grows with the pass, so it is
-  // extrapolated to the whole pass for the radius schedule.
+  // Called at a merge, when the sums hold every path the counters count but the lazy splats'
+  // pending weights (at most the current state of each chain per unit, a few samples' weight
+  // against the thousands counted in N_c: the preview is that much darker, the iteration's image
+  // is not): Φ̂ is already per traced path (b_c/N_c over the samples so far); M_j grows with the
+  // pass, so it is extrapolated to the whole pass for the radius schedule.
   std::vector<dvec3> phiHat(pixels, dvec3(0.0));
   std::vector<double> photons(pixels, 0.0);
   const double toWhole = fraction > 0.0 ? 1.0 / fraction : 0.0;

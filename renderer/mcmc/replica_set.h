@@ -285,6 +285,7 @@ class ReplicaSet {
       } else {
         splat(e, c, proposal_, a);
         splat(e, c, x, 1.0 - a);
+        markCost(CostComponent::ChainStep);
       }
     }
     ++k.proposals;
@@ -292,12 +293,14 @@ class ReplicaSet {
     if (accepted) {
       ++k.accepts;
       if (lazy) flush(e, c);  // X leaves with every weight it gathered
+      markCost(CostComponent::ChainStep);
       acceptProposal(c);
       // Lazy: Y's own weight a travels with it as the new state's first pending weight, so
       // every update costs one splat (of whichever of X and Y leaves), not two.
       if (lazy && counts) x.pendingWeight = a;
     } else {
       if (lazy && counts) splat(e, c, proposal_, a);  // Y is dropped: its weight now
+      markCost(CostComponent::ChainStep);
       x.u.reject();
     }
     if (!config_.independentProposals) size_[c].record(accepted);

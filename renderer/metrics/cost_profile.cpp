@@ -13,7 +13,10 @@ std::atomic<int> gPhase{static_cast<int>(CostComponent::Other)};
 std::atomic<int> gSide{-1};
 // Lock-free counters: the signal handler may only touch these (async-signal-safe).
 std::array<std::array<std::atomic<uint64_t>, kCostComponents>, kCostSides> gSamples{};
+static_assert(std::atomic<uint64_t>::is_always_lock_free && std::atomic<int>::is_always_lock_free,
+              "the handler may only use lock-free atomics");
 struct sigaction gPrevious {};
+itimerval gPreviousTimer{};
 bool gRunning = false;
 
 void onProfilingTick(int) {
@@ -88,7 +91,7 @@ bool startCostSampler() {
   itimerval timer{};
   timer.it_interval.tv_usec = 1000;
   timer.it_value.tv_usec = 1000;
-  if (setitimer(ITIMER_PROF, &timer, nullptr) != 0) {
+  if (setitimer(ITIMER_PROF, &timer, &gPreviousTimer) != 0) {
     sigaction(SIGPROF, &gPrevious, nullptr);
     return false;
   }
@@ -98,10 +101,18 @@ bool startCostSampler() {
 
 void stopCostSampler() {
   if (!gRunning) return;
+  gSide.store(-1, std::memory_order_relaxed);
   itimerval off{};
   setitimer(ITIMER_PROF, &off, nullptr);
+  // A tick raised just before the timer stopped may still be pending on some thread; SIGPROF's
+  // default action ends the process. Ignoring the signal discards it, then the previous handler
+  // and timer come back.
+  struct sigaction ignore {};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  sigaction(SIGPROF, &ignore, nullptr);
   sigaction(SIGPROF, &gPrevious, nullptr);
-  gSide.store(-1, std::memory_order_relaxed);
+  setitimer(ITIMER_PROF, &gPreviousTimer, nullptr);
   gRunning = false;
 }
 

@@ -44,9 +44,12 @@ const char* costComponentName(CostComponent c);
 
 namespace cost_detail {
 // initial-exec: the renderer is linked statically, so the mark is one store at %fs:offset
-// instead of a __tls_get_addr call under -fPIC; constinit: no TLS wrapper call either.
-inline constinit thread_local CostComponent tMark __attribute__((tls_model("initial-exec"))) =
-    CostComponent::Other;
+// instead of a __tls_get_addr call under -fPIC; constinit: no TLS wrapper call either;
+// volatile: the store before fully inlined code is not merged into the next one. The signal
+// handler reads it on the interrupted thread: the C++ standard does not call that signal-safe,
+// but an initial-exec thread-local is plain memory at a fixed offset from the thread pointer.
+inline constinit thread_local volatile CostComponent tMark
+    __attribute__((tls_model("initial-exec"))) = CostComponent::Other;
 }  // namespace cost_detail
 
 inline void markCost(CostComponent c) {
