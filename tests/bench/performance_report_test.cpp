@@ -30,6 +30,12 @@ PerformanceRow memory(const std::string& method, int size, uint64_t bytes) {
   return {PerformanceKind::Memory, "box", method, 0, size, size, 1, 0, "", 1.0, 0.0, bytes, 0, {}};
 }
 
+// A 64² row of one side (10 iterations) of the light-pass and cost kinds.
+PerformanceRow sideRow(PerformanceKind kind, const std::string& method, int threads,
+                       const std::string& unit, uint64_t count, double wall, uint64_t deposits) {
+  return {kind, "box", method, threads, 64, 64, 10, count, unit, wall, 0.0, 0, deposits, {}};
+}
+
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
@@ -164,20 +170,7 @@ TEST(PerformanceReport, EffectCostIsTheRateWithoutOverTheRateWith) {
 TEST(PerformanceReport, LightPassRatesComeFromTheLightPassRows) {
   auto lightPass = [](const std::string& method, int threads, const char* unit, uint64_t count,
                       double wall, uint64_t deposits) {
-    return PerformanceRow{PerformanceKind::LightPass,
-                          "box",
-                          method,
-                          threads,
-                          64,
-                          64,
-                          10,
-                          count,
-                          unit,
-                          wall,
-                          0.0,
-                          0,
-                          deposits,
-                          {}};
+    return sideRow(PerformanceKind::LightPass, method, threads, unit, count, wall, deposits);
   };
   const std::vector<PerformanceRow> rows{
       rays("embree-raw", 8000000, 1.0, 1.0),  // 8 Mrays per CPU-second
@@ -204,7 +197,7 @@ TEST(PerformanceReport, LightPassRatesComeFromTheLightPassRows) {
 // 2 CPU-s over 1e6 paths and 800 samples: 0.0025 µs per sample per path.
 TEST(PerformanceReport, CostTableIsSamplesPerLightPath) {
   auto row = [](PerformanceKind kind, const std::string& unit, uint64_t count) {
-    return PerformanceRow{kind, "box", "fourchain", 1, 64, 64, 10, count, unit, 1.0, 0.0, 0, 0, {}};
+    return sideRow(kind, "fourchain", 1, unit, count, 1.0, 0);
   };
   const std::vector<PerformanceRow> rows{
       paths("fourchain", 1, 1000000, 2.0),
