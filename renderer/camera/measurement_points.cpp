@@ -72,17 +72,17 @@ struct CameraTracer {
               bs.isDelta() ? 1.f : powerHeuristic(bs.pdf, environmentLiPdf(scene, bs.wi));
           L += bs.weight * environmentLe(scene, bs.wi) * w;
         }
-      } else {
+      } else if (scene.triLight[rh.triangle] >= 0) {
+        // Only an emitter's hit is interpolated: most of these rays end on unlit surfaces,
+        // whose attributes the estimate never reads.
         const SurfaceHit lightHit = makeSurfaceHit(scene, ray, rh);
-        if (lightHit.light >= 0) {
-          const vec3 le = areaLightLe(scene, lightHit, -bs.wi);
-          if (!isBlack(le)) {
-            const float w =
-                bs.isDelta() ? 1.f
-                             : powerHeuristic(bs.pdf, areaLightLiPdf(scene, lightHit.light, hit.p,
-                                                                     lightHit.p, lightHit.ng));
-            L += bs.weight * le * w;
-          }
+        const vec3 le = areaLightLe(scene, lightHit, -bs.wi);
+        if (!isBlack(le)) {
+          const float w = bs.isDelta()
+                              ? 1.f
+                              : powerHeuristic(bs.pdf, areaLightLiPdf(scene, lightHit.light, hit.p,
+                                                                      lightHit.p, lightHit.ng));
+          L += bs.weight * le * w;
         }
       }
     }
