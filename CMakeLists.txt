@@ -52,6 +52,7 @@ find_package(Threads REQUIRED)
 include(tools/summary.cmake)
 
 add_subdirectory(renderer)
+add_subdirectory(bench)
 add_subdirectory(tools)
 add_subdirectory(app)
 if(QUARTET_TESTS)

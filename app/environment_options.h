@@ -1,5 +1,5 @@
 #pragma once
-// The environment light's command-line options (issue 12), declared once for every executable
+// The environment light's command-line options, declared once for every executable
 // that loads a scene (quartet, quartet-render, quartet-reference, quartet-bench).
 #include <CLI/CLI.hpp>
 

@@ -20,6 +20,10 @@ foreach(dir ${QUARTET_TEST_DIRS})
     if(sources)
       add_executable(test_${name} ${sources})
       target_link_libraries(test_${name} PRIVATE quartet_renderer quartet_warnings GTest::gtest_main GTest::gmock)
+      # tests/bench tests the bench library (bench/), which sits above the renderer.
+      if(name STREQUAL "bench")
+        target_link_libraries(test_${name} PRIVATE quartet_bench)
+      endif()
       target_compile_definitions(test_${name} PRIVATE
         QUARTET_ASSETS_DIR="${QUARTET_ASSETS_DIR}" QUARTET_TEST_DATA_DIR="${QUARTET_TEST_DATA_DIR}"
         QUARTET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
@@ -45,3 +49,7 @@ add_test(NAME Style.ClangFormat
          COMMAND sh -c "git ls-files '*.cpp' '*.h' | xargs ${QUARTET_CLANG_FORMAT} --dry-run --Werror"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(Style.ClangFormat PROPERTIES LABELS style)
+# renderer/'s folders include only folders of a lower layer (README.md's layout table).
+add_test(NAME Style.FolderLayers
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/style/folder_layers.cmake)
+set_tests_properties(Style.FolderLayers PROPERTIES LABELS style)

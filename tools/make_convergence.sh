@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates docs/convergence.md and docs/convergence/ (plots, equal-time images, results.csv,
-# performance.csv) with issue 10's protocol: quartet-bench, methods of a scene interleaved one
+# performance.csv) with a fair protocol: quartet-bench, methods of a scene interleaved one
 # iteration at a time, 60 s of wall time per method, 128x128, median and range over seeds.
 #   door-ajar: sppm, rapt, fourchain x 4 seeds (12 min), with the seed paper's own code's curves
 #              (../shared/peer/door-ajar/seed-code-curves.csv) drawn in as dashed lines;

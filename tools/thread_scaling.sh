@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Whole-render thread scaling of the photon methods (issue 11: >= 1.9x from one thread to two at
+# Whole-render thread scaling of the photon methods (the target: >= 1.9x from one thread to two at
 # 512²). Each round runs every BIN x method at one thread and then at two, back to back, so a
 # round's ratio pairs two runs taken moments apart; the shared cores' load drifts between
 # rounds, so the median over rounds of the paired ratios is the figure (the spread is printed),

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# What a viewer user waits for (issue 11), per scene at the viewer's default 512x512: the first
+# What a viewer user waits for (the aims: a first image within 1 s, a refresh at least twice a
+# second, Ctrl+S and Esc within a second), per scene at the viewer's default 512x512: the first
 # image after loading begins, the longest wait between two image updates, Ctrl+S to the
 # snapshot's JSON on disk and Esc to exit, each pressed during the first iteration (M = 2*10^7
 # light paths, so it lasts minutes). Runs its own Xvfb; prints one line per scene.

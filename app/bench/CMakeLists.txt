@@ -1,10 +1,10 @@
 add_executable(quartet-raybench raybench_main.cpp)
-target_link_libraries(quartet-raybench PRIVATE quartet_renderer quartet_warnings CLI11::CLI11)
+target_link_libraries(quartet-raybench PRIVATE quartet_bench quartet_warnings CLI11::CLI11)
 add_executable(quartet-compare compare_main.cpp)
 target_link_libraries(quartet-compare PRIVATE quartet_renderer quartet_warnings CLI11::CLI11)
 add_executable(quartet-photonbench photonbench_main.cpp)
-target_link_libraries(quartet-photonbench PRIVATE quartet_renderer quartet_warnings CLI11::CLI11)
+target_link_libraries(quartet-photonbench PRIVATE quartet_bench quartet_warnings CLI11::CLI11)
 add_executable(quartet-bench bench_main.cpp bench_performance.cpp)
-target_link_libraries(quartet-bench PRIVATE quartet_renderer quartet_warnings CLI11::CLI11)
+target_link_libraries(quartet-bench PRIVATE quartet_bench quartet_warnings CLI11::CLI11)
 # The Performance section's memory runs spawn quartet-render from quartet-bench's directory.
 add_dependencies(quartet-bench quartet-render)

@@ -6,7 +6,7 @@
 
 #include "bench/performance_report.h"
 #include "bench/performance_results.h"
-#include "integrator/path_depth.h"
+#include "sampling/path_depth.h"
 #include "scene/environment.h"
 
 namespace quartet {
@@ -22,13 +22,13 @@ struct PerformanceOptions {
   int seedCandidates = 100000;
   double budgetSeconds = 60.0;                   // the whole section (see measurePerformance)
   std::vector<int> memorySizes{256, 512, 1024};  // square images, on the first scene
-  // Issue 11's budget run: fourchain at 3840×2160 on the first scene, its peak against 3 GB.
+  // The 4K memory-budget run: fourchain at 3840×2160 on the first scene, its peak against 3 GB.
   bool memory4k = true;
   // Light-pass cost per path against image size (square), sppm, 2 threads, on these scenes.
   std::vector<std::filesystem::path> gatherScenes;
   std::vector<int> gatherSizes{128, 512, 1024};
-  // Cost of each effect (issue 12): scenes of this folder (the Blender scenes) with one effect and
-  // without it; empty: not measured. Missing files are skipped with a note.
+  // Cost of each effect on the scenes that call for it: scenes of this folder (the Blender scenes)
+  // with one effect and without it; empty: not measured. Missing files are skipped with a note.
   std::filesystem::path effectScenes = "assets/blender";
   std::filesystem::path renderExecutable;  // quartet-render, for the memory runs
   bool quiet = false;

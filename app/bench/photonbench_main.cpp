@@ -1,6 +1,6 @@
 // quartet-photonbench: light sub-paths per second and seconds per iteration of every photon
 // method, per scene and thread count. All methods and thread counts of a scene run interleaved
-// iteration by iteration (renderer/bench/throughput_probe.h), so that load from the other core
+// iteration by iteration (bench/throughput_probe.h), so that load from the other core
 // hits all alike. The cost ratio compares a method's iteration with a uniform SPPM iteration at
 // the same thread count that traces the same number of light paths; "lp" columns are the light
 // passes alone (no camera pass, grid or film), with their rays and deposits per path.

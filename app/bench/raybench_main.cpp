@@ -1,5 +1,5 @@
 // quartet-raybench: path-tracer rays per second per core against a raw Embree rtcIntersect1
-// loop over the same scene, in one run (renderer/bench/throughput_probe.h measures; quartet-bench
+// loop over the same scene, in one run (bench/throughput_probe.h measures; quartet-bench
 // puts the same figures in its report).
 #include <CLI/CLI.hpp>
 

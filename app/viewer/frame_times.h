@@ -1,7 +1,7 @@
 #pragma once
 // The GUI's own timing, kept to show that the window stays responsive while the render thread
-// runs (issue 4: GUI frame under 20 ms): per frame, the CPU work of building and submitting it
-// and the interval between successive presents. A fixed ring: no allocation per frame.
+// runs (the GUI frame is to stay under 20 ms): per frame, the CPU work of building and submitting
+// it and the interval between successive presents. A fixed ring: no allocation per frame.
 #include <algorithm>
 #include <array>
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-// What the user sees refresh (issue 11: at least twice a second whatever an iteration costs):
+// What the user sees refresh (at least twice a second is the aim, whatever an iteration costs):
 // the arrivals of new frames on the GUI thread (each brings new statistics and progress), how
 // many of them changed the image, and the longest wait between two arrivals.
 #include <algorithm>

@@ -209,6 +209,65 @@ vec2 cameraPassFilmPosition(uint64_t seed, uint64_t iteration, int x, int y, int
   return jitteredFilmPosition(rng, x, y, width, height);
 }
 
+namespace {
+
+// Sizes *out for a w × h pass without initialising the records (OverwriteVector), the old ones
+// not copied: the pass writes every pixel's records, so their pages are first touched by its
+// workers. The direct radiance is zeroed, in parallel: a watched pass shows the pixels it has not
+// traced yet black.
+void sizePoints(MeasurementPoints* out, int w, int h, bool footprints, tbb::task_arena& arena) {
+  const size_t n = static_cast<size_t>(w) * h;
+  if (out->width != w || out->height != h || out->keys.size() != n) {
+    out->width = w;
+    out->height = h;
+    out->keys.clear();
+    out->keys.resize(n);
+    out->points.clear();
+    out->points.resize(n);
+    out->direct.clear();
+    out->direct.resize(n);
+    arena.execute([&] {
+      tbb::parallel_for(
+          tbb::blocked_range<size_t>(0, n, 16384), [&](const tbb::blocked_range<size_t>& r) {
+            std::fill(out->direct.begin() + r.begin(), out->direct.begin() + r.end(), vec3(0.f));
+          });
+    });
+  }
+  if (footprints) {
+    out->footprints.clear();
+    out->footprints.resize(n);
+  } else {
+    out->releaseFootprints();
+  }
+}
+
+// Calls f(x, y, pixel) for the pixels of tile `tile` (kTileSize² tiles, row-major).
+template <class F>
+void forEachTilePixel(int tile, int tilesX, int w, int h, F&& f) {
+  const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
+  for (int y = y0; y < glm::min(y0 + kTileSize, h); ++y)
+    for (int x = x0; x < glm::min(x0 + kTileSize, w); ++x) f(x, y, static_cast<size_t>(y) * w + x);
+}
+
+struct AtomicCameraPassCounters {
+  std::atomic<uint64_t> valid{0}, escaped{0}, deltaExhausted{0}, zeroThroughput{0}, dropped{0},
+      rays{0}, shadowRays{0};
+  void add(const CameraPassCounters& c) {
+    valid += c.valid;
+    escaped += c.escaped;
+    deltaExhausted += c.deltaExhausted;
+    zeroThroughput += c.zeroThroughput;
+    dropped += c.droppedNonFinite;
+    rays += c.rays;
+    shadowRays += c.shadowRays;
+  }
+  CameraPassCounters load() const {
+    return {valid, escaped, deltaExhausted, zeroThroughput, dropped, rays, shadowRays};
+  }
+};
+
+}  // namespace
+
 bool traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
                      const CameraPassSettings& settings, uint64_t iteration, tbb::task_arena& arena,
                      MeasurementPoints* out, const CameraPassBetween& between) {
@@ -218,32 +277,7 @@ bool traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& cam
   if (scene.materials.size() > kMaxMaterials)
     throw std::length_error("traceCameraPass: more materials than a measurement point can name");
   const int w = settings.width, h = settings.height;
-  const size_t n = static_cast<size_t>(w) * h;
-  if (out->width != w || out->height != h || out->keys.size() != n) {
-    // Sized without initialisation (OverwriteVector), the old records not copied: the loop below
-    // writes every pixel's records, so their pages are first touched by its workers.
-    out->width = w;
-    out->height = h;
-    out->keys.clear();
-    out->keys.resize(n);
-    out->points.clear();
-    out->points.resize(n);
-    out->direct.clear();
-    out->direct.resize(n);
-    // Zeroed, and in parallel: a watched pass shows the pixels it has not traced yet black.
-    arena.execute([&] {
-      tbb::parallel_for(
-          tbb::blocked_range<size_t>(0, n, 16384), [&](const tbb::blocked_range<size_t>& r) {
-            std::fill(out->direct.begin() + r.begin(), out->direct.begin() + r.end(), vec3(0.f));
-          });
-    });
-  }
-  if (settings.footprints) {
-    out->footprints.clear();
-    out->footprints.resize(n);
-  } else {
-    out->releaseFootprints();
-  }
+  sizePoints(out, w, h, settings.footprints, arena);
   out->materials.resize(scene.materials.size());
   for (size_t i = 0; i < scene.materials.size(); ++i)
     out->materials[i] = resolveBsdf(scene.materials[i], {}, vec2(0.f), vec2(0.f));
@@ -252,8 +286,25 @@ bool traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& cam
   const bool absorption = scene.effects.has(Effect::Absorption);
   const CameraTracer tracer{scene, bvh, settings};
 
-  std::atomic<uint64_t> valid{0}, escaped{0}, deltaExhausted{0}, zeroThroughput{0}, dropped{0},
-      rays{0}, shadowRays{0};
+  auto tracePixel = [&](int x, int y, size_t pixel, CameraPassCounters& c) {
+    Rng rng = pixelStream(settings.seed, iteration, pixel);
+    const vec2 film = jitteredFilmPosition(rng, x, y, w, h);
+    const Ray ray = camera.generateRay(film, aspect);
+    const RayDifferential rd =
+        cameraRayDifferential(camera, cameraRayDirection(camera, film, aspect), w, h);
+    HitKey* key = &out->keys[pixel];
+    MeasurementPoint* mp = &out->points[pixel];
+    PointFootprint* fp = settings.footprints ? &out->footprints[pixel] : nullptr;
+    vec3 L = absorption ? tracer.trace<true>(ray, rd, rng, key, mp, fp, c)
+                        : tracer.trace<false>(ray, rd, rng, key, mp, fp, c);
+    if (!isFinite(L) || L.x < 0.f || L.y < 0.f || L.z < 0.f) {
+      ++c.droppedNonFinite;  // never let a NaN reach the film; counted and reported
+      L = vec3(0.f);
+    }
+    out->direct[pixel] = L;
+  };
+
+  AtomicCameraPassCounters counters;
   const int tiles = tilesX * tilesY;
   const int pieces = between ? std::min(tiles, kCameraPassPieces) : 1;
   bool stopped = false;
@@ -266,35 +317,10 @@ bool traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& cam
           tbb::blocked_range<int>(firstTile, endTile), [&](const tbb::blocked_range<int>& r) {
             enableFlushToZero();
             CameraPassCounters c;
-            for (int tile = r.begin(); tile != r.end(); ++tile) {
-              const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
-              for (int y = y0; y < glm::min(y0 + kTileSize, h); ++y)
-                for (int x = x0; x < glm::min(x0 + kTileSize, w); ++x) {
-                  const size_t pixel = static_cast<size_t>(y) * w + x;
-                  Rng rng = pixelStream(settings.seed, iteration, pixel);
-                  const vec2 film = jitteredFilmPosition(rng, x, y, w, h);
-                  const Ray ray = camera.generateRay(film, aspect);
-                  const RayDifferential rd =
-                      cameraRayDifferential(camera, cameraRayDirection(camera, film, aspect), w, h);
-                  HitKey* key = &out->keys[pixel];
-                  MeasurementPoint* mp = &out->points[pixel];
-                  PointFootprint* fp = settings.footprints ? &out->footprints[pixel] : nullptr;
-                  vec3 L = absorption ? tracer.trace<true>(ray, rd, rng, key, mp, fp, c)
-                                      : tracer.trace<false>(ray, rd, rng, key, mp, fp, c);
-                  if (!isFinite(L) || L.x < 0.f || L.y < 0.f || L.z < 0.f) {
-                    ++c.droppedNonFinite;  // never let a NaN reach the film; counted and reported
-                    L = vec3(0.f);
-                  }
-                  out->direct[pixel] = L;
-                }
-            }
-            valid += c.valid;
-            escaped += c.escaped;
-            deltaExhausted += c.deltaExhausted;
-            zeroThroughput += c.zeroThroughput;
-            dropped += c.droppedNonFinite;
-            rays += c.rays;
-            shadowRays += c.shadowRays;
+            for (int tile = r.begin(); tile != r.end(); ++tile)
+              forEachTilePixel(tile, tilesX, w, h,
+                               [&](int x, int y, size_t pixel) { tracePixel(x, y, pixel, c); });
+            counters.add(c);
           });
     });
     if (piece + 1 < pieces) stopped = !between(double(endTile) / double(tiles));
@@ -305,23 +331,17 @@ bool traceCameraPass(const Scene& scene, const EmbreeBvh& bvh, const Camera& cam
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<int>(tracedTiles, tiles),
                         [&](const tbb::blocked_range<int>& r) {
-                          for (int tile = r.begin(); tile != r.end(); ++tile) {
-                            const int x0 = (tile % tilesX) * kTileSize;
-                            const int y0 = (tile / tilesX) * kTileSize;
-                            for (int y = y0; y < glm::min(y0 + kTileSize, h); ++y)
-                              for (int x = x0; x < glm::min(x0 + kTileSize, w); ++x) {
-                                const size_t pixel = static_cast<size_t>(y) * w + x;
-                                out->keys[pixel] = HitKey{};
-                                out->points[pixel] = MeasurementPoint{};
-                                out->direct[pixel] = vec3(0.f);
-                                if (settings.footprints) out->footprints[pixel] = PointFootprint{};
-                              }
-                          }
+                          for (int tile = r.begin(); tile != r.end(); ++tile)
+                            forEachTilePixel(tile, tilesX, w, h, [&](int, int, size_t pixel) {
+                              out->keys[pixel] = HitKey{};
+                              out->points[pixel] = MeasurementPoint{};
+                              out->direct[pixel] = vec3(0.f);
+                              if (settings.footprints) out->footprints[pixel] = PointFootprint{};
+                            });
                         });
     });
   }
-  out->counters =
-      CameraPassCounters{valid, escaped, deltaExhausted, zeroThroughput, dropped, rays, shadowRays};
+  out->counters = counters.load();
   return !stopped;
 }
 

@@ -15,16 +15,16 @@
 #include <stdexcept>
 #include <vector>
 
+#include "camera/hit_key.h"
 #include "camera/surface_curvature.h"
-#include "gather/hit_key.h"
-#include "integrator/path_depth.h"
 #include "material/bsdf.h"
+#include "material/surface_hit.h"
 #include "math/overwrite_allocator.h"
 #include "math/vec.h"
+#include "sampling/path_depth.h"
 #include "scene/camera.h"
 #include "scene/embree_bvh.h"
 #include "scene/scene.h"
-#include "scene/surface_hit.h"
 
 namespace quartet {
 
@@ -46,15 +46,15 @@ struct CameraPassSettings {
   DirectLight directLight = DirectLight::NextEvent;
   // Light samples per measurement point for next-event estimation, averaged: more than one
   // lets direct light get its share of the effort whatever an iteration's light pass costs
-  // (photon_integrator.cpp chooses it; issue 10 item 4).
+  // (photon_integrator.cpp chooses it).
   int directSamples = 1;
   // Fill MeasurementPoints::footprints (the first iteration's radius choice needs them).
   bool footprints = false;
 };
 
 // One pixel's measurement point is three records, so that each loop reads only what it needs
-// and x_j's position and normal are stored once (issue 11: ≤ 300 B per pixel):
-//  - HitKey (gather/hit_key.h, 32 B): position, facing normal, radius, d_j and flags — the hit
+// and x_j's position and normal are stored once (memory budget: ≤ 300 B per pixel):
+//  - HitKey (camera/hit_key.h, 32 B): position, facing normal, radius, d_j and flags — the hit
 //    test, the grid and the clusters;
 //  - MeasurementPoint (64 B, one cache line): what a photon's contribution reads (below);
 //  - PointFootprint (8 B): what the first iteration's radius choice reads, kept only then.
@@ -142,7 +142,7 @@ struct MeasurementPoints {
   void releaseFootprints() { OverwriteVector<PointFootprint>().swap(footprints); }
 };
 
-// Sets every key's radius r_j = radius[j] and its disc thickness (gather/hit_key.h), in
+// Sets every key's radius r_j = radius[j] and its disc thickness (camera/hit_key.h), in
 // parallel inside `arena`: once per iteration, before the grid is built.
 void setKeyRadii(MeasurementPoints* points, std::span<const float> radius, tbb::task_arena& arena);
 

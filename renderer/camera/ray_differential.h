@@ -7,10 +7,10 @@
 // Refraction is differentiated exactly (no approximation); curved delta surfaces contribute
 // through the derivative of the interpolated shading normal, so a convex mirror widens the
 // footprint as it should.
+#include "material/surface_hit.h"
 #include "math/vec.h"
 #include "scene/camera.h"
 #include "scene/scene.h"
-#include "scene/surface_hit.h"
 
 namespace quartet {
 

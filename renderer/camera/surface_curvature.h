@@ -1,6 +1,6 @@
 #pragma once
 // How far a tessellated surface bends away from a triangle's plane, which the disc kernel
-// (gather/hit_key.h) must allow for so that curved surfaces keep their photons while flat ones
+// (camera/hit_key.h) must allow for so that curved surfaces keep their photons while flat ones
 // reject photons from a parallel surface a wall's thickness away.
 #include <algorithm>
 

@@ -16,7 +16,7 @@ struct SppmPixel {
   double n = 0.0;  // accumulated photon count N (α-reduced)
   // r, in double like τ: both are rescaled every iteration, and a float r stops shrinking once
   // the step (1/α − 1)/(2i) falls below half an ulp (i ≈ 3.6e6 at α = 0.7, 1e5 at α = 0.99)
-  // while τ keeps shrinking, so the estimate τ/(π r² N_e) would drift low (issue 6).
+  // while τ keeps shrinking, so the estimate τ/(π r² N_e) would drift low.
   double radius = 0.0;
   dvec3 tau{0.0};        // τ
   dvec3 directSum{0.0};  // Σ over iterations of the camera pass's direct/emitted term

@@ -1,11 +1,11 @@
 #pragma once
 // Range search over one iteration's measurement points (method.md §2.2): a spatial hash grid in
 // which every point is inserted into every cell its kernel overlaps (the disc of radius r_j and
-// half-thickness h_j of gather/hit_key.h, tested as the cells meeting both its sphere and its
+// half-thickness h_j of camera/hit_key.h, tested as the cells meeting both its sphere and its
 // slab), so a photon looks up one cell per level (below). Cells are hashed from their integer
 // coordinates (Teschner et al. 2003, "Optimized Spatial Hashing for Collision Detection of
 // Deformable Objects") into a table of about one bucket per insertion; a hash collision only
-// adds candidates, which the caller tests exactly (gather/hit_key.h).
+// adds candidates, which the caller tests exactly (camera/hit_key.h).
 //
 // Storage is flat (a counting sort: count per bucket, prefix sum, scatter), rebuilt every
 // iteration in parallel with the buffers reused. Each bucket's entries are sorted by point
@@ -25,13 +25,14 @@
 // own table, so the small levels of the few large spheres stay in cache.
 #include <tbb/task_arena.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include "camera/hit_key.h"
 #include "camera/measurement_points.h"
-#include "gather/hit_key.h"
 #include "math/overwrite_allocator.h"
 #include "math/vec.h"
 
@@ -78,7 +79,7 @@ class HashGrid {
   static constexpr int kMaxLevels = 32;
 
   // Relative enlargement of every sphere and slab when choosing its cells, so float rounding in
-  // the exact test (|y − x|² < r² and |(y − x)·n| < h, gather/hit_key.h) never admits a photon
+  // the exact test (|y − x|² < r² and |(y − x)·n| < h, camera/hit_key.h) never admits a photon
   // outside the cells of x.
   static constexpr double kRadiusMargin = 1e-5;
 
@@ -101,6 +102,15 @@ class HashGrid {
                        (static_cast<uint64_t>(z) * 83492791ull);
     return level.tableBegin + ((h * 0x9e3779b97f4a7c15ull) >> level.shift);
   }
+  // The build's passes, in order (hash_grid.cpp).
+  struct PointSummary;
+  struct LevelSummary;
+  PointSummary summarize(std::span<const HitKey> keys) const;
+  std::array<Level, kMaxLevels> chooseCells(const PointSummary& summary);
+  LevelSummary assignLevels(std::span<const HitKey> keys, const std::array<Level, kMaxLevels>& all);
+  void layOutLevels(const LevelSummary& perLevel, const std::array<Level, kMaxLevels>& all);
+  void fillBuckets(std::span<const HitKey> keys);
+
   template <class OnCell>
   void forEachOverlappedCell(const Level& level, const HitKey& key, OnCell&& onCell) const;
   uint64_t countOverlappedCells(const Level& level, const HitKey& key) const;
@@ -108,8 +118,8 @@ class HashGrid {
   HashGridStats stats_;
   dvec3 origin_{0.0};          // lower corner of every level's cell 0
   std::vector<Level> levels_;  // the non-empty ones, finest first
-  // Bucket b's entries are [bucketStart_[b], bucketStart_[b + 1]): 4 B per bucket (issue 11's
-  // memory), the two reads one cache line apart at most.
+  // Bucket b's entries are [bucketStart_[b], bucketStart_[b + 1]): 4 B per bucket (against the
+  // ≤ 300 B per pixel memory budget), the two reads one cache line apart at most.
   // Sized without initialisation (math/overwrite_allocator.h), then written by the build's
   // parallel passes, which first-touch a grown table on every worker.
   OverwriteVector<uint32_t> bucketStart_;

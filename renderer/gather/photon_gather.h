@@ -1,18 +1,18 @@
 #pragma once
 // The exact hit-set test of method.md §1 and a photon's contribution to one measurement point.
-// The normal convention (facing normals) is explained in gather/hit_key.h.
+// The normal convention (facing normals) is explained in camera/hit_key.h.
 #include <cstddef>
 
+#include "camera/hit_key.h"
 #include "camera/measurement_points.h"
 #include "gather/hash_grid.h"
-#include "gather/hit_key.h"
 #include "material/bsdf_world.h"
 
 namespace quartet {
 
 // (k, j) ∈ G(X) for a photon at photonPos with facing normal photonNg (facingNormal(ng, wi)
 // with wi towards y_{k−1}; for a LightVertex, hit->frontFace ? hit->ng : −hit->ng), at depth k:
-// keyInHitSet (gather/hit_key.h) on points.keys[j]. The caller applies k ≥ k_min
+// keyInHitSet (camera/hit_key.h) on points.keys[j]. The caller applies k ≥ k_min
 // (minPhotonDepth) and skips delta vertices.
 inline bool inHitSet(const MeasurementPoints& points, size_t j, vec3 photonPos, vec3 photonNg,
                      int k, int maxDepth) {

@@ -2,7 +2,8 @@
 // The per-pixel loops of an iteration (importances, radii, film update), split over the
 // iteration's arena: each touches a few bytes per pixel, so blocks of 4096 pixels keep the
 // scheduling cost far below the work, and in the first iteration the pages they write are
-// first touched on every worker (issue 11's thread scaling).
+// first touched on every worker, not page-faulted in by one thread (the photon methods are to
+// scale ≥ 1.9× from one thread to two).
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>

@@ -60,6 +60,99 @@ float cappedRadius(float footprint, float scale, float clearance) {
   return std::max(kMinClearanceScale * footprint, std::min(scale * footprint, clearance));
 }
 
+namespace {
+
+// The probe's own discs: kProbeScale footprints, capped by the tangent clearance; the grid built
+// over them.
+OverwriteVector<float> probeRadii(const OverwriteVector<float>& clearance,
+                                  MeasurementPoints* points, HashGrid* grid,
+                                  tbb::task_arena& arena) {
+  OverwriteVector<float> radius(points->size());
+  forEachPixel(arena, points->size(), [&](size_t j) {
+    radius[j] = clearance[j] > 0.f
+                    ? cappedRadius(points->footprints[j].radius, kProbeScale, clearance[j])
+                    : 0.f;
+  });
+  setKeyRadii(points, radius, arena);
+  grid->build(*points, arena);
+  return radius;
+}
+
+// One evaluator per arena slot, the caller's where it lends them (ProbeBuffers), else new ones
+// kept in *owned; each counting photons in ctx.
+std::vector<PhotonEvaluator*> probeEvaluators(
+    const ProbeBuffers* buffers, int workers, size_t pixels, const PhotonPassContext* ctx,
+    std::vector<std::unique_ptr<PhotonEvaluator>>* owned) {
+  owned->resize(static_cast<size_t>(workers));
+  std::vector<PhotonEvaluator*> evaluators(static_cast<size_t>(workers), nullptr);
+  if (buffers && buffers->evaluators.size() == evaluators.size()) evaluators = buffers->evaluators;
+  for (int w = 0; w < workers; ++w) {
+    PhotonEvaluator*& e = evaluators[static_cast<size_t>(w)];
+    if (!e) {
+      (*owned)[static_cast<size_t>(w)] = std::make_unique<PhotonEvaluator>(pixels);
+      e = (*owned)[static_cast<size_t>(w)].get();
+    }
+    e->beginIteration(ctx);
+    e->setCountingPhotons(true);
+  }
+  return evaluators;
+}
+
+// L_j = direct_j + Σ contributions / (π r_j² · paths so far) (method.md §2.7, one iteration,
+// N_e = the paths traced): the image a viewer shows while the probe runs.
+std::vector<float> probeImage(const MeasurementPoints& points, const PhotonAccumulators& sums,
+                              const OverwriteVector<float>& radius, uint64_t done) {
+  const size_t pixels = points.size();
+  std::vector<float> image(3 * pixels, 0.f);
+  for (size_t j = 0; j < pixels; ++j) {
+    const dvec3 phi(sums.phi[0][j]);
+    const double area = 3.141592653589793 * double(radius[j]) * radius[j];
+    const dvec3 l = dvec3(points.direct[j]) + (area > 0.0 ? phi / (area * done) : dvec3(0.0));
+    for (int c = 0; c < 3; ++c) image[3 * j + c] = static_cast<float>(l[c]);
+  }
+  return image;
+}
+
+// Expected photons per iteration of M = iterationPaths paths at s0 = 1 (radius = footprint), per
+// valid point: the count scales with the disc's area and with M. k(s0) = s0² k(1) =
+// photonsPerPoint at the median point gives s0; no photon there gives the largest scale. The
+// probe's clearance reached kProbeScale ≥ s0 footprints, so it caps the final discs too.
+InitialRadiusProbe chooseScale(const MeasurementPoints& points, const PhotonAccumulators& sums,
+                               const OverwriteVector<float>& radius,
+                               const OverwriteVector<float>& clearance, uint64_t paths,
+                               uint64_t iterationPaths, double photonsPerPoint,
+                               tbb::task_arena& arena) {
+  const size_t pixels = points.size();
+  const double perIteration = double(iterationPaths) / double(std::max<uint64_t>(paths, 1));
+  std::vector<double> perPoint;
+  perPoint.reserve(pixels);
+  for (size_t j = 0; j < pixels; ++j) {
+    if (!(radius[j] > 0.f)) continue;
+    const uint64_t count = sums.photons[j];
+    const double ratio = double(points.footprints[j].radius) / radius[j];
+    perPoint.push_back(double(count) * ratio * ratio * perIteration);
+  }
+  InitialRadiusProbe out;
+  out.probePaths = paths;
+  if (!perPoint.empty()) {
+    const auto mid = perPoint.begin() + perPoint.size() / 2;
+    std::nth_element(perPoint.begin(), mid, perPoint.end());
+    out.medianPhotons = *mid;
+  }
+  const double s =
+      out.medianPhotons > 0.0 ? std::sqrt(photonsPerPoint / out.medianPhotons) : kMaxRadiusScale;
+  out.scale = static_cast<float>(std::clamp(s, double(kMinRadiusScale), double(kMaxRadiusScale)));
+  out.radius.resize(pixels);
+  forEachPixel(arena, pixels, [&](size_t j) {
+    out.radius[j] = clearance[j] > 0.f
+                        ? cappedRadius(points.footprints[j].radius, out.scale, clearance[j])
+                        : 0.f;
+  });
+  return out;
+}
+
+}  // namespace
+
 InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
                                       MeasurementPoints* pointsOut, uint64_t iterationPaths,
                                       int minDepth, int maxDepth, double photonsPerPoint,
@@ -71,16 +164,9 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   // At most kMaxProbePaths traced; the counts are scaled to an iteration's M paths.
   const uint64_t paths = std::min(iterationPaths, kMaxProbePaths);
   const OverwriteVector<float> clearance = tangentClearance(bvh, points, kProbeScale, arena);
-  OverwriteVector<float> radius(pixels);
-  forEachPixel(arena, pixels, [&](size_t j) {
-    radius[j] = clearance[j] > 0.f
-                    ? cappedRadius(points.footprints[j].radius, kProbeScale, clearance[j])
-                    : 0.f;
-  });
-  setKeyRadii(&points, radius, arena);
   HashGrid ownGrid;
   HashGrid& grid = buffers && buffers->grid ? *buffers->grid : ownGrid;
-  grid.build(points, arena);
+  const OverwriteVector<float> radius = probeRadii(clearance, &points, &grid, arena);
 
   PhotonPassContext ctx;
   ctx.scene = &scene;
@@ -100,18 +186,9 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   if (sums.photons.size() != pixels || sums.phi[0].size() != pixels)
     sums.allocate(pixels, {true, false, false, false});
   sums.clear(arena);
-  std::vector<std::unique_ptr<PhotonEvaluator>> owned(static_cast<size_t>(workers));
-  std::vector<PhotonEvaluator*> evaluators(static_cast<size_t>(workers), nullptr);
-  if (buffers && buffers->evaluators.size() == evaluators.size()) evaluators = buffers->evaluators;
-  for (int w = 0; w < workers; ++w) {
-    PhotonEvaluator*& e = evaluators[static_cast<size_t>(w)];
-    if (!e) {
-      owned[static_cast<size_t>(w)] = std::make_unique<PhotonEvaluator>(pixels);
-      e = owned[static_cast<size_t>(w)].get();
-    }
-    e->beginIteration(&ctx);
-    e->setCountingPhotons(true);
-  }
+  std::vector<std::unique_ptr<PhotonEvaluator>> owned;
+  const std::vector<PhotonEvaluator*> evaluators =
+      probeEvaluators(buffers, workers, pixels, &ctx, &owned);
   // uniformStreamCount streams, each its own task; photon counts are integers, whichever
   // thread's log carries them, so the radii do not depend on the thread count up to 4 threads.
   const int units = uniformStreamCount(workers);
@@ -123,19 +200,7 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   auto share = [&](int u, uint64_t total) {
     return total / units + (static_cast<uint64_t>(u) < total % units ? 1 : 0);
   };
-  uint64_t done = 0;
-  double pathsPerSecond = 0.0;
-  while (done < paths || done == 0) {
-    // At most kProbeChunk paths between merges of the threads' logs, whose size follows the
-    // paths traced (photon counts are integers: their order of addition does not matter).
-    uint64_t target = std::min<uint64_t>(paths, done + kProbeChunk);
-    if (pieces) {
-      // Half a period at the last piece's rate: the probe's rate swings as its discs fill, and a
-      // piece sized to the whole period lasted up to 0.5 s (glass-mirror-room, issue 11).
-      const double piece = pathsPerSecond > 0.0 ? pathsPerSecond * 0.5 * pieces->period : 512.0;
-      target = std::min<uint64_t>(target, done + std::max<uint64_t>(256, uint64_t(piece)));
-    }
-    const auto pieceStart = std::chrono::steady_clock::now();
+  auto tracePaths = [&](uint64_t done, uint64_t target) {
     forEachStream(arena, units, [&](int u) {
       // One evaluator per arena slot: a slot runs one task at a time. An arena shared with
       // another outside thread could hand out a slot past max_concurrency().
@@ -155,6 +220,22 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
       }
       rngs[static_cast<size_t>(u)] = rng;
     });
+  };
+  uint64_t done = 0;
+  double pathsPerSecond = 0.0;
+  while (done < paths || done == 0) {
+    // At most kProbeChunk paths between merges of the threads' logs, whose size follows the
+    // paths traced (photon counts are integers: their order of addition does not matter).
+    uint64_t target = std::min<uint64_t>(paths, done + kProbeChunk);
+    if (pieces) {
+      // Half a period at the last piece's rate: the probe's rate swings as its discs fill, and a
+      // piece sized to the whole period lasted up to 0.5 s (glass-mirror-room), too long for a
+      // viewer that refreshes twice a second.
+      const double piece = pathsPerSecond > 0.0 ? pathsPerSecond * 0.5 * pieces->period : 512.0;
+      target = std::min<uint64_t>(target, done + std::max<uint64_t>(256, uint64_t(piece)));
+    }
+    const auto pieceStart = std::chrono::steady_clock::now();
+    tracePaths(done, target);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - pieceStart).count();
     if (seconds > 0.0) pathsPerSecond = double(target - done) / seconds;
@@ -162,58 +243,21 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
     std::vector<DepositLog*> logs;
     for (PhotonEvaluator* e : evaluators) logs.push_back(&e->log());
     mergeDepositLogs(arena, logs, &sums);
-    std::vector<float> image;
-    if (pieces && done < paths && pieces->wantImage) {
-      // L_j = direct_j + Σ contributions / (π r_j² · paths so far) (method.md §2.7, one
-      // iteration, N_e = the paths traced).
-      image.assign(3 * pixels, 0.f);
-      for (size_t j = 0; j < pixels; ++j) {
-        const dvec3 phi(sums.phi[0][j]);
-        const double area = 3.141592653589793 * double(radius[j]) * radius[j];
-        const dvec3 l = dvec3(points.direct[j]) + (area > 0.0 ? phi / (area * done) : dvec3(0.0));
-        for (int c = 0; c < 3; ++c) image[3 * j + c] = static_cast<float>(l[c]);
+    if (pieces && done < paths && pieces->between) {
+      std::vector<float> image;
+      if (pieces->wantImage) image = probeImage(points, sums, radius, done);
+      if (!pieces->between(double(done) / paths, pieces->wantImage ? &image : nullptr)) {
+        InitialRadiusProbe cancelled;
+        cancelled.cancelled = true;
+        return cancelled;
       }
-    }
-    if (pieces && done < paths && pieces->between &&
-        !pieces->between(double(done) / paths, pieces->wantImage ? &image : nullptr)) {
-      InitialRadiusProbe cancelled;
-      cancelled.cancelled = true;
-      return cancelled;
     }
   }
 
   // The probe's discs are larger than the iteration's: its logs' capacity is not kept.
   for (PhotonEvaluator* e : evaluators) e->log().release();
-
-  // Expected photons per iteration of M = iterationPaths paths at s0 = 1 (radius = footprint),
-  // per valid point: the count scales with the disc's area and with M.
-  const double perIteration = double(iterationPaths) / double(std::max<uint64_t>(paths, 1));
-  std::vector<double> perPoint;
-  perPoint.reserve(pixels);
-  for (size_t j = 0; j < pixels; ++j) {
-    if (!(radius[j] > 0.f)) continue;
-    const uint64_t count = sums.photons[j];
-    const double ratio = double(points.footprints[j].radius) / radius[j];
-    perPoint.push_back(double(count) * ratio * ratio * perIteration);
-  }
-  InitialRadiusProbe out;
-  out.probePaths = paths;
-  if (!perPoint.empty()) {
-    const auto mid = perPoint.begin() + perPoint.size() / 2;
-    std::nth_element(perPoint.begin(), mid, perPoint.end());
-    out.medianPhotons = *mid;
-  }
-  // k(s0) = s0² k(1) = photonsPerPoint; no photon at the median point → the largest scale.
-  const double s =
-      out.medianPhotons > 0.0 ? std::sqrt(photonsPerPoint / out.medianPhotons) : kMaxRadiusScale;
-  out.scale = static_cast<float>(std::clamp(s, double(kMinRadiusScale), double(kMaxRadiusScale)));
-  // The probe's clearance reached kProbeScale ≥ s0 footprints, so it caps the final discs too.
-  out.radius.resize(pixels);
-  forEachPixel(arena, pixels, [&](size_t j) {
-    out.radius[j] = clearance[j] > 0.f
-                        ? cappedRadius(points.footprints[j].radius, out.scale, clearance[j])
-                        : 0.f;
-  });
+  InitialRadiusProbe out =
+      chooseScale(points, sums, radius, clearance, paths, iterationPaths, photonsPerPoint, arena);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -1,7 +1,8 @@
 #pragma once
-// The initial SPPM radius (method.md §2.1 leaves s0 = 1 × the pixel footprint; issue 10 found
-// that at the budgets users run, s0 decides most of the error, and that the best s0 moves with
-// the scene and the resolution). The rule, the same for every photon method:
+// The initial SPPM radius (method.md §2.1 leaves s0 = 1 × the pixel footprint; measured, at
+// the budgets users run s0 decides most of the error — door-ajar's fourchain relMSE after 15 s is
+// 0.0485 at s0 = 1 and 0.0213 at 2 — and the best s0 moves with the scene and the resolution). The
+// rule, the same for every photon method:
 //   r_0(j) = s0 × footprint(j), with s0 chosen so that the *median* valid measurement point
 //   expects `photonsPerPoint` uniform photons per iteration of M traced paths.
 // A probe of M uniform light paths (chain L0's, whichever method runs; at most kMaxProbePaths,

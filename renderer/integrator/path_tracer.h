@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "film/accumulation_film.h"
-#include "integrator/path_depth.h"
+#include "sampling/path_depth.h"
 #include "scene/camera.h"
 #include "scene/embree_bvh.h"
 #include "scene/scene.h"

@@ -2,7 +2,7 @@
 // One iteration's per-pixel photon sums (Φ_c per chain, Ψ's two halves, the splat and photon
 // counts M_j), shared by every replica unit, and the per-unit logs that feed them.
 //
-// Why logs (issue 11: ≤ 300 B per pixel): a dense set of sums per thread costs ~88 B per pixel
+// Why logs (the budget is ≤ 300 B per pixel): a dense set of sums per thread costs ~88 B per pixel
 // per thread, more than the whole budget at two threads. A unit instead appends what it would
 // have added to a log whose size follows the light paths traced, not the image. The light pass
 // stops at chunk boundaries that depend only on the seed and the settings (photon_integrator.cpp)
@@ -38,8 +38,8 @@ struct PhotonAccumulators {
   OverwriteVector<uint32_t> photons;  // M_j: distinct counted light paths that deposited at j
   // Ψ_c per half (density MIS weight per deposit) and the splat count, summed per density
   // cluster leaf (indexed by node, DensityClusters::leaves), not per pixel: D_uni only ever reads
-  // them per cluster, and a leaf holds several points (issue 11's memory). Empty unless D_uni is
-  // estimated. leafOf: this iteration's leaf of each pixel (−1: none).
+  // them per cluster, and a leaf holds several points (less memory than per-pixel sums). Empty
+  // unless D_uni is estimated. leafOf: this iteration's leaf of each pixel (−1: none).
   std::array<std::array<OverwriteVector<float>, 2>, kDensityChains> psi;
   OverwriteVector<uint64_t> splats;
   std::span<const int32_t> leafOf;

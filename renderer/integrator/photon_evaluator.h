@@ -15,10 +15,10 @@
 #include "camera/measurement_points.h"
 #include "gather/hash_grid.h"
 #include "gather/photon_gather.h"
-#include "integrator/path_depth.h"
 #include "integrator/photon_accumulators.h"
 #include "mcmc/targets.h"
 #include "photon/light_subpath.h"
+#include "sampling/path_depth.h"
 #include "sampling/rng.h"
 
 namespace quartet {
@@ -57,8 +57,8 @@ struct PhotonPassCounters {
   uint64_t deposits = 0;
   uint64_t droppedNonFinite = 0;
   // Vertices y_0..y_k of the traced light sub-paths: the light pass's effort as the chunk sizing
-  // and the automatic direct-light samples measure it (photon_integrator.cpp; calibrated on
-  // this count, which runs ahead of the rays by the paths that end on a surface).
+  // and the automatic direct-light samples measure it (runLightPass, planDirectSamples; calibrated
+  // on this count, which runs ahead of the rays by the paths that end on a surface).
   uint64_t vertices = 0;
   uint64_t rays = 0;  // closest-hit rays of the traced light sub-paths
   void merge(const PhotonPassCounters& o) {

@@ -4,6 +4,7 @@
 // chains' states, M rounds of seed Algorithm 1 per replica set, normalizations (seed Alg. 4),
 // the b_c/N_c scaling (seed Eq. 2), the SPPM update and the D_uni estimate. Uniform SPPM and RAPT
 // are the same loop with chains switched off (photon_methods.h).
+#include <array>
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -13,16 +14,18 @@
 #include "camera/measurement_points.h"
 #include "film/sppm_film.h"
 #include "integrator/initial_radius.h"
-#include "integrator/path_depth.h"
 #include "integrator/photon_methods.h"
 #include "integrator/photon_stats.h"
 #include "mcmc/chain_mis.h"
 #include "mcmc/density_clusters.h"
+#include "sampling/path_depth.h"
 #include "scene/camera.h"
 #include "scene/embree_bvh.h"
 #include "scene/scene.h"
 
 namespace quartet {
+
+struct ReplicaCounters;
 
 struct PhotonSettings {
   std::string method = "fourchain";
@@ -129,7 +132,34 @@ class PhotonIntegrator {
 
  private:
   struct Impl;
+  class Progress;     // the one channel to an IterationControl
+  struct PointSums;   // sums over the measurement points
+  struct PassTotals;  // the light pass's counters, pooled over the replica units
   void allocateSums();
+  size_t pixelCount() const { return static_cast<size_t>(settings_.width) * settings_.height; }
+  // runIteration's steps, in order (photon_iteration_steps.cpp). Those that take a Progress
+  // return false when cancelled.
+  bool traceMeasurementPoints(int directSamples, Progress& progress);
+  bool initializeRadii(Progress& progress);
+  void buildGrid();
+  PointSums computeImportances();
+  bool clusterDensities(float* dMax);
+  void beginChainIteration();
+  bool seedChains(Progress& progress);
+  std::vector<int> enabledChains() const;
+  void beginLightPass(const std::vector<int>& enabled);
+  bool traceLightPass(const std::vector<int>& enabled, Progress& progress);
+  PassTotals poolPassCounters();
+  std::array<double, kChainCount> combineChains(const ReplicaCounters& pooled,
+                                                const std::vector<int>& enabled);
+  void updateFilm(const std::array<double, kChainCount>& b);
+  void planDirectSamples(uint64_t validPoints, uint64_t lightPassVertices);
+  void recordStatistics(const PointSums& points, const PassTotals& pass,
+                        const std::array<double, kChainCount>& b, const std::vector<int>& enabled,
+                        const PhaseSeconds& phase, int directSamples, double seconds);
+  // The previews the steps show.
+  IterationProgress directImage(double fraction) const;
+  IterationProgress seedingImage(double candidates) const;
   IterationProgress runningEstimate(double fraction, const std::vector<int>& enabled) const;
   const Scene& scene_;
   const EmbreeBvh& bvh_;

@@ -37,7 +37,7 @@ inline constexpr PhotonMethod kPhotonMethods[] = {
      MisHeuristic::Power,
      "RAPT: L0 + visibility chain L1 (Hachisuka & Jensen 2011)"},
     // Balance heuristic by default: the seed's Alg. 5 writes the power heuristic, its authors'
-    // code defaults to balance, and balance measured 15% lower relMSE on door-ajar (issue 10);
+    // code defaults to balance, and balance measured 15% lower relMSE on door-ajar;
     // --mis power gives Alg. 5 as written.
     {"fourchain",
      {true, true, true, true},

@@ -1,5 +1,5 @@
 #pragma once
-// What a photon method reports after each iteration (issue: "Statistics"): per chain, per
+// What a photon method reports after each iteration: per chain, per
 // exchange pair, and for the iteration as a whole. A plain struct, copied into the session's
 // StatsSnapshot and written to PREFIX.json under "stats".
 #include <array>

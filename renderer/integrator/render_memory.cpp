@@ -14,7 +14,7 @@ namespace quartet {
 namespace {
 
 // Peak RSS (ru_maxrss) of quartet-render on the Cornell box, fourchain, 1024², 2048² and
-// 3840×2160, threads 1 and 2 (Debian 12, g++ 12, Release; 2026-12-17, session 8 of issue 11:
+// 3840×2160, threads 1 and 2 (Debian 12, g++ 12, Release; 2026-12-17, with
 // measurement points as three records, the grid's cells covering the disc, the clusters' tree
 // sized exactly): 302–305, 288–289 and 267 B per pixel whatever the thread count, 283 B/px of
 // growth from 1024² to 2048² (sppm and rapt less: 246–266); each thread adds its share of the

@@ -1,7 +1,7 @@
 #pragma once
 // The memory a render will need, estimated before anything is allocated, against the memory this
 // process can have: an impossible image size is refused in one line up front instead of ending
-// in std::bad_alloc or the kernel's OOM killer part way through (issue 6, "Faults").
+// in std::bad_alloc or the kernel's OOM killer part way through.
 #include <string>
 
 namespace quartet {

@@ -16,8 +16,8 @@
 
 #include "material/bsdf.h"
 #include "material/material.h"
-#include "scene/surface_hit.h"
-#include "scene/texture.h"
+#include "material/surface_hit.h"
+#include "material/texture.h"
 
 namespace quartet {
 

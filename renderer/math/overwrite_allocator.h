@@ -4,7 +4,7 @@
 //    page allocator gave them. A value-initialising resize writes every element on the calling
 //    thread, so a fresh array was first touched, page fault by page fault, on one core: the first
 //    camera pass at 512² (~30 MB of measurement points) scaled 1.45x on two threads, the later
-//    ones 1.9x (issue 11). Sized this way, the pass's workers take those faults in parallel, each
+//    ones 1.9x. Sized this way, the pass's workers take those faults in parallel, each
 //    on the records it writes. Construction with arguments (assign, resize(n, value),
 //    push_back) is the usual one.
 //  - Arrays of at least kLargePageThreshold bytes are mapped on their own, 2 MiB-aligned, and

@@ -20,7 +20,7 @@ struct ChainCounters {
   double normAccum = 0.0;    // Σ T_c(X_{c−1}) / T_{c−1}(X_{c−1}) (seed Alg. 4), for c ≥ 1
   uint64_t normSamples = 0;  // number of terms in normAccum
   // Range of the chain MIS weights applied to splats (seed Alg. 5), and how many fell outside
-  // [0, 1] or were NaN: a partition of unity can do neither (issue 6 stability checks).
+  // [0, 1] or were NaN: a partition of unity can do neither (tests/hard checks it).
   double misWeightMin = std::numeric_limits<double>::infinity();
   double misWeightMax = -std::numeric_limits<double>::infinity();
   uint64_t misWeightsOutOfRange = 0;

@@ -27,7 +27,7 @@ void DensityClusters::build(KeyView keys, std::span<const uint8_t> valid) {
   // parallel (in the caller's arena), and their children are numbered in the level's order —
   // children consecutive and after their parent, whatever the thread count. The topology grows
   // in a deque (no reallocation: grown by doubling and shrunk, a vector of nodes reached 3× the
-  // tree's size and was the photon methods' peak at 1024², issue 11), and nodes_ is allocated
+  // tree's size and was the photon methods' peak memory at 1024²), and nodes_ is allocated
   // once at the end.
   struct Topology {
     int32_t parent = -1, child = -1;

@@ -11,7 +11,8 @@
 // ≥ minSplats splats and each child's halves agree within `agreement` (progressive splitting).
 // A point reads the deepest node in use above its leaf. No data anywhere (ΣΨ = 0 at the root)
 // means no estimate: the caller uses σ_D = 1. A node in use always has data, so a cluster that
-// has seen no uniform photon never gets D = 0, the *maximum* importance 1/ε_D (issue 10).
+// has seen no uniform photon never gets D = 0, the *maximum* importance 1/ε_D (method.md: no data
+// → D_max, the minimum importance).
 #include <cstdint>
 #include <cstring>
 #include <span>

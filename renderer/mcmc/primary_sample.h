@@ -120,7 +120,7 @@ class PrimarySample {
   // the exact one, so a coordinate unread for a million steps costs O(1), not a million
   // mutations. kExactSteps is small: deep bounce coordinates go unread for many steps (Russian
   // roulette ends most paths early), and with 256 exact steps the pending mutations' pow() calls
-  // were 18% of a fourchain render's time (perf, door-ajar, issue 10 item 6). The raw variance
+  // were 18% of a fourchain render's time (perf, door-ajar). The raw variance
   // n·E[Δ²] would be wrong here: Δ = ξ^(1/d+1) is heavy-tailed and steps near 1 barely move a point
   // on the circle. Any symmetric kernel keeps Metropolis– Hastings exact, so the approximation
   // changes the proposal, never the target.

@@ -13,7 +13,7 @@
 // taken over the chains that feed the density estimate D_uni only (method.md §3.1: Ψ has its
 // own MIS over L0–L2, L3's weight 0); it is 0 for chains that do not feed it. With the image's
 // weights instead, Ψ would estimate (1 − w_3)·density, lowest exactly where L3 already samples
-// most: a feedback that drove b_3/b_2 from 1 to ~0.25 in 40 iterations (issue 10).
+// most: a feedback that drove b_3/b_2 from 1 to ~0.25 in 40 iterations.
 //
 // Chains may be switched off to build the other methods from the same parts (method.md §6):
 // enabled = {0} is uniform SPPM, {0,1} RAPT, {0,1,2,3} the seed, {0,3} and {0,1,3} ablations.
@@ -40,7 +40,7 @@ struct ChainConfig {
   std::array<bool, kChainCount> enabled{true, true, true, true};
   // Target acceptance of the adaptive mutation size: 0.5, as the seed paper's code; the 0.234
   // of optimal-scaling theory (method.md §4) measured 16% higher relMSE for rapt and fourchain
-  // alike on door-ajar (issue 10).
+  // alike on door-ajar.
   float targetAcceptance = 0.5f;
   float minSize = 1e-4f, maxSize = 0.5f, initialSize = 0.1f;
   // Accumulate a state's expected-value weight and splat it when the state leaves (method.md

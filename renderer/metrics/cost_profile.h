@@ -1,7 +1,7 @@
 #pragma once
-// Where a light path's time goes (issue 22: a cost table per component), measured by sampling
-// rather than by timers: the light pass marks which component each thread is in with one
-// thread-local byte store at every change (markCost), and a CPU-time profiling signal
+// Where a light path's time goes (a cost table per component, for the bench's performance section),
+// measured by sampling rather than by timers: the light pass marks which component each thread is
+// in with one thread-local byte store at every change (markCost), and a CPU-time profiling signal
 // (SIGPROF, ITIMER_PROF) counts samples against the interrupted thread's mark. A timer pair per
 // candidate test or per mutation would cost more than the work it measures; a byte store
 // costs a cycle, so the marks stay in every build and only the bench turns the sampler on.

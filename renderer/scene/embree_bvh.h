@@ -6,10 +6,10 @@
 // invalid ray asserts inside the library.
 #include <embree3/rtcore.h>
 
+#include "material/surface_hit.h"
 #include "math/ray_offset.h"
 #include "math/vec.h"
 #include "scene/scene.h"
-#include "scene/surface_hit.h"
 
 namespace quartet {
 

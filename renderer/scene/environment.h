@@ -1,6 +1,6 @@
 #pragma once
 // Light from infinitely far away: an equirectangular (latitude–longitude) radiance map, or one
-// constant colour, times a strength, turned about the up axis (issue 12). glTF has no standard
+// constant colour, times a strength, turned about the up axis. glTF has no standard
 // for it, so it comes from the command line or the viewer, never from the file.
 //
 // Mapping (Blender's, so a world made there renders the same; assets/blender/README.md says how it

@@ -5,7 +5,7 @@
 // lights intensity (W·sr⁻¹), directional lights irradiance (W·m⁻²) — all RGB. glTF's punctual
 // lights are photometric (candela, lux), converted at kLumensPerWatt as Blender's glTF importer
 // and exporter do (its exporter writes a P-watt point light as P·683/(4π) cd and a sun of
-// S W/m² as 683·S lux; issue 12), so a Blender scene renders at Cycles' brightness.
+// S W/m² as 683·S lux), so a Blender scene renders at Cycles' brightness.
 #include <cstdint>
 
 #include "math/vec.h"

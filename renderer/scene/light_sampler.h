@@ -2,9 +2,9 @@
 // Sampling the scene's emitters, for next-event estimation (a point on a light seen from a
 // surface point) and for photon emission (a ray leaving a light). Emitters are chosen by power
 // (Scene::lightPower). Every sampler has a matching pdf so MIS weights are consistent.
+#include "material/surface_hit.h"
 #include "math/vec.h"
 #include "scene/scene.h"
-#include "scene/surface_hit.h"
 
 namespace quartet {
 

@@ -7,13 +7,13 @@
 #include <vector>
 
 #include "material/material.h"
+#include "material/texture.h"
 #include "math/vec.h"
 #include "sampling/distribution1d.h"
 #include "scene/camera.h"
 #include "scene/effects.h"
 #include "scene/environment.h"
 #include "scene/light.h"
-#include "scene/texture.h"
 
 namespace quartet {
 

@@ -152,7 +152,7 @@ class RenderSession {
   std::atomic<bool> paused_{false};
   std::atomic<bool> stop_{false};
   // Set by requestStop and by posted edits that rebuild the integrator: the running iteration
-  // stops within a few light-pass rounds instead of finishing (issue 11: Esc and camera drags
+  // stops within a few light-pass rounds instead of finishing (so Esc and camera drags
   // answer within a second whatever an iteration costs).
   std::atomic<bool> cancel_{false};
   SessionSettings appliedSettings_;  // guarded by mutex_

@@ -1,5 +1,5 @@
 #pragma once
-// Snapshots on their own thread (issue 11: Ctrl+S writes within a second whatever the render
+// Snapshots on their own thread (so Ctrl+S writes within a second whatever the render
 // thread is doing: a 4K camera pass, the radius probe, a long light pass). A request carries
 // what the render thread would otherwise be asked for (display settings, scene warnings, folder);
 // the writer takes the latest published frame when it gets to the request, i.e. what is on

@@ -7,10 +7,17 @@
 # Statistical tests left out of the ASan copy (README.md): each takes 15-140 s instrumented
 # (5-25x its Release time) and runs code that the smaller tests of the copy already cover.
 set(QUARTET_ASAN_EXCLUDE_material "BsdfChiSquare.SamplersMatchTheirPdfs:BsdfEnergy.WhiteFurnaceAtMostOne")
-set(QUARTET_ASAN_EXCLUDE_photon "Reduction.*:DoorAjar.*:Methods/AgreementTest.*:Methods/FurnacePhotonTest.*")
-# hard: the film-drift sums are pure arithmetic (16 s instrumented), and the door visibility counts
-# trace the same code every ScenesByMethods/HardStability case of the copy runs on those scenes.
-set(QUARTET_ASAN_EXCLUDE_hard "FilmDrift.*:Doors/NearlySealed.*")
+# hard: the door visibility counts trace the same code every ScenesByMethods/HardStability case of
+# the copy runs on those scenes.
+set(QUARTET_ASAN_EXCLUDE_hard "Doors/NearlySealed.*")
+# film: the film-drift sums are pure arithmetic (16 s instrumented).
+set(QUARTET_ASAN_EXCLUDE_film "FilmDrift.*")
+# integrator: the photon methods' statistical tests (reduction to uniform SPPM, door-ajar,
+# agreement with the path tracer, the furnace); the fixed-seed hashes hold for the Release build
+# they were recorded from, and their 34 renders (9 s in Release) run code every
+# ScenesByMethods/HardStability case of the copy runs.
+set(QUARTET_ASAN_EXCLUDE_integrator
+    "Reduction.*:DoorAjar.*:Methods/AgreementTest.*:Methods/FurnacePhotonTest.*:Recorded/FixedSeedImages.*")
 
 # Every ASan executable, to build them alone: cmake --build build --target quartet_asan_tests.
 add_custom_target(quartet_asan_tests)
@@ -18,6 +25,9 @@ add_custom_target(quartet_asan_tests)
 function(quartet_add_asan_test name)
   add_executable(test_${name}_asan ${ARGN} $<TARGET_OBJECTS:quartet_asan_options>)
   target_link_libraries(test_${name}_asan PRIVATE quartet_renderer_asan quartet_warnings GTest::gtest_main GTest::gmock)
+  if(name STREQUAL "bench")
+    target_link_libraries(test_${name}_asan PRIVATE quartet_bench_asan)
+  endif()
   target_compile_definitions(test_${name}_asan PRIVATE
     QUARTET_ASSETS_DIR="${QUARTET_ASSETS_DIR}" QUARTET_TEST_DATA_DIR="${QUARTET_TEST_DATA_DIR}"
     QUARTET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")

@@ -89,7 +89,7 @@ TEST(PerformanceReport, RatesAndRatiosComeFromTheRows) {
   EXPECT_TRUE(contains(md, "| box | pt | all | – | 40.0 | – | – |")) << md;
 }
 
-// Issue 11's budget line: fourchain at 3840×2160 against 3 GB, said within or over.
+// The 4K budget line: fourchain at 3840×2160 against 3 GB, said within or over.
 TEST(PerformanceReport, TheFourKRunIsJudgedAgainstItsBudget) {
   PerformanceRow within = memory("fourchain", 256, 100 * 1048576ull);
   PerformanceRow big = within;
@@ -97,13 +97,14 @@ TEST(PerformanceReport, TheFourKRunIsJudgedAgainstItsBudget) {
   big.height = kMemoryBudgetHeight;
   big.peakRssBytes = 2920000000ull;
   std::string md = formatPerformanceReport({within, big}, {});
-  EXPECT_TRUE(contains(md, "fourchain at 3840×2160 on box: 2.92 GB peak, within the 3 GB budget"))
+  EXPECT_TRUE(contains(
+      md, "fourchain at 3840×2160 on box: 2.92 GB peak, within the 3 GB budget for a 4K render"))
       << md;
   big.peakRssBytes = 3100000000ull;
   md = formatPerformanceReport({within, big}, {});
   EXPECT_TRUE(contains(md, "3.10 GB peak, OVER the 3 GB budget")) << md;
   md = formatPerformanceReport({within}, {});
-  EXPECT_FALSE(contains(md, "budget (issue 11)")) << md;
+  EXPECT_FALSE(contains(md, "budget for a 4K render")) << md;
 }
 
 TEST(PerformanceReport, SectionsWithoutRowsAreLeftOut) {

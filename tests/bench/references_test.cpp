@@ -54,9 +54,9 @@ TEST(References, EveryShippedSceneHasAFiniteReferenceWithProvenance) {
   }
 }
 
-// door-ajar's reference is RAPT's (README.head.md): tight enough to judge 60-s runs (issue 22:
-// ≤ 0.0006), and its mean must agree with the unbiased path tracer's (door-ajar.pt.exr, kept for
-// this). The path tracer's per-pixel relMSE 0.006 gives its mean a relative sigma of about
+// door-ajar's reference is RAPT's (README.head.md): tight enough to judge 60-s runs (its own
+// relMSE ≤ 0.0006), and its mean must agree with the unbiased path tracer's (door-ajar.pt.exr, kept
+// for this). The path tracer's per-pixel relMSE 0.006 gives its mean a relative sigma of about
 // sqrt(0.006) / 128 = 6e-4; the RAPT reference carries the light beyond 16 bounces that the
 // path tracer's lacks, measured +0.8%. So the difference must lie in (0, 2%): a photon
 // reference biased by a wrong kernel or normalization by more than a percent fails.

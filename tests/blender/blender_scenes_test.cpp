@@ -1,6 +1,6 @@
 // Scenes made in Blender 3.4 and exported by its own glTF exporter (assets/blender, made by
 // tools/blender/make_scenes.py with their Cycles references) render as Cycles renders them:
-// image mean within 5% (issue 12's criterion) and the mean over the pixels of every object
+// image mean within 5% and the mean over the pixels of every object
 // within 10%, for the path tracer and the photon methods. The script makes the two renderers'
 // models agree (its header says how: Lambert for specular-0 surfaces, one-sided emitters as closed
 // boxes, delta lights, glTF's absorption coefficient in Cycles' terms); what differs is listed

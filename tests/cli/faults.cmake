@@ -1,4 +1,4 @@
-# Faults of quartet-render (issue 6): Ctrl+C writes the image reached so far and exits 130; an
+# Faults of quartet-render: Ctrl+C writes the image reached so far and exits 130; an
 # image too large for this machine's memory is refused in one line before anything is allocated,
 # and the estimate behind that refusal stays above what a render really uses.
 set(interrupt ${CMAKE_CURRENT_LIST_DIR}/interrupt_render.sh)

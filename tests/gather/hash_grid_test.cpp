@@ -188,9 +188,9 @@ TEST(HashGrid, OneHugeRadiusDoesNotBlowUpTheGrid) {
   EXPECT_LT(grid.stats().cellSize, 0.03f);  // sized by the typical sphere, not the huge one
 }
 
-// Issue 11's glass-mirror room: most points small, a few hundred seen through a curved mirror
-// with radii 10–100× larger, spread over the whole scene. One cell size either fills each cell
-// with small points (sized for the large) or inserts the large ones into thousands of cells;
+// As in the glass-mirror-room hard scene: most points small, a few hundred seen through a curved
+// mirror with radii 10–100× larger, spread over the whole scene. One cell size either fills each
+// cell with small points (sized for the large) or inserts the large ones into thousands of cells;
 // the levels keep both the candidates per query and the insertions per point bounded.
 TEST(HashGrid, MagnifiedFootprintsKeepCandidatesFew) {
   RandomPoints r = randomPoints(20000, 14, vec3(0.f), 1.f);

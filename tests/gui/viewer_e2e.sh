@@ -7,7 +7,7 @@
 #   viewer_e2e.sh environment VIEWER CHECKER SCENE: a missing --environment map is one line and
 #     exit 2; the Blender world map lights SCENE (blender-environment.glb, no lights of its own),
 #     the log lists the effect and a Ctrl+S snapshot records strength and rotation.
-#   viewer_e2e.sh long VIEWER CHECKER SCENE: 512x512 with iterations of minutes (issue 11):
+#   viewer_e2e.sh long VIEWER CHECKER SCENE: 512x512 with iterations of minutes:
 #     an image (direct light, then running estimates) must appear, Ctrl+S must write the running
 #     estimate and Esc must quit while the first iteration is still far from done. The latencies
 #     are printed (measured, not asserted: timing claims live in the benchmarks); the bounds
@@ -69,7 +69,7 @@ wait_for 15 '[[ -s "$work/display" ]]' || die "Xvfb did not start: $(cat "$work/
 export DISPLAY=":$(head -n1 "$work/display")"
 
 if [[ $mode == environment ]]; then
-  # A scene lit only by its world (issue 12): a map that is not there is one line and exit 2
+  # A scene lit only by its world: a map that is not there is one line and exit 2
   # before any window; the real map renders, the log names the effect, a snapshot records it.
   set +e
   output=$("$viewer" "$scene" --environment "$work/missing.exr" 2>&1)

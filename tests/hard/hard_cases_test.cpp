@@ -72,7 +72,7 @@ TEST(SealedLight, EveryMethodRendersExactlyBlackAndReportsNoVisiblePath) {
 // The box with 2 cm walls on the floor (tools/assetgen scene comment): at 24² and 32² the mean
 // radius after 3 iterations is 5–10× the wall (0.1–0.2 m), so photons on the box's inner floor,
 // 2 cm above the room's floor and facing the same way, lie inside the ball of floor points round
-// the base; only the disc test (gather/hit_key.h) keeps them out. With the old r/2 disc, sppm
+// the base; only the disc test (camera/hit_key.h) keeps them out. With the old r/2 disc, sppm
 // deposited 8673 photons there in 30 iterations at 32².
 TEST(ThinWalledBox, EveryMethodRendersExactlyBlackAtARadiusOfSeveralWallThicknesses) {
   const test::HardScene& hs = hardScene("thin-walled-box");

@@ -1,5 +1,5 @@
 #pragma once
-// The hard scenes of assets/hard (issue 6), loaded once per test executable, and the checks every
+// The hard scenes of assets/hard, loaded once per test executable, and the checks every
 // render of them must pass whatever the method: finite non-negative film, consistent statistics.
 #include <gtest/gtest.h>
 
@@ -71,9 +71,9 @@ inline bool finiteNonNegative(double x) {
   return std::isfinite(x) && x >= 0.0;
 }
 
-// The film and statistics of a photon integrator after any iteration (issue 6 "Stability
-// tests"): no NaN or inf anywhere in the film, every b_c finite and >= 0, chain MIS weights in
-// [0, 1], acceptance rates in [0, 1] with accepts <= attempts, swaps likewise.
+// The film and statistics of a photon integrator after any iteration: no NaN or inf anywhere in the
+// film, every b_c finite and >= 0, chain MIS weights in [0, 1], acceptance rates in [0, 1] with
+// accepts <= attempts, swaps likewise.
 inline void expectStablePhotonState(const PhotonIntegrator& integrator, const std::string& where) {
   SCOPED_TRACE(where);
   EXPECT_TRUE(finiteNonNegative(integrator.radiance()));

@@ -1,4 +1,4 @@
-// A long low-resolution fourchain run on a hard scene with an analytic answer (issue 6): the
+// A long low-resolution fourchain run on a hard scene with an analytic answer: the
 // IOR-1 glass cube in a furnace, where the radiance is exactly 2 in every pixel. Over 1000
 // iterations the film and the statistics must stay finite and consistent and the error must keep
 // falling.
@@ -45,10 +45,10 @@ TEST(HardLongRun, FourChainStaysFiniteAndConvergesOnTheIorOneFurnace) {
   EXPECT_NEAR(e.meanImage, 2.0, 0.1);
 }
 
-// Issue 10: with Ψ weighted by the image's MIS and empty D_uni clusters read as density 0, b_3
-// could collapse ~2500× in one iteration on this scene with direct light from photons, and the
-// relMSE grew 5–22× from iteration 100 to 1000 in 3 of 8 seeds. Now no seed's error may grow.
-// (Expected ratio ~0.27 from SPPM's i^−(2−1/α) variance decay; "does not grow" is the claim.)
+// With Ψ weighted by the image's MIS and empty D_uni clusters read as density 0 (both since
+// fixed), b_3 could collapse ~2500× in one iteration on this scene with direct light from photons,
+// and the relMSE grew 5–22× from iteration 100 to 1000 in 3 of 8 seeds. Now no seed's error may
+// grow. (Expected ratio ~0.27 from SPPM's i^−(2−1/α) variance decay; "does not grow" is the claim.)
 TEST(HardLongRun, NoSeedsErrorGrowsWithDirectLightFromPhotons) {
   const test::HardScene& hs = test::hardScene("ior-one");
   const std::vector<float> exact(3 * 8 * 8, 2.f);
@@ -73,9 +73,9 @@ TEST(HardLongRun, NoSeedsErrorGrowsWithDirectLightFromPhotons) {
   }
 }
 
-// Issue 10, item 1: b_3/b_2 = E_L2[D] (seed Alg. 4) must stay stationary once D_uni has data;
-// before this issue (Ψ weighted by the image's MIS, image-space clusters reading empty regions as
-// density 0) it drifted from 1.0 to ~0.25 within 40 iterations. Door-ajar at 32², M = 3·10⁴:
+// b_3/b_2 = E_L2[D] (seed Alg. 4) must stay stationary once D_uni has data;
+// with Ψ weighted by the image's MIS and image-space clusters reading empty regions as
+// density 0, it drifted from 1.0 to ~0.25 within 40 iterations. Door-ajar at 32², M = 3·10⁴:
 // the mean of b_3/b_2 over iterations 151–200 is within 25% of its mean over 51–100 (each a
 // mean of 50 noisy ratios; their iteration-to-iteration spread measured ~10%). Measured: 0.605
 // then 0.616. With the image-weighted Ψ put back alone (3D clusters kept) it reads 0.497 then

@@ -1,4 +1,4 @@
-// Every hard scene × every method at 16×16 (issue 6 "Stability tests"): the film stays finite
+// Every hard scene × every method at 16×16: the film stays finite
 // and non-negative and the statistics stay consistent after every iteration. The photon
 // methods run 2 workers so that the pooled counters (and their min/max merges) are exercised.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The disc kernel (gather/hit_key.h) keeps every photon a surface should receive: in furnaces
+// The disc kernel (camera/hit_key.h) keeps every photon a surface should receive: in furnaces
 // whose exact radiance is 2 everywhere — flat walls and their corners, a concave sphere, convex
 // spheres larger and smaller than the SPPM radius — flat and curved pixels both stay at 2. A
 // kernel as thin on curved surfaces as on flat ones (kCurvatureMargin 0) loses the photons at
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "../photon/photon_test_util.h"
+#include "../integrator/photon_test_util.h"
 #include "hard_scenes.h"
 
 namespace quartet {

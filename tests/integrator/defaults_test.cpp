@@ -1,5 +1,5 @@
-// The defaults every chained method shares (README, "Where the defaults come from"; issue 10
-// item 5). Each was chosen by measurement on door-ajar, and none is a behaviour another test
+// The defaults every chained method shares (README, "Where the defaults come from").
+// Each was chosen by measurement on door-ajar, and none is a behaviour another test
 // would notice if it drifted, so they are pinned here: a change must be deliberate, measured
 // and written down in the README table, not a side effect.
 #include <gtest/gtest.h>
@@ -21,7 +21,7 @@ TEST(Defaults, PhotonSettingsAreTheMeasuredOnes) {
   // Depth 100 with Russian roulette: 16 biased a two-room scene by −2.8% (path_depth.h).
   EXPECT_EQ(s.maxDepth, 100);
   // The radius and the direct-light samples are chosen per scene (initial_radius.h,
-  // photon_integrator.cpp): 0 means automatic.
+  // photon_iteration_steps.cpp): 0 means automatic.
   EXPECT_EQ(s.radiusScale, 0.f);
   EXPECT_EQ(s.directSamples, 0);
   // The heuristic is the method's own unless --mis says otherwise.

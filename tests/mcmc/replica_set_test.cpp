@@ -199,7 +199,7 @@ TEST(ReplicaSet, EstimateIsUnbiasedForEveryMethodAndSplatting) {
 
 // Ψ, the deposits behind D_uni, must estimate the uniform density whichever chains run: its
 // own MIS over L0–L2 is a partition of unity among the chains that feed it. With the image's
-// four-chain weights it would estimate ∫(1 − w_3)·V, well below ∫V = 0.5 here (issue 10).
+// four-chain weights it would estimate ∫(1 − w_3)·V, well below ∫V = 0.5 here.
 // Tolerance: 4 standard errors of the mean over independent runs (as above).
 TEST(ReplicaSet, DensityEstimateIsUnbiasedWhicheverChainsRun) {
   const std::array<bool, 4> sets[] = {{true, true, true, true},

@@ -1,4 +1,4 @@
-// alphaMode MASK (issue 12): where baseColorFactor.a × the base colour texture's alpha is below
+// alphaMode MASK: where baseColorFactor.a × the base colour texture's alpha is below
 // alphaCutoff the surface is not there — closest-hit rays go on to what is behind it and shadow
 // rays pass — on every ray type, because one Embree filter decides. BLEND stays opaque, said once.
 #include <gtest/gtest.h>

@@ -138,8 +138,9 @@ void expectSceneError(const test::GltfBuilder& b, const std::string& name,
   }
 }
 
-// NaN or infinite NORMALs are not bad input (issue 6: a hard scene has them): each such vertex
-// gets its geometric normal and the loader says how many it repaired. Texcoords stay strict.
+// NaN or infinite NORMALs are not bad input (the degenerate-geometry hard scene has them): each
+// such vertex gets its geometric normal and the loader says how many it repaired. Texcoords stay
+// strict.
 TEST(BadInput, NonFiniteNormalsAreRepairedNonFiniteTexcoordsAreNot) {
   const float inf = std::numeric_limits<float>::infinity();
   test::GltfBuilder normals = test::litBuilder();

@@ -57,14 +57,14 @@ TEST(ChainView, PublishesTheSelectedChainAndSwitchesBack) {
 TEST(ChainView, PausedSessionRepublishesAndChainsSumToThePhotonTerm) {
   // With direct light through photons the camera pass adds only emission seen directly, so at
   // every pixel that sees no emitter the estimate is exactly the sum of the four chain images
-  // (tests/photon/reduction_test.cpp checks the same identity on the integrator); elsewhere the
+  // (tests/integrator/reduction_test.cpp checks the same identity on the integrator); elsewhere the
   // difference is that emission, never negative. The tolerance covers float rounding of the
   // four double sums, relative 1e-5.
   SessionLog log(false);
   SessionSettings settings = tinySettings();
   settings.photon.direct = DirectLight::Photons;
   RenderSession session(settings, {}, &log);
-  // Chain images are kept only while a chain view is on (issue 11's memory): on from the start.
+  // Chain images are kept only while a chain view is on (they cost memory): on from the start.
   session.setChainView(0);
   for (int i = 0; i < 3; ++i) ASSERT_TRUE(session.runOnce());
   session.setPaused(true);

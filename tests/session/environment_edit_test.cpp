@@ -1,4 +1,4 @@
-// The environment as a scene-tier edit (issue 12): a change re-lights the loaded scene without
+// The environment as a scene-tier edit: a change re-lights the loaded scene without
 // reading its glTF again (the scene generation stays), a new integrator renders the brighter
 // image, and a map that cannot be read is logged and leaves the previous lighting in place.
 #include <gtest/gtest.h>

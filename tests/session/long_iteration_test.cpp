@@ -1,4 +1,4 @@
-// A session whose iteration would take hours (10^8 light paths at 24², issue 11): the render
+// A session whose iteration would take hours (10^8 light paths at 24²): the render
 // thread still publishes running estimates, a snapshot is written from one of them, a camera
 // edit cancels the iteration and restarts, and a stop ends the thread. Nothing here measures
 // time: each wait is a generous bound that only a broken session reaches (an iteration itself

@@ -1,5 +1,5 @@
 #pragma once
-// The hard scenes of issue 6 (assets/hard, assets/README.md): small scenes built to break
+// The hard scenes (assets/hard, assets/README.md): small scenes built to break
 // renderers numerically. Each builder's comment says what the scene stresses.
 #include "gltf_writer.h"
 

@@ -66,7 +66,9 @@ int main(int argc, char** argv) {
     setNames.push_back(name);
     for (const SceneEntry& s : *scenes) sceneNames.push_back(s.name);
   }
-  app.add_option("--set", set, "which scenes: 'scenes' (shipped, default) or 'hard' (issue 6)")
+  app.add_option("--set", set,
+                 "which scenes: 'scenes' (shipped, default) or 'hard' (assets/hard/: the scenes "
+                 "built to break the renderer)")
       ->check(CLI::IsMember(setNames));
   app.add_option("--only", only, "write just this scene of the set")
       ->check(CLI::IsMember(sceneNames));

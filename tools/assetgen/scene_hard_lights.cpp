@@ -58,7 +58,7 @@ GltfDocument sealedLight() {
   return doc;
 }
 
-// Stresses: a kernel that reaches through a thin wall (issue 11). A box with 2 cm walls (an
+// Stresses: a kernel that reaches through a thin wall. A box with 2 cm walls (an
 // outward shell and, 2 cm inside it, an inward one) stands on the room's floor with a light
 // inside; the camera outside sees the box and the floor round its base. The exact image is
 // black. Photons land on the box's inner floor 2 cm above the room's floor, facing the same way,
@@ -86,7 +86,7 @@ GltfDocument thinWalledBox() {
   return doc;
 }
 
-// Stresses: a gather whose cost grows with the image (issue 11). A closed room with a glass and
+// Stresses: a gather whose cost grows with the image. A closed room with a glass and
 // a mirror sphere (16k triangles each) and a ceiling light; the camera inside sees both, so
 // measurement points seen through them carry footprints magnified by the curved surfaces, and
 // a grid sized by the largest radius makes every photon scan many candidates at high

@@ -121,7 +121,7 @@ GltfDocument iorOneFurnace() {
   return doc;
 }
 
-// Stresses: a kernel that keeps photons on flat and on curved surfaces alike (issue 11). The
+// Stresses: a kernel that keeps photons on flat and on curved surfaces alike. The
 // furnace box (albedo 0.5, Le = 1) holds two smooth-shaded diffuse spheres with the same
 // material, one large (R = 0.35 m) and one small (R = 0.08 m, below the SPPM radius at small
 // image sizes); the exact radiance is 2 on every surface, flat, convex or concave corner.

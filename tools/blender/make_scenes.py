@@ -1,5 +1,5 @@
 # Builds Quartet's Blender test scenes, exports each with Blender's own glTF exporter and renders
-# its Cycles reference (issue 12). Blender is needed only to regenerate them; the .glb files and
+# its Cycles reference. Blender is needed only to regenerate them; the .glb files and
 # references in assets/blender/ are committed and the tests read those.
 #
 #   blender -b --factory-startup --python tools/blender/make_scenes.py -- assets/blender [SCENE...] [SAMPLES]

@@ -339,7 +339,7 @@ std::string memorySection(const std::vector<const PerformanceRow*>& rows) {
       md += "\nfourchain at " + sizeLabel(r->width, r->height) + " on " + r->scene + ": " +
             format("%.2f", static_cast<double>(r->peakRssBytes) / 1e9) + " GB peak, " +
             (static_cast<double>(r->peakRssBytes) <= kMemoryBudgetBytes ? "within" : "OVER") +
-            " the " + format("%.0f", kMemoryBudgetBytes / 1e9) + " GB budget (issue 11).\n";
+            " the " + format("%.0f", kMemoryBudgetBytes / 1e9) + " GB budget for a 4K render.\n";
   return md;
 }
 
@@ -347,8 +347,8 @@ std::string gatherSection(const std::vector<const PerformanceRow*>& rows) {
   std::string md =
       "\n### Gather cost against image size\n\nOne sppm iteration's light pass per size (2 "
       "threads unless said): µs per light path, deposits per path, and the growth of the cost "
-      "per path from the smallest size over the growth of the deposits per path (issue 11 "
-      "asks ≤ 1.5: a photon's gather should cost what it deposits, not what the image size "
+      "per path from the smallest size over the growth of the deposits per path (the goal "
+      "is ≤ 1.5: a photon's gather should cost what it deposits, not what the image size "
       "is).\n\n| scene | size | µs per path | deposits per path | cost growth ÷ deposit "
       "growth |\n|---|---|---|---|---|\n";
   std::map<std::string, const PerformanceRow*> smallest;

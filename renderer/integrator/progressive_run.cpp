@@ -1,4 +1,4 @@
-#include "bench/progressive_run.h"
+#include "integrator/progressive_run.h"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-// Long accumulations do not drift (issue 6): the path tracer's film over 1e9 samples of one pixel
+// Long accumulations do not drift: the path tracer's film over 1e9 samples of one pixel
 // and the SPPM film over 1e6 iterations (1e9 emitted paths), whose radius must also stay
 // positive and finite.
 #include <gtest/gtest.h>

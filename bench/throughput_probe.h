@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/progressive_run.h"
+#include "integrator/progressive_run.h"
 #include "metrics/cost_profile.h"
 #include "scene/camera.h"
 #include "scene/embree_bvh.h"

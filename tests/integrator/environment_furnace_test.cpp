@@ -1,4 +1,4 @@
-// The environment light in every method, against closed forms (issue 12's furnace):
+// The environment light in every method, against closed forms:
 //  - white furnace: diffuse spheres of albedo 1 (specular 0) under a constant environment L:
 //    every pixel is L, whatever the interreflections between the spheres (depth 100, so the
 //    truncation is negligible). Exercises camera rays that escape, next-event estimation of the
@@ -8,7 +8,7 @@
 //    0.5 L exactly and the background L.
 // Tolerances: 4 standard errors across independent runs (seeds), plus the density estimate's
 // bias on the tessellated spheres at early radii for the photon methods (1%, as
-// tests/photon/furnace_test.cpp).
+// tests/integrator/furnace_test.cpp).
 #include <gtest/gtest.h>
 #include <unistd.h>
 

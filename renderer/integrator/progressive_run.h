@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "integrator/path_depth.h"
 #include "integrator/path_tracer.h"
 #include "integrator/photon_integrator.h"
+#include "sampling/path_depth.h"
 
 namespace quartet {
 

@@ -9,7 +9,7 @@
 
 namespace quartet {
 
-// Issue 11's memory budget: fourchain renders 3840×2160 within 3 GB peak RSS (the bench's
+// The 4K memory budget: fourchain renders 3840×2160 within 3 GB peak RSS (the bench's
 // memory section runs it unless told not to).
 inline constexpr int kMemoryBudgetWidth = 3840, kMemoryBudgetHeight = 2160;
 inline constexpr double kMemoryBudgetBytes = 3e9;

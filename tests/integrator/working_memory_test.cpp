@@ -1,8 +1,8 @@
-// The photon integrator's per-iteration memory (issue 11): sums shared by the workers through
-// deposit logs merged at chunk boundaries, and the working buffers freed after the last
-// iteration. Neither may change an image: the merges add in an order fixed by the seed, so two
-// runs agree bit for bit, and an integrator whose working memory was freed between iterations
-// renders what one that kept it does.
+// The photon integrator's per-iteration memory (within ≤ 300 B per pixel): sums
+// shared by the workers through deposit logs merged at chunk boundaries, and the working buffers
+// freed after the last iteration. Neither may change an image: the merges add in an order fixed by
+// the seed, so two runs agree bit for bit, and an integrator whose working memory was freed between
+// iterations renders what one that kept it does.
 #include <gtest/gtest.h>
 
 #include "photon_test_util.h"

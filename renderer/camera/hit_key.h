@@ -3,7 +3,7 @@
 // bytes. The camera pass writes one per pixel (MeasurementPoints::keys) and the integrator sets
 // its radius each iteration (setKeyRadii); the hash grid and the gather read them in place, so
 // a photon's candidates are tested without touching the 64-byte shading records, and a point's
-// position and normal are stored once (issue 11: ≤ 300 B per pixel).
+// position and normal are stored once (memory budget: ≤ 300 B per pixel).
 //
 // Normals: the loader winds every triangle so that ng is the glTF front face, which says nothing
 // about the side a path arrives from on a double-sided surface. Both sides of the test therefore
@@ -20,8 +20,8 @@
 #include <cstdint>
 
 #include "camera/surface_curvature.h"
-#include "integrator/path_depth.h"
 #include "math/vec.h"
+#include "sampling/path_depth.h"
 
 namespace quartet {
 
@@ -30,7 +30,7 @@ inline constexpr float kMinNormalAgreement = 0.1f;
 
 // The kernel is a disc, not a ball: a photon must lie within h_j of x_j's tangent plane, so that
 // photons on another surface with the same orientation a wall's thickness away — the inner floor
-// of a box standing on the floor, the far face of a thin wall — are rejected (issue 11: a box
+// of a box standing on the floor, the far face of a thin wall — are rejected (a box
 // with 2 cm walls leaked a halo onto the floor round its base with h_j = r_j/2). On a flat
 // surface the photons of x_j's own plane lie on it to rounding, so h_j = kFlatDiscThickness·r_j
 // would do; a curved surface bends away from the plane of x_j's triangle by up to κ(t + e)²/2 at

@@ -1,11 +1,10 @@
-// The environment light (issue 12): its mapping against the convention measured in Blender
+// The environment light: its mapping against the convention measured in Blender
 // (assets/blender/README.md), its density against itself and the sphere, its reading of EXR and
 // Radiance HDR files, and one clear error for every bad map. Monte Carlo checks use fixed seeds
 // and 4 standard errors estimated from the samples themselves.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,7 +12,6 @@
 #include <limits>
 
 #include "io/exr_io.h"
-#include "sampling/distribution2d.h"
 #include "sampling/rng.h"
 #include "sampling/warp.h"
 #include "scene/environment.h"
@@ -137,26 +135,6 @@ TEST(EnvironmentMap, SampledDensityIsThePdfAndIntegratesToOne) {
   EXPECT_NEAR(meanL, map.luminanceIntegral(), 4 * seL + 0.01 * map.luminanceIntegral());
   // Importance sampling earns its keep: the bright patch (≈ 2% of the sphere) gets most samples.
   EXPECT_LT(seL / meanL, 0.01);
-}
-
-TEST(Distribution2D, CellsAreChosenInProportionToTheirWeights) {
-  const std::vector<float> w = {1, 0, 3, 0, 0, 6};  // 3 × 2
-  const Distribution2D d(w, 3, 2);
-  Rng rng(3);
-  std::array<int, 6> count{};
-  const int n = 100000;
-  for (int i = 0; i < n; ++i) {
-    float pdf = 0.f;
-    const vec2 st = d.sample(vec2(rng.uniform(), rng.uniform()), &pdf);
-    const int cell = static_cast<int>(st.y * 2) * 3 + static_cast<int>(st.x * 3);
-    ASSERT_NEAR(pdf, d.pdf(st), 1e-5f);
-    ASSERT_NEAR(pdf, w[cell] / 10.f * 6.f, 1e-4f);
-    ++count[cell];
-  }
-  for (int c = 0; c < 6; ++c) {
-    const double p = w[c] / 10.0;
-    EXPECT_NEAR(count[c] / double(n), p, 4 * std::sqrt(p * (1 - p) / n) + 1e-9) << c;
-  }
 }
 
 // A Radiance HDR file (uncompressed scanlines, which readers accept for any width).

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "integrator/path_depth.h"
+#include "sampling/path_depth.h"
 
 namespace quartet {
 

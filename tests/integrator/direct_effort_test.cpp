@@ -1,5 +1,5 @@
-// Direct light's effort follows the light pass's (photon_integrator.cpp, kDirectRayShare; issue
-// 10 item 4): next-event samples per measurement point are a tenth of the light pass's rays per
+// Direct light's effort follows the light pass's (photon_iteration_steps.cpp, kDirectRayShare):
+// next-event samples per measurement point are a tenth of the light pass's rays per
 // valid point, so the share of an iteration's rays that direct light gets is the same whatever
 // the method and M, and at equal time its noise does not depend on the photon method.
 #include <gtest/gtest.h>

@@ -8,18 +8,18 @@
 
 namespace quartet {
 
-// Gather: one sppm iteration's light pass at one image size (issue 11: its cost per path must
+// Gather: one sppm iteration's light pass at one image size (its cost per path must
 // follow the deposits per path, not the image size); count = light paths, deposits = their
 // deposits, wallSeconds = the light pass.
 // LightPass: a photon method's light passes alone over the throughput rows' timed iterations
-// (issue 22: what a chain path costs against a uniform one), two rows per side: unit
+// (what a chain path costs against a uniform one), two rows per side: unit
 // "light_paths" (count = paths, deposits = their deposits) and unit "rays" (count = their
 // closest-hit rays), both with wallSeconds = the light passes' time.
 // Cost: the throughput rows' iterations' CPU-time samples of one component (metrics/
 // cost_profile.h), unit = its name (costComponentName), count = samples: phases outside the
 // light pass, and within it where the threads were. Shares of the throughput row's CPU seconds.
 // EffectOn / EffectOff: one method's paths on a scene that uses `effect` and on the same scene
-// with that effect stripped (issue 12: what each effect costs the scenes that call for it).
+// with that effect stripped (what each effect costs the scenes that call for it).
 enum class PerformanceKind {
   Rays,
   Throughput,
