@@ -1,12 +1,15 @@
-// Settings: every chain and estimator setting, applied live by tier, the tier shown beside each
-// control. Drags and text fields post their edit when released, so one drag is one reset.
+// Settings: every setting of session/setting_table.h that has a row, applied live by tier, the tier
+// shown beside each control; then the scene file and the environment light.
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <type_traits>
+#include <variant>
 
 #include "panels.h"
+#include "session/setting_table.h"
 
 namespace quartet::ui {
 namespace {
@@ -67,6 +70,70 @@ void drawEnvironmentControls(RenderSession& session, UiState& ui) {
   tierLabel(EditTier::Scene);
 }
 
+// One row of session/setting_table.h: a control by the setting's type, its tier beside it and its
+// help as the tooltip. Drags and text fields post when released, so one drag is one edit; the
+// edit carries this setting alone, applied on top of whatever else is queued.
+void drawSettingRow(RenderSession& session, const SettingSpec& spec, SessionSettings& s) {
+  const std::string label(spec.label);
+  bool post = false;
+  if (!spec.field) {
+    const std::string current = spec.word.get(s);
+    if (ImGui::BeginCombo(label.c_str(), current.c_str())) {
+      for (std::string_view w : spec.words) {
+        const std::string word(w);
+        if (ImGui::Selectable(word.c_str(), word == current) && word != current) {
+          spec.word.set(s, word);
+          post = true;
+        }
+      }
+      ImGui::EndCombo();
+    }
+  } else {
+    // Drag bounds: an open end nudged inside, no upper clamp for an unbounded setting.
+    const bool bounded = spec.max < 1e29;
+    const double span = bounded ? spec.max - spec.min : 0.0;
+    const double lo =
+        spec.minOpen ? spec.min + (spec.logarithmic || !bounded ? 1e-8 : 1e-3 * span) : spec.min;
+    const double hi = !bounded ? 1e9 : spec.maxOpen ? spec.max - 1e-3 * span : spec.max;
+    const ImGuiSliderFlags flags = spec.logarithmic ? ImGuiSliderFlags_Logarithmic : 0;
+    std::visit(
+        [&](auto* v) {
+          using T = std::remove_pointer_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, bool>) {
+            post = ImGui::Checkbox(label.c_str(), v);
+          } else if constexpr (std::is_same_v<T, std::string>) {
+            ImGui::InputText(label.c_str(), v);
+            post = ImGui::IsItemDeactivatedAfterEdit();
+          } else if constexpr (std::is_same_v<T, int>) {
+            ImGui::DragInt(label.c_str(), v, spec.dragSpeed, int(lo), int(std::min(hi, 2e9)), "%d",
+                           flags);
+            post = ImGui::IsItemDeactivatedAfterEdit();
+          } else if constexpr (std::is_same_v<T, uint64_t>) {
+            const uint64_t min = uint64_t(lo), max = uint64_t(std::min(hi, 1.8e19));
+            ImGui::DragScalar(label.c_str(), ImGuiDataType_U64, v, spec.dragSpeed, &min, &max,
+                              nullptr, flags);
+            post = ImGui::IsItemDeactivatedAfterEdit();
+          } else if constexpr (std::is_same_v<T, float>) {
+            ImGui::DragFloat(label.c_str(), v, spec.dragSpeed, float(lo), float(hi), "%.4g", flags);
+            post = ImGui::IsItemDeactivatedAfterEdit();
+          } else {
+            ImGui::DragScalar(label.c_str(), ImGuiDataType_Double, v, spec.dragSpeed, &lo, &hi,
+                              "%.4g", flags);
+            post = ImGui::IsItemDeactivatedAfterEdit();
+          }
+        },
+        spec.field(s));
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%.*s", int(spec.help.size()), spec.help.data());
+  tierLabel(spec.tier);
+  if (post) {
+    const SessionSettings value = s;
+    const SettingSpec* p = &spec;
+    postSetting(session, spec.tier, label + " = " + settingText(spec, value),
+                [p, value](SessionSettings& t) { copySetting(*p, value, t); });
+  }
+}
+
 }  // namespace
 
 void drawSettingsPanel(RenderSession& session, UiState& ui) {
@@ -75,123 +142,17 @@ void drawSettingsPanel(RenderSession& session, UiState& ui) {
   ImGui::SetNextWindowSize(ImVec2(540, std::max(200.f, screen.y - 680)), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Settings", &ui.panels.settings)) return ImGui::End();
   SessionSettings& s = ui.settings;
-  PhotonSettings& p = s.photon;
-  auto post = [&](EditTier tier, const std::string& what) {
-    const SessionSettings value = s;
-    // Each control sends the whole settings block it edits; later edits of other fields are
-    // applied on top in queue order, so nothing posted earlier is lost.
-    session.post(makeEdit(tier, what, [value](SessionSettings& target, DisplaySettings&) {
-      const std::string scene = target.scenePath, camera = target.cameraSpec,
-                        folder = target.snapshotFolder;
-      const EnvironmentSettings environment = target.environment;
-      const uint64_t bi = target.budgetIterations, ai = target.autosaveIterations;
-      const double bs = target.budgetSeconds, as = target.autosaveSeconds;
-      target = value;
-      target.scenePath = scene, target.cameraSpec = camera, target.snapshotFolder = folder;
-      target.environment = environment;
-      target.budgetIterations = bi, target.budgetSeconds = bs, target.autosaveIterations = ai,
-      target.autosaveSeconds = as;
-    }));
+  // Every row of the settings table, under its tier's header.
+  auto rows = [&](EditTier tier) {
+    for (const SettingSpec& spec : settingTable())
+      if (spec.settingsRow && spec.tier == tier) drawSettingRow(session, spec, s);
   };
-  auto released = [] { return ImGui::IsItemDeactivatedAfterEdit(); };
-
-  if (ImGui::CollapsingHeader("Proposal (Metropolis chains)", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::DragFloat("target acceptance", &p.targetAcceptance, 0.002f, 0.01f, 0.99f, "%.3f");
-    if (released()) post(EditTier::Proposal, "target acceptance = " + number(p.targetAcceptance));
-    tierLabel(EditTier::Proposal);
-    ImGui::DragFloatRange2("mutation min/max", &p.minMutation, &p.maxMutation, 1e-4f, 1e-5f, 1.f,
-                           "%.4g", "%.4g", ImGuiSliderFlags_Logarithmic);
-    if (released())
-      post(EditTier::Proposal,
-           "mutation bounds = " + number(p.minMutation) + ".." + number(p.maxMutation));
-    tierLabel(EditTier::Proposal);
-    int m = int(std::min<uint64_t>(p.photonsPerIteration, 1u << 30));
-    if (ImGui::DragInt("light paths M", &m, 1000.f, 1, 1 << 30))
-      p.photonsPerIteration = uint64_t(std::max(m, 1));
-    if (released()) post(EditTier::Proposal, "M = " + std::to_string(p.photonsPerIteration));
-    tierLabel(EditTier::Proposal);
-    ImGui::DragInt("exchange every rounds", &p.exchangeInterval, 0.2f, 1, 1000000);
-    if (released())
-      post(EditTier::Proposal, "exchange interval = " + std::to_string(p.exchangeInterval));
-    tierLabel(EditTier::Proposal);
-  }
-  if (ImGui::CollapsingHeader("Estimator", ImGuiTreeNodeFlags_DefaultOpen)) {
-    float alpha = float(p.alpha);
-    if (ImGui::DragFloat("radius alpha", &alpha, 0.005f, 0.01f, 0.99f, "%.3f")) p.alpha = alpha;
-    if (released()) post(EditTier::Estimator, "alpha = " + number(p.alpha));
-    tierLabel(EditTier::Estimator);
-    // 0 = chosen by the uniform probe (renderer/integrator/initial_radius.h).
-    ImGui::DragFloat("initial radius scale", &p.radiusScale, 0.01f, 0.f, 100.f,
-                     p.radiusScale > 0.f ? "%.3g" : "auto");
-    if (released()) post(EditTier::Estimator, "radius scale = " + number(p.radiusScale));
-    tierLabel(EditTier::Estimator);
-    ImGui::DragFloat("initial mutation", &p.initialMutation, 1e-3f, 1e-5f, 1.f, "%.4g");
-    if (released()) post(EditTier::Estimator, "initial mutation = " + number(p.initialMutation));
-    tierLabel(EditTier::Estimator);
-    ImGui::DragInt("burn-in", &p.burnIn, 1.f, 0, 100000);
-    if (released()) post(EditTier::Estimator, "burn-in = " + std::to_string(p.burnIn));
-    tierLabel(EditTier::Estimator);
-    ImGui::DragInt("max depth", &p.maxDepth, 0.2f, 1, 1024);
-    if (released()) post(EditTier::Estimator, "max depth = " + std::to_string(p.maxDepth));
-    tierLabel(EditTier::Estimator);
-    int seed = int(p.seed & 0x7fffffff);
-    if (ImGui::DragInt("seed", &seed, 1.f, 0, 0x7fffffff)) p.seed = uint64_t(seed);
-    if (released()) post(EditTier::Estimator, "seed = " + std::to_string(p.seed));
-    tierLabel(EditTier::Estimator);
-    int direct = p.direct == DirectLight::NextEvent ? 0 : 1;
-    static const char* kDirect[] = {"next-event estimation", "photons"};
-    if (ImGui::Combo("direct light", &direct, kDirect, 2)) {
-      p.direct = direct == 0 ? DirectLight::NextEvent : DirectLight::Photons;
-      post(EditTier::Estimator, std::string("direct light = ") + kDirect[direct]);
-    }
-    tierLabel(EditTier::Estimator);
-    int mis = !p.mis                            ? 0
-              : *p.mis == MisHeuristic::Power   ? 1
-              : *p.mis == MisHeuristic::Balance ? 2
-                                                : 3;
-    static const char* kMis[] = {"method default", "power", "balance", "off"};
-    if (ImGui::Combo("chain MIS", &mis, kMis, 4)) {
-      if (mis == 0) p.mis.reset();
-      if (mis == 1) p.mis = MisHeuristic::Power;
-      if (mis == 2) p.mis = MisHeuristic::Balance;
-      if (mis == 3) p.mis = MisHeuristic::Off;
-      post(EditTier::Estimator, std::string("chain MIS = ") + kMis[mis]);
-    }
-    tierLabel(EditTier::Estimator);
-    if (ImGui::Checkbox("lazy splat", &p.lazySplat))
-      post(EditTier::Estimator, p.lazySplat ? "lazy splat on" : "lazy splat off");
-    tierLabel(EditTier::Estimator);
-    ImGui::DragFloat("epsilon S", &p.epsilonS, 1e-5f, 1e-8f, 1.f, "%.3g",
-                     ImGuiSliderFlags_Logarithmic);
-    if (released()) post(EditTier::Estimator, "epsilon S = " + number(p.epsilonS));
-    tierLabel(EditTier::Estimator);
-    ImGui::DragFloat("epsilon D", &p.epsilonD, 1e-5f, 1e-8f, 1.f, "%.3g",
-                     ImGuiSliderFlags_Logarithmic);
-    if (released()) post(EditTier::Estimator, "epsilon D = " + number(p.epsilonD));
-    tierLabel(EditTier::Estimator);
-    ImGui::DragInt("seed candidates", &p.seedCandidates, 100.f, 1, 10000000);
-    if (released())
-      post(EditTier::Estimator, "seed candidates = " + std::to_string(p.seedCandidates));
-    tierLabel(EditTier::Estimator);
-    ImGui::DragInt("threads (0 = all)", &p.threads, 0.1f, 0, 1024);
-    if (released()) post(EditTier::Estimator, "threads = " + std::to_string(p.threads));
-    tierLabel(EditTier::Estimator);
-  }
+  if (ImGui::CollapsingHeader("Proposal (Metropolis chains)", ImGuiTreeNodeFlags_DefaultOpen))
+    rows(EditTier::Proposal);
+  if (ImGui::CollapsingHeader("Estimator", ImGuiTreeNodeFlags_DefaultOpen))
+    rows(EditTier::Estimator);
   if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) {
-    int size[2] = {p.width, p.height};
-    ImGui::DragInt2("resolution", size, 2.f, 1, 16384);
-    p.width = size[0], p.height = size[1];
-    if (released())
-      post(EditTier::Scene,
-           "resolution = " + std::to_string(p.width) + "x" + std::to_string(p.height));
-    tierLabel(EditTier::Scene);
-    ImGui::InputText("camera", &s.cameraSpec);
-    if (released()) {
-      const std::string camera = s.cameraSpec;
-      postSetting(session, EditTier::Scene, "camera = '" + camera + "'",
-                  [camera](SessionSettings& t) { t.cameraSpec = camera; });
-    }
-    tierLabel(EditTier::Scene);
+    rows(EditTier::Scene);
     ImGui::InputText("scene", &ui.scenePathInput);
     tierLabel(EditTier::Scene);
     if (ImGui::Button("Open")) {

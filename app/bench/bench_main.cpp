@@ -1,6 +1,6 @@
 // quartet-bench: equal-time accuracy benchmark. For each scene x method x seed, one run of
 // --time seconds whose image is compared with the scene's reference at log-spaced checkpoints
-// (renderer/bench/checkpoint_schedule.h); writes OUT/results.csv and OUT/report.md. With the
+// (bench/checkpoint_schedule.h); writes OUT/results.csv and OUT/report.md. With the
 // performance figures on (the default), first measures rays and paths per second, thread scaling
 // and peak memory against resolution (bench_performance.h) into OUT/performance.csv and a
 // Performance section of the report.
@@ -8,6 +8,7 @@
 
 #include "../cli_support.h"
 #include "../environment_options.h"
+#include "../setting_options.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -21,8 +22,8 @@
 #include "bench/bench_results.h"
 #include "bench/checkpoint_schedule.h"
 #include "bench/memory_probe.h"
-#include "bench/progressive_run.h"
 #include "bench_performance.h"
+#include "integrator/progressive_run.h"
 #include "io/atomic_file.h"
 #include "io/png_io.h"
 #include "metrics/error_metrics.h"
@@ -42,11 +43,13 @@ struct Options {
   int checkpoints = 8;
   double firstCheckpoint = 0.0;  // 0: budget / 2^(K-1), checkpoints doubling in time
   int seeds = 1;
-  int width = 128, height = 128;
-  uint64_t photons = 100000;
-  int seedCandidates = 100000;
-  int threads = 0;
-  int maxDepth = 16;
+  // What every run shares (session/setting_table.h): size, depth, threads, M, seed candidates.
+  // The bench renders at its references' 128².
+  SessionSettings settings = [] {
+    SessionSettings s;
+    s.photon.width = s.photon.height = 128;
+    return s;
+  }();
   std::string references = "assets/references";
   std::string sceneDir = "assets/scenes";
   std::string out;
@@ -79,9 +82,11 @@ std::string checkOptions(Options& o) {
   for (const std::string& m : o.methods)
     if (m != "pt" && !findPhotonMethod(m)) return "unknown method '" + m + "'";
   if (o.seeds < 1 || o.seeds > 1000) return "--seeds must be in 1..1000";
-  if (o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384)
-    return "image size is outside 1..16384";
-  if (o.photons < 1) return "--photons must be at least 1";
+  // The shared settings' ranges, as every renderer checks them (session/setting_table.h).
+  for (std::string_view key :
+       {"width", "height", "photonsPerIteration", "seedCandidates", "threads", "maxDepth"})
+    if (std::string problem = checkSettingRange(*findSetting(key), o.settings); !problem.empty())
+      return problem;
   if (!(o.performanceTime >= 0.0) || o.performanceTime > 1e6)
     return "--performance-time must be in 0..1e6 seconds";
   for (int size : o.memorySizes)
@@ -115,13 +120,13 @@ fs::path memoryRunRenderer() {
 RunSettings runSettings(const Options& o, const std::string& method, uint64_t seed) {
   RunSettings s;
   s.method = method;
-  s.width = o.width;
-  s.height = o.height;
-  s.maxDepth = o.maxDepth;
-  s.threads = o.threads;
+  s.width = o.settings.photon.width;
+  s.height = o.settings.photon.height;
+  s.maxDepth = o.settings.photon.maxDepth;
+  s.threads = o.settings.photon.threads;
   s.seed = seed;
-  s.photons = o.photons;
-  s.seedCandidates = o.seedCandidates;
+  s.photons = o.settings.photon.photonsPerIteration;
+  s.seedCandidates = o.settings.photon.seedCandidates;
   return s;
 }
 
@@ -182,7 +187,8 @@ void benchmarkInterleaved(const Options& o, const std::string& sceneName, const 
     }
     // The image at equal time, for tools/bench_plots.py's side-by-side crops.
     if (seed == 1 && r.recorded == schedule.size())
-      writeEqualTimeImage(o, sceneName + "-" + r.method, Image{o.width, o.height, image});
+      writeEqualTimeImage(o, sceneName + "-" + r.method,
+                          Image{o.settings.photon.width, o.settings.photon.height, image});
     if (!o.quiet)
       std::fprintf(
           stderr, "%s %s seed %llu: %.2fs, %llu iterations, relMSE %.4g (eps 1e-3: %.4g)\n",
@@ -218,17 +224,12 @@ int main(int argc, char** argv) {
                  "seconds of the first checkpoint (default: time / 2^(K-1))");
   app.add_option("--seeds", o.seeds, "runs per scene and method, seeds 1..N")
       ->capture_default_str();
-  app.add_option("--width", o.width, "image width; must match the references")
-      ->capture_default_str();
-  app.add_option("--height", o.height, "image height; must match the references")
-      ->capture_default_str();
-  app.add_option("--photons", o.photons, "light paths per iteration (photon methods)")
-      ->capture_default_str();
-  app.add_option("--seed-candidates", o.seedCandidates, "uniform candidates for seeding the chains")
-      ->capture_default_str();
-  app.add_option("--threads", o.threads, "worker threads, 0 = all cores")->capture_default_str();
-  app.add_option("--max-depth", o.maxDepth, "maximum scattering events per path")
-      ->capture_default_str();
+  addSettingOptions(app, o.settings, [](const SettingSpec& spec) {
+    for (std::string_view key :
+         {"width", "height", "photonsPerIteration", "seedCandidates", "threads", "maxDepth"})
+      if (spec.key == key) return true;
+    return false;
+  });
   app.add_option("--references", o.references,
                  "directory of NAME.exr references (and NAME.mask.png masks)")
       ->capture_default_str();
@@ -252,7 +253,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--memory-4k,!--no-memory-4k", o.memory4k,
                "one more peak-memory run: fourchain at 3840x2160 on the first scene, against "
-               "the 3 GB budget (issue 11; ~3 GB and ~30 s; default: on)");
+               "the 3 GB budget (~3 GB and ~30 s; default: on)");
   app.add_option("--gather-scenes", o.gatherScenes,
                  "scenes (paths or names in --scene-dir) of the gather-scaling runs: one sppm "
                  "iteration's light-pass cost per path at each --gather-sizes (none: skipped)")
@@ -294,8 +295,8 @@ int main(int argc, char** argv) {
     }
     std::vector<BenchReference> references;
     for (const std::string& scene : o.scenes)
-      references.push_back(
-          loadBenchReference(o.references, scenePath(o, scene).stem().string(), o.width, o.height));
+      references.push_back(loadBenchReference(o.references, scenePath(o, scene).stem().string(),
+                                              o.settings.photon.width, o.settings.photon.height));
 
     // Performance first: it is bounded, and a measurement that cannot run fails before the
     // long accuracy runs rather than after them.
@@ -303,12 +304,12 @@ int main(int argc, char** argv) {
     if (o.performance) {
       for (const std::string& scene : o.scenes) po.scenes.push_back(scenePath(o, scene));
       po.methods = o.methods;
-      po.width = o.width;
-      po.height = o.height;
-      po.maxDepth = o.maxDepth;
-      po.threads = o.threads;
-      po.photons = o.photons;
-      po.seedCandidates = o.seedCandidates;
+      po.width = o.settings.photon.width;
+      po.height = o.settings.photon.height;
+      po.maxDepth = o.settings.photon.maxDepth;
+      po.threads = o.settings.photon.threads;
+      po.photons = o.settings.photon.photonsPerIteration;
+      po.seedCandidates = o.settings.photon.seedCandidates;
       po.budgetSeconds = o.performanceTime;
       po.memorySizes = o.memorySizes;
       po.memory4k = o.memory4k;

@@ -3,8 +3,7 @@
 
 #include "../cli_support.h"
 #include "../environment_options.h"
-#include "../photon_options.h"
-#include "integrator/path_depth.h"
+#include "../setting_options.h"
 
 #include <sys/resource.h>
 #include <atomic>
@@ -15,7 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "bench/progressive_run.h"
+#include "integrator/progressive_run.h"
 #include "integrator/render_memory.h"
 #include "io/output_set.h"
 #include "progress.h"
@@ -40,18 +39,19 @@ double secondsSince(Clock::time_point t) {
 }
 
 struct Options {
+  // The render's settings (session/setting_table.h): quartet-render starts from the path tracer
+  // at 512², and its budget is exactly one of --spp, --iterations and --time (below).
+  SessionSettings settings = [] {
+    SessionSettings s;
+    s.method = "pt";
+    s.photon.width = 512;
+    s.photon.height = 512;
+    return s;
+  }();
   std::string scene;
-  std::string method = "pt";
   int spp = 0;
   int iterations = 0;
   double time = 0.0;
-  PhotonSettings photon;  // photon methods' settings (sppm, rapt, fourchain, ablations)
-  PhotonWords words;      // --direct, --mis
-  int width = 512, height = 512;
-  uint64_t seed = 1;
-  int threads = 0;
-  int maxDepth = kDefaultMaxDepth;
-  std::string camera;
   std::string out;
   float exposure = 0.f;
   std::string tonemap = "clamp";
@@ -64,21 +64,16 @@ int fail(const std::string& message) {
   return quartet::failWith("quartet-render", message);
 }
 
-// Settings no render can honour, checked before any work is done.
-std::string methodList() {
-  std::string list = "pt";
-  for (const PhotonMethod& m : kPhotonMethods) list += ", " + std::string(m.name);
-  return list;
-}
-
 RenderFootprint footprintOf(const Options& o) {
-  return {o.method == "pt", o.width, o.height, o.threads, false};
+  const SessionSettings& s = o.settings;
+  return {s.pathTracer(), s.photon.width, s.photon.height, s.photon.threads, false};
 }
 
+// Settings no render can honour, checked before any work is done: the budget here, every setting
+// by validateSessionSettings, as the viewer checks them.
 std::string checkSettings(Options& o) {
-  const bool pt = o.method == "pt";
-  if (!pt && !findPhotonMethod(o.method))
-    return "unknown method '" + o.method + "' (available: " + methodList() + ")";
+  SessionSettings& s = o.settings;
+  const bool pt = s.pathTracer();
   const int budgets = (o.spp > 0) + (o.iterations > 0) + (o.time > 0.0);
   if (budgets != 1)
     return pt ? "give exactly one budget: --spp N or --time S"
@@ -88,29 +83,17 @@ std::string checkSettings(Options& o) {
   if (!pt && o.spp > 0) return "--spp is for the path tracer; photon methods take --iterations";
   if (o.spp < 0 || o.iterations < 0 || o.time < 0.0 || !std::isfinite(o.time))
     return "budgets must be positive";
-  if (std::string problem = applyPhotonWords(o.words, o.photon); !problem.empty()) return problem;
-  if (o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384)
-    return "image size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
-           " is outside 1..16384";
-  if (o.maxDepth < 0 || o.maxDepth > 1024) return "--max-depth must be in 0..1024";
-  if (o.threads < 0 || o.threads > 1024) return "--threads must be in 0..1024 (0 = all cores)";
+  s.budgetIterations = static_cast<uint64_t>(pt ? o.spp : o.iterations);
+  s.budgetSeconds = o.time;
   if (!std::isfinite(o.exposure) || std::fabs(o.exposure) > 64.f)
     return "--exposure must be a finite number of stops in -64..64";
   if (!parseToneCurve(o.tonemap)) return "unknown --tonemap '" + o.tonemap + "' (clamp, aces)";
-  if (std::string problem = validateEnvironmentSettings(o.environment.settings()); !problem.empty())
-    return problem;
-  // The path tracer takes its size, depth, seed and threads from here too (ProgressiveRun).
-  o.photon.width = o.width;
-  o.photon.height = o.height;
-  o.photon.seed = o.seed;
-  o.photon.threads = o.threads;
-  o.photon.maxDepth = o.maxDepth;
-  if (!pt) {
-    o.photon.method = o.method;
-    if (std::string problem = validatePhotonSettings(o.photon); !problem.empty()) return problem;
-  }
-  // Refused here, before the scene loads, rather than by the OOM killer minutes into the render.
-  return checkRenderMemory(footprintOf(o), o.method);
+  s.scenePath = o.scene;
+  s.environment = o.environment.settings();
+  if (!pt) s.photon.method = s.method;
+  // Includes the memory check, refused here, before the scene loads, rather than by the OOM
+  // killer minutes into the render.
+  return validateSessionSettings(s);
 }
 
 }  // namespace
@@ -122,24 +105,13 @@ int main(int argc, char** argv) {
       "PREFIX.png (tone-mapped sRGB) and PREFIX.json (scene, effects, settings, timings, "
       "statistics)."};
   app.add_option("scene", o.scene, "glTF 2.0 scene (.gltf or .glb)")->required();
-  app.add_option("--method", o.method,
-                 "pt (reference path tracer), sppm (uniform SPPM), rapt (L0+L1), fourchain (the "
-                 "seed: L0-L3 replica "
-                 "exchange), ablations l0l3, l0l1l3, fourchain-nomis")
-      ->capture_default_str();
   app.add_option("--spp", o.spp, "budget: samples per pixel (pt)");
   app.add_option("--iterations", o.iterations, "budget: iterations (photon methods)");
   app.add_option("--time", o.time, "budget: seconds of rendering");
-  addPhotonOptions(app, o.photon, o.words);
-  app.add_option("--width", o.width, "image width in pixels")->capture_default_str();
-  app.add_option("--height", o.height, "image height in pixels")->capture_default_str();
-  app.add_option("--seed", o.seed, "random seed; same seed and settings give the same image")
-      ->capture_default_str();
-  app.add_option("--threads", o.threads, "worker threads, 0 = all cores")->capture_default_str();
-  app.add_option("--max-depth", o.maxDepth,
-                 "maximum scattering events per path (1 = direct light only)")
-      ->capture_default_str();
-  app.add_option("--camera", o.camera, "glTF camera by index or name (default: the first)");
+  // The session's budgets are the viewer's pause points; quartet-render's are the trio above.
+  addSettingOptions(app, o.settings, [](const SettingSpec& spec) {
+    return spec.key != "budgetIterations" && spec.key != "budgetSeconds";
+  });
   app.add_option("--out", o.out, "output prefix: writes PREFIX.exr, PREFIX.png, PREFIX.json")
       ->required();
   app.add_option("--exposure", o.exposure, "PNG exposure in stops")->capture_default_str();
@@ -160,7 +132,7 @@ int main(int argc, char** argv) {
     Scene scene = loadGltfScene(o.scene, o.environment.settings());
     const double loadSeconds = secondsSince(t0);
     std::vector<std::string> warnings = scene.warnings;
-    const Camera camera = selectCamera(scene, o.camera, &warnings);
+    const Camera camera = selectCamera(scene, o.settings.cameraSpec, &warnings);
     for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (!o.quiet)
       std::fprintf(stderr, "scene: %s (%zu triangles, %zu lights; effects: %s)\n", o.scene.c_str(),
@@ -170,11 +142,11 @@ int main(int argc, char** argv) {
     EmbreeBvh bvh(scene);
     const double bvhSeconds = secondsSince(t1);
 
-    // One progressive loop for every method (bench/progressive_run.h): a step is a path-tracer
+    // One progressive loop for every method (integrator/progressive_run.h): a step is a path-tracer
     // pass (1 spp) or a photon iteration; the budget is steps or seconds. Ctrl+C cancels an
     // iteration in flight, so a long one does not hold the process for its remaining time.
-    o.photon.chainImages = false;  // nothing here shows them
-    ProgressiveRun run(scene, bvh, camera, o.method, o.photon);
+    o.settings.photon.chainImages = false;  // nothing here shows them
+    ProgressiveRun run(scene, bvh, camera, o.settings.method, o.settings.photon);
     const PathTracer* tracer = run.pathTracer();
     const PhotonIntegrator* photons = run.photonIntegrator();
     const uint64_t stepBudget =
@@ -201,7 +173,7 @@ int main(int argc, char** argv) {
     if (gInterrupted) std::fprintf(stderr, "interrupted: writing the image reached so far\n");
 
     run.releaseWorkingMemory();  // the images need the film alone
-    Image image{o.width, o.height, run.image()};
+    Image image{o.settings.photon.width, o.settings.photon.height, run.image()};
     nlohmann::json j;
     j["quartet"] = "0.1";
     j["scene"] = o.scene;
@@ -211,29 +183,12 @@ int main(int argc, char** argv) {
     j["environment"] = environmentJson(o.environment.settings());
     j["ignoredExtensions"] = scene.effects.ignoredExtensions;
     j["warnings"] = warnings;
-    j["settings"] = {
-        {"method", o.method},     {"width", o.width},           {"height", o.height},
-        {"spp", o.spp},           {"iterations", o.iterations}, {"time", o.time},
-        {"seed", o.seed},         {"threads", o.threads},       {"maxDepth", o.maxDepth},
-        {"exposure", o.exposure}, {"tonemap", o.tonemap}};
-    if (photons) {
-      const PhotonSettings& p = o.photon;
-      j["settings"].update({{"photonsPerIteration", p.photonsPerIteration},
-                            {"alpha", p.alpha},
-                            {"radiusScale", p.radiusScale},
-                            {"direct", o.words.direct},
-                            {"targetAcceptance", p.targetAcceptance},
-                            {"mutationMin", p.minMutation},
-                            {"mutationMax", p.maxMutation},
-                            {"mutationInitial", p.initialMutation},
-                            {"mis", o.words.mis.empty() ? "method default" : o.words.mis},
-                            {"lazySplat", p.lazySplat},
-                            {"burnIn", p.burnIn},
-                            {"epsilonS", p.epsilonS},
-                            {"epsilonD", p.epsilonD},
-                            {"seedCandidates", p.seedCandidates},
-                            {"exchangeInterval", p.exchangeInterval}});
-    }
+    j["settings"] = settingsJson(o.settings);
+    j["settings"].update({{"spp", o.spp},
+                          {"iterations", o.iterations},
+                          {"time", o.time},
+                          {"exposure", o.exposure},
+                          {"tonemap", o.tonemap}});
     j["timings"] = {
         {"loadSeconds", loadSeconds}, {"bvhSeconds", bvhSeconds}, {"renderSeconds", renderSeconds}};
     // The process's peak resident set so far (ru_maxrss, KiB on Linux): scene, BVH and render

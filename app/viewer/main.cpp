@@ -3,7 +3,7 @@
 
 #include "../cli_support.h"
 #include "../environment_options.h"
-#include "../photon_options.h"
+#include "../setting_options.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -30,8 +30,6 @@ int main(int argc, char** argv) {
   DisplaySettings display;
   ViewerOptions viewer;
   std::string tonemap = "clamp";
-  PhotonWords words;
-  PhotonSettings& p = s.photon;
   CLI::App app{
       "quartet: the interactive progressive renderer. Opens SCENE (default: the Cornell box) in a "
       "window,\n"
@@ -41,20 +39,9 @@ int main(int argc, char** argv) {
       "dolly,\n"
       "wheel zoom, middle drag moves the image. Headless rendering: quartet-render."};
   app.add_option("scene", s.scenePath, "glTF 2.0 scene (.gltf or .glb)")->capture_default_str();
-  app.add_option("--method", s.method, "pt, sppm, rapt, fourchain, l0l3, l0l1l3, fourchain-nomis")
-      ->capture_default_str();
-  app.add_option("--width", p.width, "image width")->capture_default_str();
-  app.add_option("--height", p.height, "image height")->capture_default_str();
-  addPhotonOptions(app, p, words);
+  addSettingOptions(app, s);
   EnvironmentOptions environment;
   addEnvironmentOptions(app, environment);
-  app.add_option("--seed", p.seed, "random seed")->capture_default_str();
-  app.add_option("--threads", p.threads, "worker threads, 0 = all cores")->capture_default_str();
-  app.add_option("--max-depth", p.maxDepth, "maximum scattering events")->capture_default_str();
-  app.add_option("--camera", s.cameraSpec, "glTF camera by index or name");
-  app.add_option("--iterations", s.budgetIterations, "budget: pause after N iterations (0 = none)");
-  app.add_option("--time", s.budgetSeconds,
-                 "budget: pause after S seconds of rendering (0 = none)");
   app.add_option("--exposure", display.exposureStops, "display exposure in stops")
       ->capture_default_str();
   app.add_option("--tonemap", tonemap, "clamp or aces")->capture_default_str();
@@ -74,7 +61,6 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 19))
       ->capture_default_str();
   if (std::optional<int> code = quartet::parseCommandLine(app, argc, argv, "quartet")) return *code;
-  if (std::string problem = applyPhotonWords(words, p); !problem.empty()) return fail(problem);
   s.environment = environment.settings();
   if (auto curve = parseToneCurve(tonemap))
     display.curve = *curve;

@@ -16,8 +16,10 @@
 #include "integrator/initial_radius.h"
 #include "integrator/photon_methods.h"
 #include "integrator/photon_stats.h"
+#include "mcmc/adaptive_size.h"
 #include "mcmc/chain_mis.h"
 #include "mcmc/density_clusters.h"
+#include "mcmc/replica_set.h"
 #include "sampling/path_depth.h"
 #include "scene/camera.h"
 #include "scene/embree_bvh.h"
@@ -46,19 +48,17 @@ struct PhotonSettings {
   DirectLight direct = DirectLight::NextEvent;
   // NEE light samples per measurement point per iteration; 0 = automatic: shadow rays about
   // kDirectRayShare of the previous light pass's vertices (PhotonPassCounters::vertices, about its
-  // rays; at least 1, at most 64), so that at equal
-  // time direct light gets the same effort whichever photon method runs (issue 10 item 4).
+  // rays; at least 1, at most 64), so that at equal time direct light gets the same effort
+  // whichever photon method runs.
   int directSamples = 0;
-  // Target acceptance of the adaptive mutation size: 0.5, as the seed paper's code; the 0.234
-  // of optimal-scaling theory (method.md §4) measured 16% higher relMSE for rapt and fourchain
-  // alike on door-ajar (issue 10).
-  float targetAcceptance = 0.5f;
-  float minMutation = 1e-4f, maxMutation = 0.5f, initialMutation = 0.1f;
+  // The chains' adaptive mutation (mcmc/adaptive_size.h has the defaults and why).
+  float targetAcceptance = kDefaultTargetAcceptance;
+  float minMutation = kDefaultMinMutation, maxMutation = kDefaultMaxMutation,
+        initialMutation = kDefaultInitialMutation;
   std::optional<MisHeuristic> mis;  // default: the method's
   // Lazy splatting (mcmc/replica_set.h): the same sums as seed Alg. 2's eager splats up to
-  // rounding, one splat per update instead of two; measured 11% off fourchain's light pass on
-  // glass-mirror-room (11.7 deposits per path), within ±2% on the shipped scenes.
-  bool lazySplat = true;
+  // rounding, one splat per update instead of two.
+  bool lazySplat = kDefaultLazySplat;
   int burnIn = 0;
   bool independentProposals = false;  // chains as independence samplers (a test switch)
   int exchangeInterval = 1;           // replica exchanges every this many rounds (seed: 1)
@@ -70,8 +70,8 @@ struct PhotonSettings {
   bool chainImages = true;
 };
 
-// What a viewer sees of an iteration before it lands (issue 11: a first image within a second, a
-// refresh at least twice a second whatever an iteration costs).
+// What a viewer sees of an iteration before it lands: a first image within a second, a refresh at
+// least twice a second whatever an iteration costs.
 struct IterationProgress {
   // Of the light pass traced (probing: of the radius probe; directOnly: of the camera pass).
   double fraction = 0.0;

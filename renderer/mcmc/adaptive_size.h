@@ -8,10 +8,17 @@
 
 namespace quartet {
 
+// The defaults every photon method starts from (ChainConfig, PhotonSettings). Target acceptance
+// 0.5, as the seed paper's code: the 0.234 of optimal-scaling theory (method.md §4) measured 16%
+// higher relMSE for rapt and fourchain alike on door-ajar.
+inline constexpr float kDefaultTargetAcceptance = 0.5f;
+inline constexpr float kDefaultMinMutation = 1e-4f, kDefaultMaxMutation = 0.5f,
+                       kDefaultInitialMutation = 0.1f;
+
 struct AdaptiveSize {
-  float size = 0.1f;
-  float target = 0.234f;
-  float minSize = 1e-4f, maxSize = 0.5f;
+  float size = kDefaultInitialMutation;
+  float target = kDefaultTargetAcceptance;
+  float minSize = kDefaultMinMutation, maxSize = kDefaultMaxMutation;
   uint64_t proposals = 0, accepts = 0;
 
   void record(bool accepted) {

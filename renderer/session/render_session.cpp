@@ -1,5 +1,7 @@
 #include "session/render_session.h"
 
+#include "session/setting_table.h"
+
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -15,7 +17,7 @@ namespace quartet {
 namespace {
 
 // Seconds between running-estimate frames of a long iteration: the viewer then refreshes at
-// least twice a second (issue 11), at the cost of the workers idling at each piece's end.
+// least twice a second, at the cost of the workers idling at each piece's end.
 constexpr double kRunningFramePeriod = 0.3;
 
 using Clock = std::chrono::steady_clock;
@@ -64,24 +66,26 @@ std::string validateSessionSettings(const SessionSettings& s) {
   if (s.scenePath.empty()) return "no scene given";
   if (std::string problem = validateEnvironmentSettings(s.environment); !problem.empty())
     return problem;
-  if (!s.pathTracer() && !findPhotonMethod(s.method)) return "unknown method '" + s.method + "'";
+  // Each setting's own range (session/setting_table.h), then what relates settings.
+  for (const SettingSpec& spec : settingTable()) {
+    if (spec.scope == SettingScope::Photon && s.pathTracer()) continue;
+    if (std::string problem = checkSettingRange(spec, s); !problem.empty()) return problem;
+  }
   const PhotonSettings& p = s.photon;
-  if (p.width < 1 || p.height < 1 || p.width > 16384 || p.height > 16384)
-    return "image size " + std::to_string(p.width) + "x" + std::to_string(p.height) +
-           " is outside 1..16384";
-  if (p.maxDepth < 1 || p.maxDepth > kMaxDepthLimit)
-    return "max depth must be in 1.." + std::to_string(kMaxDepthLimit);
-  if (p.threads < 0 || p.threads > 1024) return "threads must be in 0..1024 (0 = all cores)";
-  // Refused before the render thread allocates it (issue 6, "Faults").
+  // Refused in one line before the render thread allocates it, not by std::bad_alloc.
   if (std::string problem =
           checkRenderMemory({s.pathTracer(), p.width, p.height, p.threads, true}, s.method);
       !problem.empty())
     return problem;
-  if (!(s.budgetSeconds >= 0.0) || !std::isfinite(s.budgetSeconds))
-    return "the time budget must be >= 0";
   if (!(s.autosaveSeconds >= 0.0) || !std::isfinite(s.autosaveSeconds))
     return "the autosave period must be >= 0";
   if (!s.pathTracer()) {
+    if (!(p.minMutation <= p.maxMutation))
+      return "mutation min (--mutation-min) must not exceed mutation max (--mutation-max)";
+    if (!(p.initialMutation >= p.minMutation && p.initialMutation <= p.maxMutation))
+      return "initial mutation (--mutation-initial) must lie within the mutation bounds";
+    // The integrator's own checks: the table's ranges are meant to agree with them (a test
+    // holds both at every range's ends).
     PhotonSettings check = p;
     check.method = s.method;
     return validatePhotonSettings(check);
@@ -405,8 +409,8 @@ bool RenderSession::iterate() {
   if (tracer_) {
     tracer_->renderPass();
   } else {
-    // A long iteration publishes its running estimate as it goes and stops when cancelled
-    // (issue 11).
+    // A long iteration publishes its running estimate as it goes and stops when cancelled,
+    // so the viewer refreshes and answers Esc within a second whatever an iteration costs.
     IterationControl control;
     control.cancel = &cancel_;
     control.progressPeriod = kRunningFramePeriod;

@@ -1,5 +1,7 @@
 #include "session/snapshot_writer.h"
 
+#include "session/setting_table.h"
+
 #include <ctime>
 
 #include "scene/light.h"

@@ -1,40 +1,6 @@
 #include "session/stats_snapshot.h"
-#include "scene/environment_json.h"
 
 namespace quartet {
-
-nlohmann::json settingsJson(const SessionSettings& s) {
-  const PhotonSettings& p = s.photon;
-  nlohmann::json j = {{"method", s.method},
-                      {"width", p.width},
-                      {"height", p.height},
-                      {"seed", p.seed},
-                      {"threads", p.threads},
-                      {"maxDepth", p.maxDepth},
-                      {"camera", s.cameraSpec},
-                      {"budgetIterations", s.budgetIterations},
-                      {"budgetSeconds", s.budgetSeconds},
-                      {"environment", environmentJson(s.environment)}};
-  if (!s.pathTracer()) {
-    j.update({{"photonsPerIteration", p.photonsPerIteration},
-              {"alpha", p.alpha},
-              {"radiusScale", p.radiusScale},
-              {"direct", p.direct == DirectLight::NextEvent ? "nee" : "photons"},
-              {"targetAcceptance", p.targetAcceptance},
-              {"mutationMin", p.minMutation},
-              {"mutationMax", p.maxMutation},
-              {"mutationInitial", p.initialMutation},
-              {"mis", !p.mis                            ? "method default"
-                      : *p.mis == MisHeuristic::Balance ? "balance"
-                                                        : "power"},
-              {"lazySplat", p.lazySplat},
-              {"burnIn", p.burnIn},
-              {"epsilonS", p.epsilonS},
-              {"epsilonD", p.epsilonD},
-              {"seedCandidates", p.seedCandidates}});
-  }
-  return j;
-}
 
 nlohmann::json statsJson(const StatsSnapshot& s) {
   nlohmann::json j;

@@ -85,8 +85,6 @@ struct SessionFrame {
 
 // The "stats" object of a snapshot sidecar (as quartet-render writes it, plus the session's).
 nlohmann::json statsJson(const StatsSnapshot& s);
-// The "settings" object of a snapshot sidecar.
-nlohmann::json settingsJson(const SessionSettings& s);
 nlohmann::json displayJson(const DisplaySettings& d);
 
 }  // namespace quartet

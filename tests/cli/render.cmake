@@ -30,11 +30,11 @@ set_tests_properties(cli.render_pt cli.render_fourchain cli.refuses_overwrite PR
 quartet_cli_test(help 0 "" ${render} --help)
 quartet_cli_test(missing_budget 2 "budget" ${render} ${scenes}/cornell-box.gltf --out ${out}/x)
 quartet_cli_test(two_budgets 2 "budget" ${render} ${scenes}/cornell-box.gltf --spp 1 --time 1 --out ${out}/x)
-quartet_cli_test(unknown_method 2 "unknown method 'mlt'" ${render} ${scenes}/cornell-box.gltf --method mlt --spp 1 --out ${out}/x)
-quartet_cli_test(zero_photons 2 "photons per iteration" ${render} ${scenes}/cornell-box.gltf --method sppm --iterations 1 --photons 0 --out ${out}/x)
+quartet_cli_test(unknown_method 2 "--method: unknown value 'mlt' .pt, sppm" ${render} ${scenes}/cornell-box.gltf --method mlt --spp 1 --out ${out}/x)
+quartet_cli_test(zero_photons 2 "light paths M .--photons. must be >= 1, not 0" ${render} ${scenes}/cornell-box.gltf --method sppm --iterations 1 --photons 0 --out ${out}/x)
 quartet_cli_test(alpha_out_of_range 2 "alpha" ${render} ${scenes}/cornell-box.gltf --method sppm --iterations 1 --alpha 1.5 --out ${out}/x)
-quartet_cli_test(negative_size 2 "image size" ${render} ${scenes}/cornell-box.gltf --spp 1 --width -4 --out ${out}/x)
-quartet_cli_test(huge_image 2 "image size" ${render} ${scenes}/cornell-box.gltf --spp 1 --width 100000 --out ${out}/x)
+quartet_cli_test(negative_size 2 "width .--width. must be in .1, 16384., not -4" ${render} ${scenes}/cornell-box.gltf --spp 1 --width -4 --out ${out}/x)
+quartet_cli_test(huge_image 2 "width .--width. must be in .1, 16384., not 100000" ${render} ${scenes}/cornell-box.gltf --spp 1 --width 100000 --out ${out}/x)
 quartet_cli_test(unknown_option 2 "see --help" ${render} ${scenes}/cornell-box.gltf --spp 1 --bogus --out ${out}/x)
 quartet_cli_test(missing_scene 2 "nope.gltf" ${render} ${out}/nope.gltf --spp 1 --out ${out}/x)
 quartet_cli_test(unknown_camera 2 "no camera named 'side'" ${render} ${scenes}/cornell-box.gltf --spp 1 --camera side --out ${out}/x)
@@ -42,7 +42,7 @@ quartet_cli_test(no_lights 2 "no_lights.gltf.*no lights" ${render} ${bad}/no_lig
 quartet_cli_test(truncated_json 2 "not_json.gltf" ${render} ${bad}/not_json.gltf --spp 1 --out ${out}/x)
 quartet_cli_test(nan_position 2 "nan_position.gltf" ${render} ${bad}/nan_position.gltf --spp 1 --out ${out}/x)
 
-# The environment light (issue 12): the lights-free scene renders lit by a constant sky (the JSON
+# The environment light: the lights-free scene renders lit by a constant sky (the JSON
 # records it), and every bad environment is one line naming the file or the setting.
 set(blender ${PROJECT_SOURCE_DIR}/assets/blender)
 add_test(NAME cli.render_environment COMMAND ${CMAKE_COMMAND}

@@ -11,7 +11,7 @@
 
 #include "cli_support.h"
 #include "environment_options.h"
-#include "integrator/path_depth.h"
+#include "setting_options.h"
 
 #include <chrono>
 #include <cstdio>
@@ -19,14 +19,13 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "bench/progressive_run.h"
+#include "integrator/progressive_run.h"
 #include "io/exr_io.h"
 #include "io/json_io.h"
 #include "io/png_io.h"
 #include "metrics/error_metrics.h"
 #include "scene/camera_select.h"
 #include "scene/embree_bvh.h"
-#include "scene/environment_json.h"
 #include "scene/gltf_loader.h"
 
 namespace {
@@ -35,14 +34,18 @@ using namespace quartet;
 using Clock = std::chrono::steady_clock;
 
 struct Options {
+  // The render's settings (session/setting_table.h), from the path tracer at the bench's 128²
+  // with 10^6 light paths per iteration; the seed is each half's own.
+  SessionSettings settings = [] {
+    SessionSettings s;
+    s.method = "pt";
+    s.photon.width = s.photon.height = 128;
+    s.photon.photonsPerIteration = 1000000;
+    return s;
+  }();
   std::string scene;
-  std::string method = "pt";
   int spp = 0;
   int iterations = 0;
-  uint64_t photons = 1000000;
-  int width = 128, height = 128;
-  int maxDepth = kDefaultMaxDepth;
-  int threads = 0;
   std::string out;
   bool overwrite = false;
   EnvironmentOptions environment;
@@ -58,15 +61,12 @@ Half renderHalf(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera, 
                 uint64_t seed) {
   Half half;
   const auto t0 = Clock::now();
-  PhotonSettings s;
-  s.width = o.width;
-  s.height = o.height;
-  s.maxDepth = o.maxDepth;
+  PhotonSettings s = o.settings.photon;
   s.seed = seed;
-  s.threads = o.threads;
-  s.photonsPerIteration = o.photons;
-  ProgressiveRun run(scene, bvh, camera, o.method, s);
-  const int steps = o.method == "pt" ? o.spp : o.iterations;
+  s.method = o.settings.method;
+  s.chainImages = false;
+  ProgressiveRun run(scene, bvh, camera, o.settings.method, s);
+  const int steps = o.settings.pathTracer() ? o.spp : o.iterations;
   for (int i = 0; i < steps; ++i) run.step();
   half.rgb = run.image();
   half.dropped = run.pathTracer() ? run.pathTracer()->stats().droppedNonFinite
@@ -83,26 +83,31 @@ int main(int argc, char** argv) {
       "quartet-reference: a reference image as the mean of two independent halves, with the\n"
       "relMSE left in it estimated from their difference (written to DIR/NAME.json)."};
   app.add_option("scene", o.scene, "glTF scene")->required();
-  app.add_option("--method", o.method,
-                 "pt (path tracer), sppm (uniform SPPM, for caustics) or rapt (visibility chain, "
-                 "for light that reaches the camera through a gap)")
-      ->check(CLI::IsMember({"pt", "sppm", "rapt"}))
-      ->capture_default_str();
   app.add_option("--spp", o.spp, "samples per pixel per half (pt)");
   app.add_option("--iterations", o.iterations, "iterations per half (sppm, rapt)");
-  app.add_option("--photons", o.photons, "light paths per iteration (sppm, rapt)")
-      ->capture_default_str();
-  app.add_option("--width", o.width)->check(CLI::Range(1, 4096))->capture_default_str();
-  app.add_option("--height", o.height)->check(CLI::Range(1, 4096))->capture_default_str();
-  app.add_option("--max-depth", o.maxDepth)->check(CLI::Range(1, 1024))->capture_default_str();
-  app.add_option("--threads", o.threads, "0 = all cores")->check(CLI::Range(0, 1024));
+  // pt (path tracer), sppm (uniform SPPM, for caustics) or rapt (visibility chain, for light that
+  // reaches the camera through a gap), at the settings the bench's methods share by default.
+  addSettingOptions(app, o.settings, [](const SettingSpec& spec) {
+    for (std::string_view key :
+         {"method", "width", "height", "maxDepth", "threads", "photonsPerIteration"})
+      if (spec.key == key) return true;
+    return false;
+  });
   app.add_option("--out", o.out, "output directory")->required();
   addEnvironmentOptions(app, o.environment);
   app.add_flag("--overwrite", o.overwrite, "replace an existing reference");
   if (auto code = parseCommandLine(app, argc, argv, "quartet-reference")) return *code;
-  if ((o.method == "pt") != (o.spp > 0) || (o.method != "pt") != (o.iterations > 0))
+  const std::string& method = o.settings.method;
+  if (method != "pt" && method != "sppm" && method != "rapt")
+    return failWith("quartet-reference", "--method must be pt, sppm or rapt, not '" + method + "'");
+  if ((method == "pt") != (o.spp > 0) || (method != "pt") != (o.iterations > 0))
     return failWith("quartet-reference",
                     "pt takes --spp N, sppm and rapt take --iterations N (N > 0)");
+  o.settings.scenePath = o.scene;
+  o.settings.environment = o.environment.settings();
+  o.settings.photon.method = method;
+  if (std::string problem = validateSessionSettings(o.settings); !problem.empty())
+    return failWith("quartet-reference", problem);
 
   try {
     const std::string name = std::filesystem::path(o.scene).stem().string();
@@ -119,22 +124,19 @@ int main(int argc, char** argv) {
     const EmbreeBvh bvh(scene);
     const Half a = renderHalf(scene, bvh, camera, o, 1);
     const Half b = renderHalf(scene, bvh, camera, o, 2);
-    Image mean{o.width, o.height, std::vector<float>(a.rgb.size())};
+    Image mean{o.settings.photon.width, o.settings.photon.height, std::vector<float>(a.rgb.size())};
     for (size_t i = 0; i < a.rgb.size(); ++i) mean.rgb[i] = 0.5f * (a.rgb[i] + b.rgb[i]);
     const ErrorMetrics halves = computeErrorMetrics(a.rgb, b.rgb);
 
     nlohmann::json j;
     j["scene"] = std::filesystem::path(o.scene).filename().string();
-    j["method"] = o.method;
-    j["environment"] = environmentJson(o.environment.settings());
-    j["width"] = o.width;
-    j["height"] = o.height;
-    j["maxDepth"] = o.maxDepth;
+    j["method"] = method;
+    j["settings"] = settingsJson(o.settings);  // seed: the halves' below
     j["seeds"] = {1, 2};
-    if (o.method == "pt")
+    if (method == "pt")
       j["sppPerHalf"] = o.spp;
     else
-      j["iterationsPerHalf"] = o.iterations, j["photonsPerIteration"] = o.photons;
+      j["iterationsPerHalf"] = o.iterations;
     j["secondsPerHalf"] = {a.seconds, b.seconds};
     j["droppedNonFinite"] = a.dropped + b.dropped;
     j["relMseBetweenHalves"] = halves.relMse;
@@ -149,7 +151,7 @@ int main(int argc, char** argv) {
     writePng(png += ".png", mean, DisplayTransform{}, overwrite);
     writeJson(json += ".json", j, overwrite);
     std::printf("%s: %s, relMSE between halves %.3g (estimated relMSE of the mean %.3g), %.0f s\n",
-                exr.c_str(), o.method.c_str(), halves.relMse, halves.relMse / 4.0,
+                exr.c_str(), method.c_str(), halves.relMse, halves.relMse / 4.0,
                 a.seconds + b.seconds);
   } catch (const std::exception& e) {
     return failWith("quartet-reference", e.what());
