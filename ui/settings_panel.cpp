@@ -96,6 +96,11 @@ void drawSettingRow(RenderSession& session, const SettingSpec& spec, SessionSett
         spec.minOpen ? spec.min + (spec.logarithmic || !bounded ? 1e-8 : 1e-3 * span) : spec.min;
     const double hi = !bounded ? 1e9 : spec.maxOpen ? spec.max - 1e-3 * span : spec.max;
     const ImGuiSliderFlags flags = spec.logarithmic ? ImGuiSliderFlags_Logarithmic : 0;
+    // At 0 a setting with a meaning for it shows that meaning ("auto") instead of the number.
+    const std::string zero(spec.zeroMeans);
+    auto format = [&](auto value, const char* number) {
+      return value == 0 && !zero.empty() ? zero.c_str() : number;
+    };
     std::visit(
         [&](auto* v) {
           using T = std::remove_pointer_t<decltype(v)>;
@@ -105,8 +110,8 @@ void drawSettingRow(RenderSession& session, const SettingSpec& spec, SessionSett
             ImGui::InputText(label.c_str(), v);
             post = ImGui::IsItemDeactivatedAfterEdit();
           } else if constexpr (std::is_same_v<T, int>) {
-            ImGui::DragInt(label.c_str(), v, spec.dragSpeed, int(lo), int(std::min(hi, 2e9)), "%d",
-                           flags);
+            ImGui::DragInt(label.c_str(), v, spec.dragSpeed, int(lo), int(std::min(hi, 2e9)),
+                           format(*v, "%d"), flags);
             post = ImGui::IsItemDeactivatedAfterEdit();
           } else if constexpr (std::is_same_v<T, uint64_t>) {
             const uint64_t min = uint64_t(lo), max = uint64_t(std::min(hi, 1.8e19));
@@ -114,7 +119,8 @@ void drawSettingRow(RenderSession& session, const SettingSpec& spec, SessionSett
                               nullptr, flags);
             post = ImGui::IsItemDeactivatedAfterEdit();
           } else if constexpr (std::is_same_v<T, float>) {
-            ImGui::DragFloat(label.c_str(), v, spec.dragSpeed, float(lo), float(hi), "%.4g", flags);
+            ImGui::DragFloat(label.c_str(), v, spec.dragSpeed, float(lo), float(hi),
+                             format(*v, "%.4g"), flags);
             post = ImGui::IsItemDeactivatedAfterEdit();
           } else {
             ImGui::DragScalar(label.c_str(), ImGuiDataType_Double, v, spec.dragSpeed, &lo, &hi,

@@ -52,6 +52,8 @@ struct SettingSpec {
   // The viewer's drag speed per pixel and logarithmic scale, for numbers.
   float dragSpeed = 1.f;
   bool logarithmic = false;
+  // What 0 means, shown by the viewer's control in place of the number ("auto"), or "".
+  std::string_view zeroMeans{};
   // Shown as a row of the Settings panel (the method and budgets have their own panel).
   bool settingsRow = true;
 };
