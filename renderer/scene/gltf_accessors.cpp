@@ -154,17 +154,62 @@ AccessorView viewAccessor(const Context& ctx, int accessorIndex, const std::stri
 
 namespace {
 
+bool usesQuantization(const Context& ctx) {
+  for (const std::string& e : ctx.model.extensionsUsed)
+    if (e == kMeshQuantization) return true;
+  return false;
+}
+
+bool integer8or16(int t) {
+  return t == TINYGLTF_COMPONENT_TYPE_BYTE || t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+         t == TINYGLTF_COMPONENT_TYPE_SHORT || t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+}
+
+// The component types KHR_mesh_quantization adds to an attribute: POSITION and TEXCOORD take any
+// 8- or 16-bit integer, normalized or not (a node's transform or KHR_texture_transform scales
+// them back); NORMAL only signed normalized ones. Core glTF allows none of them (bar TEXCOORD's
+// normalized unsigned types), so a file using them without declaring the extension is refused.
+enum class Quantized { Position, Normal, Texcoord };
+bool quantizedAllowed(Quantized kind, int t, bool normalized) {
+  switch (kind) {
+    case Quantized::Position:
+    case Quantized::Texcoord:
+      return integer8or16(t);
+    case Quantized::Normal:
+      return normalized &&
+             (t == TINYGLTF_COMPONENT_TYPE_BYTE || t == TINYGLTF_COMPONENT_TYPE_SHORT);
+  }
+  return false;
+}
+
+// FLOAT, or with KHR_mesh_quantization the integer types above; fails naming what is wrong.
+void checkQuantizedType(const Context& ctx, int accessorIndex, const std::string& what,
+                        Quantized kind, bool coreAllows) {
+  const int t = componentTypeOf(ctx, accessorIndex);
+  const bool normalized = ctx.model.accessors[accessorIndex].normalized;
+  if (t == TINYGLTF_COMPONENT_TYPE_FLOAT || coreAllows) return;
+  const std::string type =
+      componentTypeName(t) + (normalized ? " (normalized)" : " (not normalized)");
+  if (!quantizedAllowed(kind, t, normalized))
+    ctx.fail(label(accessorIndex, what) + " has " + type + " components, which neither glTF nor " +
+             kMeshQuantization + " allows here");
+  if (!usesQuantization(ctx))
+    ctx.fail(label(accessorIndex, what) + " has " + type + " components without declaring " +
+             kMeshQuantization + " in extensionsUsed");
+}
+
 std::vector<vec3> readVec3(const Context& ctx, int accessorIndex, const std::string& what,
-                           bool finiteOnly) {
+                           bool finiteOnly, Quantized kind) {
   expectShape(ctx, accessorIndex, what, 3, "VEC3");
-  if (componentTypeOf(ctx, accessorIndex) != TINYGLTF_COMPONENT_TYPE_FLOAT)
-    ctx.fail(label(accessorIndex, what) + " must have FLOAT components, has " +
-             componentTypeName(componentTypeOf(ctx, accessorIndex)));
+  checkQuantizedType(ctx, accessorIndex, what, kind, false);
   const AccessorView v = viewAccessor(ctx, accessorIndex, what);
+  const int t = v.componentType;
+  const size_t size = static_cast<size_t>(componentSize(t));
   std::vector<vec3> out(v.count);
   for (size_t i = 0; i < v.count; ++i) {
     const uint8_t* e = v.element(i);
-    out[i] = vec3(load<float>(e), load<float>(e + 4), load<float>(e + 8));
+    out[i] = vec3(readComponent(e, t, v.normalized), readComponent(e + size, t, v.normalized),
+                  readComponent(e + 2 * size, t, v.normalized));
     if (finiteOnly && !isFinite(out[i]))
       ctx.fail(label(accessorIndex, what) + " has a NaN or infinite value at element " +
                std::to_string(i));
@@ -175,31 +220,27 @@ std::vector<vec3> readVec3(const Context& ctx, int accessorIndex, const std::str
 }  // namespace
 
 std::vector<vec3> readFloatVec3(const Context& ctx, int accessorIndex, const std::string& what) {
-  return readVec3(ctx, accessorIndex, what, true);
+  return readVec3(ctx, accessorIndex, what, true, Quantized::Position);
 }
 
 std::vector<vec3> readNormals(const Context& ctx, int accessorIndex, const std::string& what) {
-  return readVec3(ctx, accessorIndex, what, false);
+  return readVec3(ctx, accessorIndex, what, false, Quantized::Normal);
 }
 
 std::vector<vec2> readTexcoords(const Context& ctx, int accessorIndex, const std::string& what) {
   expectShape(ctx, accessorIndex, what, 2, "VEC2");
   const int t = componentTypeOf(ctx, accessorIndex);
   const bool normalized = ctx.model.accessors[accessorIndex].normalized;
-  const bool allowed =
-      t == TINYGLTF_COMPONENT_TYPE_FLOAT || ((t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                                              t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) &&
-                                             normalized);
-  if (!allowed)
-    ctx.fail(label(accessorIndex, what) +
-             " must be FLOAT or normalized UNSIGNED_BYTE/UNSIGNED_SHORT, has " +
-             componentTypeName(t) + (normalized ? "" : " (not normalized)"));
+  const bool core =
+      (t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) &&
+      normalized;
+  checkQuantizedType(ctx, accessorIndex, what, Quantized::Texcoord, core);
   const AccessorView v = viewAccessor(ctx, accessorIndex, what);
   const size_t size = static_cast<size_t>(componentSize(t));
   std::vector<vec2> out(v.count);
   for (size_t i = 0; i < v.count; ++i) {
     const uint8_t* e = v.element(i);
-    out[i] = vec2(readComponent(e, t, true), readComponent(e + size, t, true));
+    out[i] = vec2(readComponent(e, t, v.normalized), readComponent(e + size, t, v.normalized));
     if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y))
       ctx.fail(label(accessorIndex, what) + " has a NaN or infinite value at element " +
                std::to_string(i));

@@ -26,13 +26,17 @@ struct AccessorView {
 // `what` names the use in messages, e.g. "mesh 0 'Cube' primitive 1 POSITION".
 AccessorView viewAccessor(const Context& ctx, int accessorIndex, const std::string& what);
 
-// POSITION: FLOAT VEC3 (glTF 2.0 §3.7.2.1). Non-finite values are an error.
+inline constexpr const char* kMeshQuantization = "KHR_mesh_quantization";
+
+// POSITION: FLOAT VEC3 (glTF 2.0 §3.7.2.1), or with KHR_mesh_quantization any 8- or 16-bit
+// integer, normalized or not. Non-finite values are an error.
 std::vector<vec3> readFloatVec3(const Context& ctx, int accessorIndex, const std::string& what);
-// NORMAL: FLOAT VEC3 like POSITION, but NaN and infinite values are returned as they are: a bad
-// normal says nothing about where the surface is, so the geometry code repairs it per vertex
-// (gltf_geometry.cpp) instead of refusing the file.
+// NORMAL: FLOAT VEC3, or with KHR_mesh_quantization normalized BYTE / SHORT; NaN and infinite
+// values are returned as they are: a bad normal says nothing about where the surface is, so the
+// geometry code repairs it per vertex (gltf_geometry.cpp) instead of refusing the file.
 std::vector<vec3> readNormals(const Context& ctx, int accessorIndex, const std::string& what);
-// TEXCOORD_n: FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT, VEC2.
+// TEXCOORD_n: FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT, VEC2; with
+// KHR_mesh_quantization any 8- or 16-bit integer, normalized or not.
 std::vector<vec2> readTexcoords(const Context& ctx, int accessorIndex, const std::string& what);
 // COLOR_0: FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT, VEC3 or VEC4 (alpha dropped);
 // linear RGB clamped to [0, 1].

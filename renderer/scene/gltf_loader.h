@@ -11,9 +11,9 @@ namespace quartet {
 // Extensions the loader understands; anything in extensionsRequired outside this list is an
 // error, anything in extensionsUsed outside it is recorded in Effects::ignoredExtensions.
 inline constexpr const char* kSupportedExtensions[] = {
-    "KHR_materials_emissive_strength", "KHR_materials_ior",    "KHR_materials_specular",
-    "KHR_materials_transmission",      "KHR_materials_volume", "KHR_lights_punctual",
-    "KHR_texture_transform",
+    "KHR_materials_emissive_strength", "KHR_materials_ior",     "KHR_materials_specular",
+    "KHR_materials_transmission",      "KHR_materials_volume",  "KHR_lights_punctual",
+    "KHR_texture_transform",           "KHR_mesh_quantization",
 };
 
 // environment, when enabled, lights the scene too (scene/environment.h); a scene lit only by it
