@@ -248,6 +248,32 @@ std::vector<vec2> readTexcoords(const Context& ctx, int accessorIndex, const std
   return out;
 }
 
+std::vector<glm::dquat> readRotations(const Context& ctx, int accessorIndex,
+                                      const std::string& what) {
+  expectShape(ctx, accessorIndex, what, 4, "VEC4");
+  const int t = componentTypeOf(ctx, accessorIndex);
+  const bool normalized = ctx.model.accessors[accessorIndex].normalized;
+  if (t != TINYGLTF_COMPONENT_TYPE_FLOAT &&
+      !(normalized && (t == TINYGLTF_COMPONENT_TYPE_BYTE || t == TINYGLTF_COMPONENT_TYPE_SHORT)))
+    ctx.fail(label(accessorIndex, what) + " must be FLOAT or normalized BYTE/SHORT, has " +
+             componentTypeName(t) + (normalized ? " (normalized)" : " (not normalized)"));
+  const AccessorView v = viewAccessor(ctx, accessorIndex, what);
+  const size_t size = static_cast<size_t>(componentSize(t));
+  std::vector<glm::dquat> out(v.count);
+  for (size_t i = 0; i < v.count; ++i) {
+    const uint8_t* e = v.element(i);
+    double q[4];
+    for (int c = 0; c < 4; ++c) q[c] = readComponent(e + c * size, t, normalized);
+    const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (!std::isfinite(len) || !(len > 0.0))
+      ctx.fail(label(accessorIndex, what) + " has a " +
+               (std::isfinite(len) ? "zero quaternion" : "NaN or infinite value") + " at element " +
+               std::to_string(i));
+    out[i] = glm::dquat(q[3] / len, q[0] / len, q[1] / len, q[2] / len);
+  }
+  return out;
+}
+
 std::vector<vec3> readColors(const Context& ctx, int accessorIndex, const std::string& what) {
   const tinygltf::Accessor& a = accessorAt(ctx, accessorIndex, what);
   const int components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));

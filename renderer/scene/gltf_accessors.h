@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "math/vec.h"
 #include "scene/gltf_context.h"
 
@@ -41,6 +43,10 @@ std::vector<vec2> readTexcoords(const Context& ctx, int accessorIndex, const std
 // COLOR_0: FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT, VEC3 or VEC4 (alpha dropped);
 // linear RGB clamped to [0, 1].
 std::vector<vec3> readColors(const Context& ctx, int accessorIndex, const std::string& what);
+// EXT_mesh_gpu_instancing ROTATION: VEC4 unit quaternions (x, y, z, w), FLOAT or normalized BYTE /
+// SHORT; non-finite values and zero quaternions are an error, others are normalised.
+std::vector<glm::dquat> readRotations(const Context& ctx, int accessorIndex,
+                                      const std::string& what);
 // Indices: SCALAR UNSIGNED_BYTE / UNSIGNED_SHORT / UNSIGNED_INT, each < vertexCount.
 std::vector<uint32_t> readIndices(const Context& ctx, int accessorIndex, size_t vertexCount,
                                   const std::string& what);

@@ -13,6 +13,7 @@
 #include "scene/gltf_context.h"
 #include "scene/gltf_effects.h"
 #include "scene/gltf_geometry.h"
+#include "scene/gltf_instancing.h"
 #include "scene/gltf_lights.h"
 #include "scene/gltf_materials.h"
 #include "scene/gltf_nodes.h"
@@ -171,7 +172,32 @@ void buildScene(gltf::Context& ctx, const EnvironmentSettings& environment) {
         ctx.fail(gltf::describeObject("node", index, n.name) + " refers to mesh " +
                  std::to_string(n.mesh) + ", which does not exist");
       if (n.skin >= 0) ctx.warnOnce("skins are ignored (meshes drawn in their bind pose)");
-      gltf::appendMeshInstance(ctx, n.mesh, world, stats);
+      const std::vector<glm::dmat4> instances = gltf::gpuInstanceMatrices(ctx, index);
+      if (instances.empty()) {
+        gltf::appendMeshInstance(ctx, n.mesh, world, stats);
+      } else {
+        // Flattened: each instance's triangles are appended, so the expansion is refused
+        // before it is allocated when it cannot be indexed (32-bit triangle indices).
+        const double expanded =
+            double(gltf::meshTriangleCount(ctx, n.mesh)) * double(instances.size()) +
+            double(scene.triangles.size());
+        if (expanded >= double(std::numeric_limits<uint32_t>::max()))
+          ctx.fail(gltf::describeObject("node", index, n.name) + ": " +
+                   std::to_string(instances.size()) +
+                   " EXT_mesh_gpu_instancing instances expand to " +
+                   std::to_string(uint64_t(expanded)) +
+                   " triangles, more than Quartet can hold (instances are flattened)");
+        for (size_t i = 0; i < instances.size(); ++i) {
+          const glm::dmat4 placed = world * instances[i];
+          for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+              if (!(std::abs(placed[c][r]) <= std::numeric_limits<float>::max()))
+                ctx.fail(gltf::describeObject("node", index, n.name) +
+                         ": EXT_mesh_gpu_instancing " + "instance " + std::to_string(i) +
+                         " has a non-finite transform");
+          gltf::appendMeshInstance(ctx, n.mesh, placed, stats);
+        }
+      }
     }
     if (n.camera >= 0) cameraNodes.push_back({index, world});
     const int light = nodeLight(ctx, index);

@@ -13,7 +13,7 @@ namespace quartet {
 inline constexpr const char* kSupportedExtensions[] = {
     "KHR_materials_emissive_strength", "KHR_materials_ior",     "KHR_materials_specular",
     "KHR_materials_transmission",      "KHR_materials_volume",  "KHR_lights_punctual",
-    "KHR_texture_transform",           "KHR_mesh_quantization",
+    "KHR_texture_transform",           "KHR_mesh_quantization", "EXT_mesh_gpu_instancing",
 };
 
 // environment, when enabled, lights the scene too (scene/environment.h); a scene lit only by it

@@ -1,0 +1,26 @@
+#pragma once
+// EXT_mesh_gpu_instancing: a node drawing its mesh many times, each instance placed by per-
+// instance TRANSLATION, ROTATION and SCALE accessors (glTF-Transform, three.js, Babylon and
+// gltfpack write it). Today each instance is appended as transformed triangles, as a node would
+// be; the instance matrices are the input a two-level BVH will keep as instances.
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "scene/gltf_context.h"
+
+namespace quartet::gltf {
+
+inline constexpr const char* kGpuInstancing = "EXT_mesh_gpu_instancing";
+
+// The node's instance matrices T·R·S (local to the node), or empty when the node has no
+// EXT_mesh_gpu_instancing. Fails in one line naming the node and accessor when an attribute is
+// missing its accessor, of the wrong type, non-finite, a zero quaternion, or when the attributes'
+// counts differ.
+std::vector<glm::dmat4> gpuInstanceMatrices(const Context& ctx, int nodeIndex);
+
+// Triangles mesh `meshIndex` appends per instance (indices / 3, or vertices / 3 unindexed), for
+// refusing an expansion too large to hold before any of it is allocated.
+size_t meshTriangleCount(const Context& ctx, int meshIndex);
+
+}  // namespace quartet::gltf
