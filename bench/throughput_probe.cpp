@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "bench/bench_clock.h"
+#include "integrator/path_tracer.h"
 #include "sampling/rng.h"
 #include "sampling/warp.h"
 
@@ -157,35 +158,35 @@ namespace {
 
 // interleave() with each photon side's light-pass totals over its timed steps (the first call
 // of a side is interleave's untimed warm-up).
-std::vector<ProbeTiming> interleaveRuns(const RunSettings& base,
+std::vector<ProbeTiming> interleaveRuns(const PhotonSettings& base,
                                         const std::vector<SceneProbe>& probes,
                                         const InterleaveBudget& budget,
                                         std::vector<LightPassTotals>* lightPasses) {
-  std::vector<std::unique_ptr<ProgressiveRun>> runs;
+  std::vector<std::unique_ptr<ProgressiveIntegrator>> runs;
   std::vector<Side> sides;
   lightPasses->assign(probes.size(), {});
   for (std::size_t k = 0; k < probes.size(); ++k) {
     const SceneProbe& p = probes[k];
-    RunSettings s = base;
-    s.method = p.probe.method;
+    PhotonSettings s = base;
     s.threads = p.probe.threads;
-    runs.push_back(std::make_unique<ProgressiveRun>(*p.scene, *p.bvh, *p.camera, s));
+    s.chainImages = false;  // nothing here shows them
+    runs.push_back(makeIntegrator(*p.scene, *p.bvh, *p.camera, p.probe.method, s));
     const int side = static_cast<int>(k);
     sides.push_back(
         [run = runs.back().get(), totals = &(*lightPasses)[k], warm = true, side]() mutable {
-          const uint64_t before = run->paths();
+          const uint64_t before = run->progressiveStats().paths;
           setCostSide(warm ? -1 : side);  // the warm-up is not timed, so not sampled either
           run->step();
           setCostSide(-1);
-          if (const PhotonIntegrator* photons = run->photonIntegrator(); photons && !warm) {
-            const PhotonStats& st = photons->stats();
-            totals->wallSeconds += st.phaseIteration.lightPass;
-            totals->paths += run->paths() - before;
-            totals->rays += st.lastIterationLightPassRays;
-            totals->deposits += st.lastIterationDeposits;
+          const ProgressiveStats after = run->progressiveStats();
+          if (const PhotonStats* st = after.photon; st && !warm) {
+            totals->wallSeconds += st->phaseIteration.lightPass;
+            totals->paths += after.paths - before;
+            totals->rays += st->lastIterationLightPassRays;
+            totals->deposits += st->lastIterationDeposits;
           }
           warm = false;
-          return run->paths() - before;
+          return after.paths - before;
         });
   }
   return interleave(sides, budget);
@@ -193,7 +194,7 @@ std::vector<ProbeTiming> interleaveRuns(const RunSettings& base,
 
 }  // namespace
 
-std::vector<ProbeTiming> measureSceneThroughput(const RunSettings& base,
+std::vector<ProbeTiming> measureSceneThroughput(const PhotonSettings& base,
                                                 const std::vector<SceneProbe>& probes,
                                                 const InterleaveBudget& budget) {
   std::vector<LightPassTotals> lightPasses;
@@ -201,7 +202,8 @@ std::vector<ProbeTiming> measureSceneThroughput(const RunSettings& base,
 }
 
 std::vector<MethodThroughput> measureMethodThroughput(const Scene& scene, const EmbreeBvh& bvh,
-                                                      const Camera& camera, const RunSettings& base,
+                                                      const Camera& camera,
+                                                      const PhotonSettings& base,
                                                       const std::vector<MethodProbe>& probes,
                                                       const InterleaveBudget& budget) {
   std::vector<SceneProbe> sides;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "integrator/progressive_run.h"
+#include "integrator/photon_integrator.h"
 #include "metrics/cost_profile.h"
 #include "scene/camera.h"
 #include "scene/embree_bvh.h"
@@ -79,10 +79,12 @@ struct MethodThroughput {
   CostSamples costs{};
 };
 
-// Every probe renders with `base` but its own method and thread count; all are alive at once
-// and interleaved. Throws std::runtime_error when a method cannot run with these settings.
+// Every probe renders with `base` (the path tracer: its size, depth, seed) but its own method and
+// thread count, without chain images; all are alive at once and interleaved. Throws
+// std::runtime_error when a method cannot run with these settings.
 std::vector<MethodThroughput> measureMethodThroughput(const Scene& scene, const EmbreeBvh& bvh,
-                                                      const Camera& camera, const RunSettings& base,
+                                                      const Camera& camera,
+                                                      const PhotonSettings& base,
                                                       const std::vector<MethodProbe>& probes,
                                                       const InterleaveBudget& budget);
 
@@ -94,7 +96,7 @@ struct SceneProbe {
   const Camera* camera = nullptr;
   MethodProbe probe;
 };
-std::vector<ProbeTiming> measureSceneThroughput(const RunSettings& base,
+std::vector<ProbeTiming> measureSceneThroughput(const PhotonSettings& base,
                                                 const std::vector<SceneProbe>& sides,
                                                 const InterleaveBudget& budget);
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string>
 
+#include "integrator/render_methods.h"
 #include "panels.h"
 
 namespace quartet::ui {
@@ -15,7 +16,8 @@ namespace {
 void drawChainViewControl(UiState& ui) {
   DisplaySettings& d = ui.display;
   const SessionSettings& running = ui.frame ? ui.frame->stats.settings : ui.settings;
-  const PhotonMethod* method = running.pathTracer() ? nullptr : findPhotonMethod(running.method);
+  const RenderMethod* runningMethod = findRenderMethod(running.method);
+  const PhotonMethod* method = runningMethod ? runningMethod->photon : nullptr;
   const char* labels[kChainCount + 1] = {"estimate"};
   int views[kChainCount + 1] = {kEstimateView};
   int count = 1, current = 0;

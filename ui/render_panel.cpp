@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "integrator/render_methods.h"
 #include "panels.h"
 
 namespace quartet::ui {
@@ -13,8 +14,7 @@ namespace {
 // "pt" and every photon method, in the table's order.
 std::vector<std::string> methodNames() {
   std::vector<std::string> names;
-  for (const PhotonMethod& m : kPhotonMethods) names.emplace_back(m.name);
-  names.emplace_back("pt");
+  for (const RenderMethod& m : kRenderMethods) names.emplace_back(m.name);
   return names;
 }
 

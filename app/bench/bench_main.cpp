@@ -23,7 +23,8 @@
 #include "bench/checkpoint_schedule.h"
 #include "bench/memory_probe.h"
 #include "bench_performance.h"
-#include "integrator/progressive_run.h"
+#include "integrator/progressive_integrator.h"
+#include "integrator/render_methods.h"
 #include "io/atomic_file.h"
 #include "io/png_io.h"
 #include "metrics/error_metrics.h"
@@ -80,7 +81,7 @@ fs::path scenePath(const Options& o, const std::string& scene) {
 std::string checkOptions(Options& o) {
   if (o.scenes.empty() || o.methods.empty()) return "give at least one scene and one method";
   for (const std::string& m : o.methods)
-    if (m != "pt" && !findPhotonMethod(m)) return "unknown method '" + m + "'";
+    if (!findRenderMethod(m)) return "unknown method '" + m + "'";
   if (o.seeds < 1 || o.seeds > 1000) return "--seeds must be in 1..1000";
   // The shared settings' ranges, as every renderer checks them (session/setting_table.h).
   for (std::string_view key :
@@ -117,16 +118,11 @@ fs::path memoryRunRenderer() {
   }
 }
 
-RunSettings runSettings(const Options& o, const std::string& method, uint64_t seed) {
-  RunSettings s;
-  s.method = method;
-  s.width = o.settings.photon.width;
-  s.height = o.settings.photon.height;
-  s.maxDepth = o.settings.photon.maxDepth;
-  s.threads = o.settings.photon.threads;
+// Every run's settings: the shared ones of the command line, the run's seed, no chain images.
+PhotonSettings runSettings(const Options& o, uint64_t seed) {
+  PhotonSettings s = o.settings.photon;
   s.seed = seed;
-  s.photons = o.settings.photon.photonsPerIteration;
-  s.seedCandidates = o.settings.photon.seedCandidates;
+  s.chainImages = false;  // the bench reads the estimate only
   return s;
 }
 
@@ -142,7 +138,7 @@ void writeEqualTimeImage(const Options& o, const std::string& name, const Image&
 // the checkpoints it has recorded.
 struct InterleavedRun {
   std::string method;
-  std::unique_ptr<ProgressiveRun> run;
+  std::unique_ptr<ProgressiveIntegrator> run;
   double seconds = 0.0, cpu = 0.0;
   std::size_t recorded = 0;
 };
@@ -158,8 +154,7 @@ void benchmarkInterleaved(const Options& o, const std::string& sceneName, const 
                           std::vector<BenchRow>& rows) {
   std::vector<InterleavedRun> runs;
   for (const std::string& method : o.methods)
-    runs.push_back({method, std::make_unique<ProgressiveRun>(scene, bvh, camera,
-                                                             runSettings(o, method, seed))});
+    runs.push_back({method, makeIntegrator(scene, bvh, camera, method, runSettings(o, seed))});
   for (;;) {
     InterleavedRun* next = nullptr;
     for (InterleavedRun& r : runs)
@@ -173,13 +168,16 @@ void benchmarkInterleaved(const Options& o, const std::string& sceneName, const 
     r.cpu += cpuSeconds() - cpuStart;
     const std::size_t due = checkpointsDue(schedule, r.seconds);
     if (due <= r.recorded) continue;
-    const std::vector<float> image = r.run->image();
-    BenchRow row{sceneName,           r.method,       seed, 0,  r.seconds, r.cpu,
-                 r.run->iterations(), r.run->paths(), {},   {}, {}};
+    const std::vector<float> image = r.run->radiance();
+    const ProgressiveStats st = r.run->progressiveStats();
+    BenchRow row{sceneName,     r.method, seed, 0,  r.seconds, r.cpu,
+                 st.iterations, st.paths, {},   {}, {}};
     row.whole = computeErrorMetrics(image, ref.image.rgb);
     if (!ref.mask.empty()) row.hard = computeErrorMetrics(image, ref.image.rgb, ref.mask);
-    if (!ref.indirect.empty() && !r.run->isPathTracer())
-      row.indirect = computeErrorMetrics(r.run->photonImage(), ref.indirect);
+    // The photon term against the reference's indirect light (the path tracer has no such term).
+    if (!ref.indirect.empty())
+      if (const std::vector<float> photons = r.run->photonRadiance(); !photons.empty())
+        row.indirect = computeErrorMetrics(photons, ref.indirect);
     // One iteration can pass several checkpoints; each gets the image at that boundary.
     for (; r.recorded < due; ++r.recorded) {
       row.checkpoint = static_cast<int>(r.recorded);

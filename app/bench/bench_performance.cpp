@@ -75,13 +75,14 @@ std::string fixed(const char* pattern, double v) {
 }
 
 // The timed runs' settings: the bench's size, depth, photons and seeding, for every method.
-RunSettings runSettingsOf(const PerformanceOptions& o) {
-  RunSettings base;
+PhotonSettings runSettingsOf(const PerformanceOptions& o) {
+  PhotonSettings base;
   base.width = o.width;
   base.height = o.height;
   base.maxDepth = o.maxDepth;
-  base.photons = o.photons;
+  base.photonsPerIteration = o.photons;
   base.seedCandidates = o.seedCandidates;
+  base.chainImages = false;  // the bench reads the estimate only
   return base;
 }
 
@@ -146,17 +147,18 @@ void measureGather(const PerformanceOptions& o, std::vector<PerformanceRow>& row
     const Camera camera = selectCamera(scene, "", nullptr);
     const EmbreeBvh bvh(scene);
     for (int size : o.gatherSizes) {
-      RunSettings s;
-      s.method = "sppm";
+      PhotonSettings s;
       s.width = s.height = size;
       s.maxDepth = o.maxDepth;
       s.threads = 2;
-      s.photons = o.photons;
-      ProgressiveRun run(scene, bvh, camera, s);
-      run.step();
-      const PhotonStats before = run.photonIntegrator()->stats();
-      run.step();
-      const PhotonStats& after = run.photonIntegrator()->stats();
+      s.photonsPerIteration = o.photons;
+      s.chainImages = false;
+      const std::unique_ptr<ProgressiveIntegrator> run =
+          makeIntegrator(scene, bvh, camera, "sppm", s);
+      run->step();
+      const PhotonStats before = *run->progressiveStats().photon;
+      run->step();
+      const PhotonStats& after = *run->progressiveStats().photon;
       PerformanceRow r;
       r.kind = PerformanceKind::Gather;
       r.scene = path.stem().string();
@@ -213,7 +215,7 @@ void measureScene(const PerformanceOptions& o, const fs::path& path,
               " Mrays/s, raw Embree " + fixed("%.2f", rays.rawEmbree.perCpuSecond() * 1e-6) +
               " Mrays/s per CPU-second");
 
-  const RunSettings base = runSettingsOf(o);
+  const PhotonSettings base = runSettingsOf(o);
   std::vector<MethodProbe> probes;
   for (const std::string& m : methods)
     for (int t : kScalingThreads) probes.push_back({m, t});
@@ -322,7 +324,7 @@ void measureEffects(const PerformanceOptions& o, double seconds,
     else
       note(o, missing.string() + " not found: no cost for " + effectName(c.effect));
   }
-  const RunSettings base = runSettingsOf(o);
+  const PhotonSettings base = runSettingsOf(o);
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const EffectCase& c = *cases[k];
     EnvironmentSettings sky;

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   int size = 256;
   InterleaveBudget budget;
   budget.maxRounds = 4;
-  RunSettings base;
+  PhotonSettings base;
   CLI::App app{"quartet-photonbench: photon-method throughput (paths/s, s/iteration)"};
   app.add_option("--scenes", scenes)->delimiter(',')->capture_default_str();
   app.add_option("--methods", methods)->delimiter(',')->capture_default_str();
@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   app.add_option("--size", size, "image width and height")->capture_default_str();
   app.add_option("--iterations", budget.maxRounds, "timed iterations (after one warm-up)")
       ->capture_default_str();
-  app.add_option("--photons", base.photons, "M per iteration")->capture_default_str();
+  app.add_option("--photons", base.photonsPerIteration, "M per iteration")->capture_default_str();
   if (std::optional<int> code = parseCommandLine(app, argc, argv, "quartet-photonbench"))
     return *code;
   if (budget.maxRounds < 1) return failWith("quartet-photonbench", "--iterations must be >= 1");

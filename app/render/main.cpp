@@ -14,7 +14,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "integrator/progressive_run.h"
+#include "integrator/photon_stats.h"
+#include "integrator/progressive_integrator.h"
 #include "integrator/render_memory.h"
 #include "io/output_set.h"
 #include "progress.h"
@@ -90,10 +91,37 @@ std::string checkSettings(Options& o) {
   if (!parseToneCurve(o.tonemap)) return "unknown --tonemap '" + o.tonemap + "' (clamp, aces)";
   s.scenePath = o.scene;
   s.environment = o.environment.settings();
-  if (!pt) s.photon.method = s.method;
   // Includes the memory check, refused here, before the scene loads, rather than by the OOM
   // killer minutes into the render.
   return validateSessionSettings(s);
+}
+
+// Steps until the budget (steps or seconds) is spent or Ctrl+C, showing progress; returns the
+// seconds it rendered. Ctrl+C also cancels an iteration in flight (IterationControl), so a long
+// one does not hold the process for its remaining time.
+double renderToBudget(ProgressiveIntegrator& run, const Options& o) {
+  const bool pt = o.settings.pathTracer();
+  const uint64_t stepBudget =
+      pt ? static_cast<uint64_t>(o.spp) : static_cast<uint64_t>(o.iterations);
+  const bool byTime = o.time > 0.0;
+  ProgressReporter progress(byTime ? o.time : static_cast<double>(stepBudget), byTime,
+                            pt ? "spp" : "iterations");
+  IterationControl control;
+  control.cancel = &gInterrupted;
+  const auto start = Clock::now();
+  while (!gInterrupted) {
+    if (byTime ? secondsSince(start) >= o.time : run.progressiveStats().iterations >= stepBudget)
+      break;
+    if (!run.step(&control)) break;
+    const double now = secondsSince(start);
+    if (!o.quiet) {
+      const ProgressiveStats st = run.progressiveStats();
+      progress.update(double(st.iterations), now, double(st.paths) / now * 1e-6,
+                      pt ? "Msamples/s" : "Mpaths/s");
+    }
+  }
+  if (!o.quiet) progress.finish();
+  return secondsSince(start);
 }
 
 }  // namespace
@@ -142,38 +170,17 @@ int main(int argc, char** argv) {
     EmbreeBvh bvh(scene);
     const double bvhSeconds = secondsSince(t1);
 
-    // One progressive loop for every method (integrator/progressive_run.h): a step is a path-tracer
-    // pass (1 spp) or a photon iteration; the budget is steps or seconds. Ctrl+C cancels an
-    // iteration in flight, so a long one does not hold the process for its remaining time.
+    // One progressive loop for every method (integrator/progressive_integrator.h): a step is a
+    // path-tracer pass (1 spp) or a photon iteration.
     o.settings.photon.chainImages = false;  // nothing here shows them
-    ProgressiveRun run(scene, bvh, camera, o.settings.method, o.settings.photon);
-    const PathTracer* tracer = run.pathTracer();
-    const PhotonIntegrator* photons = run.photonIntegrator();
-    const uint64_t stepBudget =
-        tracer ? static_cast<uint64_t>(o.spp) : static_cast<uint64_t>(o.iterations);
-
+    const std::unique_ptr<ProgressiveIntegrator> run =
+        makeIntegrator(scene, bvh, camera, o.settings.method, o.settings.photon);
     std::signal(SIGINT, onInterrupt);
-    const bool byTime = o.time > 0.0;
-    ProgressReporter progress(byTime ? o.time : static_cast<double>(stepBudget), byTime,
-                              tracer ? "spp" : "iterations");
-    IterationControl control;
-    control.cancel = &gInterrupted;
-    const auto t2 = Clock::now();
-    while (!gInterrupted) {
-      if (byTime ? secondsSince(t2) >= o.time : run.iterations() >= stepBudget) break;
-      if (!run.step(&control)) break;
-      const double now = secondsSince(t2);
-      if (!o.quiet) {
-        progress.update(double(run.iterations()), now, double(run.paths()) / now * 1e-6,
-                        tracer ? "Msamples/s" : "Mpaths/s");
-      }
-    }
-    const double renderSeconds = secondsSince(t2);
-    if (!o.quiet) progress.finish();
+    const double renderSeconds = renderToBudget(*run, o);
     if (gInterrupted) std::fprintf(stderr, "interrupted: writing the image reached so far\n");
 
-    run.releaseWorkingMemory();  // the images need the film alone
-    Image image{o.settings.photon.width, o.settings.photon.height, run.image()};
+    run->releaseWorkingMemory();  // the images need the film alone
+    Image image{o.settings.photon.width, o.settings.photon.height, run->radiance()};
     nlohmann::json j;
     j["quartet"] = "0.1";
     j["scene"] = o.scene;
@@ -199,35 +206,21 @@ int main(int argc, char** argv) {
     j["memory"] = {
         {"peakRssBytes", static_cast<uint64_t>(usage.ru_maxrss) * 1024u},
         {"estimatedPeakBytes", static_cast<uint64_t>(estimatePeakBytes(footprintOf(o)))}};
-    uint64_t dropped = 0;
-    if (tracer) {
-      const PathTracerStats& st = tracer->stats();
-      dropped = st.droppedNonFinite;
-      j["stats"] = {{"samplesPerPixel", tracer->film().samplesPerPixel()},
-                    {"samples", st.samples},
-                    {"rays", st.rays},
-                    {"shadowRays", st.shadowRays},
-                    {"raysPerSecond",
-                     static_cast<double>(st.rays + st.shadowRays) / std::max(st.seconds, 1e-9)},
-                    {"droppedNonFinite", st.droppedNonFinite}};
-    } else {
-      const PhotonStats& st = photons->stats();
-      dropped = st.droppedNonFinite;
-      j["stats"] = toJson(st);
-      if (!st.visiblePathFound)
-        std::fprintf(
-            stderr,
-            "warning: no visible light path found: photon methods saw no light reach the camera\n");
-    }
+    const ProgressiveStats st = run->progressiveStats();
+    j["stats"] = run->statsJson();
+    if (st.photon && !st.photon->visiblePathFound)
+      std::fprintf(
+          stderr,
+          "warning: no visible light path found: photon methods saw no light reach the camera\n");
     j["stats"]["interrupted"] = gInterrupted.load();
     const OutputSet paths =
         writeOutputs(o.out, image, j, o.exposure, overwrite, *parseToneCurve(o.tonemap));
-    if (dropped > 0)
+    if (st.droppedNonFinite > 0)
       std::fprintf(stderr, "warning: %llu non-finite contributions were dropped\n",
-                   static_cast<unsigned long long>(dropped));
+                   static_cast<unsigned long long>(st.droppedNonFinite));
     std::printf("wrote %s, %s, %s (%llu %s in %.2fs)\n", paths.exr.c_str(), paths.png.c_str(),
-                paths.json.c_str(), static_cast<unsigned long long>(run.iterations()),
-                tracer ? "spp" : "iterations", renderSeconds);
+                paths.json.c_str(), static_cast<unsigned long long>(st.iterations),
+                o.settings.pathTracer() ? "spp" : "iterations", renderSeconds);
     return gInterrupted ? 130 : 0;
   } catch (const SceneError& e) {
     return fail(e.what());

@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 
@@ -184,6 +185,29 @@ void PathTracer::renderPass() {
   stats_.shadowRays += shadowRays;
   stats_.droppedNonFinite += dropped;
   stats_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+ProgressiveStats PathTracer::progressiveStats() const {
+  ProgressiveStats s;
+  s.iterations = film_.samplesPerPixel();
+  s.paths = stats_.samples;
+  s.droppedNonFinite = stats_.droppedNonFinite;
+  s.pathTracer = &stats_;
+  return s;
+}
+
+std::vector<float> PathTracer::sampleCounts() const {
+  return std::vector<float>(static_cast<size_t>(settings_.width) * settings_.height,
+                            static_cast<float>(film_.samplesPerPixel()));
+}
+
+nlohmann::json toJson(const PathTracerStats& s, uint64_t samplesPerPixel) {
+  return {{"samplesPerPixel", samplesPerPixel},
+          {"samples", s.samples},
+          {"rays", s.rays},
+          {"shadowRays", s.shadowRays},
+          {"raysPerSecond", static_cast<double>(s.rays + s.shadowRays) / std::max(s.seconds, 1e-9)},
+          {"droppedNonFinite", s.droppedNonFinite}};
 }
 
 }  // namespace quartet

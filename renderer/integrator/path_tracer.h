@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "film/accumulation_film.h"
+#include "integrator/progressive_integrator.h"
 #include "sampling/path_depth.h"
 #include "scene/camera.h"
 #include "scene/embree_bvh.h"
@@ -37,13 +38,24 @@ struct PathTracerStats {
   double seconds = 0.0;           // wall time spent in renderPass
 };
 
-class PathTracer {
+// The "stats" of PREFIX.json and of a snapshot's sidecar.
+nlohmann::json toJson(const PathTracerStats& s, uint64_t samplesPerPixel);
+
+class PathTracer : public ProgressiveIntegrator {
  public:
   PathTracer(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
              const PathTracerSettings& settings);
-  ~PathTracer();
+  ~PathTracer() override;
 
   void renderPass();  // one more sample per pixel
+  bool step(const IterationControl*) override {
+    renderPass();
+    return true;
+  }
+  ProgressiveStats progressiveStats() const override;
+  nlohmann::json statsJson() const override { return toJson(stats_, film_.samplesPerPixel()); }
+  std::vector<float> radiance() const override { return film_.meanRgb(); }
+  std::vector<float> sampleCounts() const override;
   const AccumulationFilm& film() const { return film_; }
   const PathTracerStats& stats() const { return stats_; }
   const PathTracerSettings& settings() const { return settings_; }

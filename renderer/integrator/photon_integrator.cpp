@@ -51,7 +51,6 @@ constexpr double kMaxRetainedEntriesPerBinPerThread = 4.0 * kLogEntriesPerThread
 }  // namespace
 
 std::string validatePhotonSettings(const PhotonSettings& s) {
-  if (!findPhotonMethod(s.method)) return "unknown method '" + s.method + "'";
   if (s.width < 1 || s.height < 1) return "image size must be positive";
   if (s.photonsPerIteration < 1) return "photons per iteration (M) must be at least 1";
   if (!(s.alpha > 0.0 && s.alpha < 1.0)) return "alpha must be in (0, 1)";
@@ -143,15 +142,15 @@ bool PhotonIntegrator::Impl::runLightPass(
 }
 
 PhotonIntegrator::PhotonIntegrator(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
-                                   const PhotonSettings& settings)
+                                   std::string_view method, const PhotonSettings& settings)
     : scene_(scene),
       bvh_(bvh),
       camera_(camera),
       settings_(settings),
-      method_(findPhotonMethod(settings.method)),
+      method_(findPhotonMethod(method)),
       film_(settings.width, settings.height),
       impl_(std::make_unique<Impl>(settings.threads)) {
-  if (!method_) throw std::invalid_argument("unknown photon method '" + settings.method + "'");
+  if (!method_) throw std::invalid_argument("unknown photon method '" + std::string(method) + "'");
   const size_t pixels = static_cast<size_t>(settings.width) * settings.height;
   ChainConfig config;
   config.enabled = method_->chains;
@@ -168,7 +167,7 @@ PhotonIntegrator::PhotonIntegrator(const Scene& scene, const EmbreeBvh& bvh, con
     impl_->units.push_back(std::make_unique<ReplicaUnit>(
         pixels, config, hashIndices(settings.seed, kReplicaStream, static_cast<uint64_t>(u))));
   allocateSums();
-  stats_.method = settings.method;
+  stats_.method = std::string(method_->name);
   for (int c = 0; c < kChainCount; ++c) stats_.chains[c].enabled = method_->chains[c];
 }
 
@@ -195,6 +194,22 @@ std::string PhotonIntegrator::applyProposalSettings(const PhotonSettings& s) {
     w->replicas.setExchangeInterval(next.exchangeInterval);
   }
   return {};
+}
+
+ProgressiveStats PhotonIntegrator::progressiveStats() const {
+  ProgressiveStats s;
+  s.iterations = stats_.iterations;
+  s.paths = stats_.lightPaths;
+  s.droppedNonFinite = stats_.droppedNonFinite;
+  s.photon = &stats_;
+  return s;
+}
+
+std::vector<float> PhotonIntegrator::sampleCounts() const {
+  const auto pixels = film_.pixels();
+  std::vector<float> n(pixels.size());
+  for (size_t i = 0; i < pixels.size(); ++i) n[i] = static_cast<float>(pixels[i].n);
+  return n;
 }
 
 void PhotonIntegrator::releaseWorkingMemory() {

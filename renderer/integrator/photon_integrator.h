@@ -5,10 +5,9 @@
 // the b_c/N_c scaling (seed Eq. 2), the SPPM update and the D_uni estimate. Uniform SPPM and RAPT
 // are the same loop with chains switched off (photon_methods.h).
 #include <array>
-#include <atomic>
-#include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "camera/measurement_points.h"
@@ -16,6 +15,7 @@
 #include "integrator/initial_radius.h"
 #include "integrator/photon_methods.h"
 #include "integrator/photon_stats.h"
+#include "integrator/progressive_integrator.h"
 #include "mcmc/adaptive_size.h"
 #include "mcmc/chain_mis.h"
 #include "mcmc/density_clusters.h"
@@ -30,7 +30,6 @@ namespace quartet {
 struct ReplicaCounters;
 
 struct PhotonSettings {
-  std::string method = "fourchain";
   int width = 256, height = 256;
   uint64_t seed = 1;
   // 0: all cores. The MCMC methods run one replica set per thread; sppm splits its paths into
@@ -70,54 +69,37 @@ struct PhotonSettings {
   bool chainImages = true;
 };
 
-// What a viewer sees of an iteration before it lands: a first image within a second, a refresh at
-// least twice a second whatever an iteration costs.
-struct IterationProgress {
-  // Of the light pass traced (probing: of the radius probe; directOnly: of the camera pass).
-  double fraction = 0.0;
-  bool probing = false;  // the first iteration's radius probe (initial_radius.h) is running
-  bool seeding = false;  // the chains' seeding (method.md §7.1): its uniform candidates shown
-  // Interleaved RGB: the image as if the iteration ended now, its photons so far extrapolated
-  // to the whole pass (directOnly: the first iteration's camera pass alone, direct light).
-  std::vector<float> radiance;
-  bool directOnly = false;
-};
-
-struct IterationControl {
-  // Polled between light-pass rounds: once true, runIteration returns false within a few
-  // rounds, leaving the integrator unusable (a viewer stopping or resetting drops it).
-  const std::atomic<bool>* cancel = nullptr;
-  // Called on the calling thread after the first iteration's camera pass and then after each
-  // piece of the probe, the seeding and the light pass, pieces sized to last progressPeriod
-  // seconds (the probe's and seeding's half of it) at the last piece's rate, while the workers
-  // wait.
-  std::function<void(const IterationProgress&)> onProgress;
-  double progressPeriod = 0.3;
-};
-
 // Returns an empty string when the settings can run, else one line saying what is wrong.
 std::string validatePhotonSettings(const PhotonSettings& s);
 
-class PhotonIntegrator {
+class PhotonIntegrator : public ProgressiveIntegrator {
  public:
+  // Throws std::invalid_argument when `method` is not a photon method (photon_methods.h).
   PhotonIntegrator(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera,
-                   const PhotonSettings& settings);
-  ~PhotonIntegrator();
+                   std::string_view method, const PhotonSettings& settings);
+  ~PhotonIntegrator() override;
 
   // One iteration; false when control->cancel stopped it (then the integrator must not run
   // again). Without a control the light pass runs in one piece.
   bool runIteration(const IterationControl* control = nullptr);
+  bool step(const IterationControl* control) override { return runIteration(control); }
+  ProgressiveStats progressiveStats() const override;
+  nlohmann::json statsJson() const override { return toJson(stats_); }
   // Proposal-tier edits (architecture.md): target acceptance, mutation bounds, exchange
   // schedule and M take effect from the next iteration, without a reset. Other fields of `s`
   // are ignored (they need a new integrator). Returns a one-line problem, or "" when applied.
-  std::string applyProposalSettings(const PhotonSettings& s);
-  std::vector<float> radiance() const { return film_.radiance(); }
+  std::string applyProposalSettings(const PhotonSettings& s) override;
+  std::vector<float> radiance() const override { return film_.radiance(); }
+  std::vector<float> photonRadiance() const override { return film_.photonRadiance(); }
+  std::vector<float> radii() const override { return film_.radii(); }
+  std::vector<float> sampleCounts() const override;
   // Chain c's contribution to the photon term (seed Eq. 2 share, MIS-weighted), for the
   // viewer's per-chain view; the chains' images sum to radiance() minus the direct term.
   // From the next iteration on; turned on, the chain images hold the iterations since then
   // (SppmFilm::chainRadiance), turned off, their memory is freed.
-  void setChainImages(bool keep) { settings_.chainImages = keep; }
-  std::vector<float> chainRadiance(int c) const {
+  bool hasChain(int c) const override { return c >= 0 && c < kChainCount && method_->chains[c]; }
+  void setChainImages(bool keep) override { settings_.chainImages = keep; }
+  std::vector<float> chainRadiance(int c) const override {
     return film_.chainRadiance(static_cast<size_t>(c));
   }
   const SppmFilm& film() const { return film_; }
@@ -125,7 +107,7 @@ class PhotonIntegrator {
   // logs), so that writing the images after the last iteration does not add to the peak; the
   // film, the chains' states and the density clusters (their statistics and this iteration's
   // leaf per pixel) stay. A later runIteration allocates the rest again.
-  void releaseWorkingMemory();
+  void releaseWorkingMemory() override;
   const PhotonStats& stats() const { return stats_; }
   const PhotonSettings& settings() const { return settings_; }
   const MeasurementPoints& measurementPoints() const { return points_; }

@@ -86,9 +86,7 @@ std::string validateSessionSettings(const SessionSettings& s) {
       return "initial mutation (--mutation-initial) must lie within the mutation bounds";
     // The integrator's own checks: the table's ranges are meant to agree with them (a test
     // holds both at every range's ends).
-    PhotonSettings check = p;
-    check.method = s.method;
-    return validatePhotonSettings(check);
+    return validatePhotonSettings(p);
   }
   return {};
 }
@@ -99,7 +97,6 @@ RenderSession::RenderSession(SessionSettings settings, DisplaySettings display, 
       display_(display),
       requests_(std::make_unique<Requests>()),
       chainView_(display.chainView) {
-  if (!settings_.pathTracer()) settings_.photon.method = settings_.method;
   appliedSettings_ = settings_;
   postedDisplay_ = display_;
   // The first runOnce() loads the scene as a scene-tier edit, on the render thread, so the
@@ -131,7 +128,6 @@ bool RenderSession::resetsIntegrator(const SessionEdit& edit) {
   SessionSettings trial = appliedSettings_;
   DisplaySettings display = postedDisplay_;
   if (edit.apply) edit.apply(trial, display);
-  if (!trial.pathTracer()) trial.photon.method = trial.method;
   if (!validateSessionSettings(trial).empty()) return false;
   postedDisplay_ = display;
   return edit.tier >= EditTier::Estimator;
@@ -222,7 +218,7 @@ bool RenderSession::runOnce() {
   }
   drainRequests();
   if (integratorStale_ && scene_) buildIntegrator();
-  if (!scene_ || (!photon_ && !tracer_)) return false;
+  if (!scene_ || !integrator_) return false;
   checkBudget();
   if (!step && (paused_.load() || budgetReached_)) {
     // No iteration will publish the new view: show it in the frame already there.
@@ -268,7 +264,6 @@ void RenderSession::applyEdits(std::vector<SessionEdit>& edits) {
     SessionSettings trial = next;
     DisplaySettings trialDisplay = nextDisplay;
     if (edit.apply) edit.apply(trial, trialDisplay);
-    if (!trial.pathTracer()) trial.photon.method = trial.method;
     if (std::string problem = validateSessionSettings(trial); !problem.empty()) {
       log_->warning("edit '" + edit.what + "' refused: " + problem);
       continue;
@@ -313,11 +308,10 @@ void RenderSession::applyEdits(std::vector<SessionEdit>& edits) {
   }
   display_ = nextDisplay;
   if (*highest == EditTier::Display || !scene_) return;
-  if (*highest == EditTier::Proposal && (tracer_ || photon_)) {
-    // Proposal settings reach the running chains from the next iteration, no reset; the path
-    // tracer has none.
-    if (tracer_) return;
-    const std::string problem = photon_->applyProposalSettings(settings_.photon);
+  if (*highest == EditTier::Proposal && integrator_) {
+    // Proposal settings reach the running chains from the next iteration, no reset (the path
+    // tracer has none to apply).
+    const std::string problem = integrator_->applyProposalSettings(settings_.photon);
     if (problem.empty()) return;
     log_->warning("proposal edit needs a reset: " + problem);
   }
@@ -332,9 +326,8 @@ bool RenderSession::loadScene(const SessionSettings& next) {
     auto scene = std::make_unique<Scene>(loadGltfScene(next.scenePath, next.environment));
     std::vector<std::string> warnings = scene->warnings;
     const Camera camera = selectCamera(*scene, next.cameraSpec, &warnings);
-    // The integrators reference the old scene: drop them before it goes.
-    photon_.reset();
-    tracer_.reset();
+    // The integrator references the old scene: drop it before it goes.
+    integrator_.reset();
     bvh_.reset();
     bvh_ = std::make_unique<EmbreeBvh>(*scene);
     scene_ = std::move(scene);
@@ -361,8 +354,8 @@ bool RenderSession::loadScene(const SessionSettings& next) {
 }
 
 bool RenderSession::relight(const EnvironmentSettings& environment) {
-  // The integrators read the scene's lights only while they iterate, never here (the render
-  // thread, between iterations); the scene-tier edit rebuilds them afterwards either way.
+  // The integrator reads the scene's lights only while it iterates, never here (the render
+  // thread, between iterations); the scene-tier edit rebuilds it afterwards either way.
   try {
     setEnvironment(*scene_, environment);
     log_->info("environment: " + environment.describe() +
@@ -375,20 +368,9 @@ bool RenderSession::relight(const EnvironmentSettings& environment) {
 }
 
 bool RenderSession::buildIntegrator() {
-  photon_.reset();
-  tracer_.reset();
+  integrator_.reset();
   try {
-    if (settings_.pathTracer()) {
-      PathTracerSettings ps;
-      ps.width = settings_.photon.width;
-      ps.height = settings_.photon.height;
-      ps.maxDepth = settings_.photon.maxDepth;
-      ps.seed = settings_.photon.seed;
-      ps.threads = settings_.photon.threads;
-      tracer_ = std::make_unique<PathTracer>(*scene_, *bvh_, rig_.camera, ps);
-    } else {
-      photon_ = std::make_unique<PhotonIntegrator>(*scene_, *bvh_, rig_.camera, settings_.photon);
-    }
+    integrator_ = makeIntegrator(*scene_, *bvh_, rig_.camera, settings_.method, settings_.photon);
   } catch (const std::exception& e) {
     log_->error(std::string("cannot start the integrator: ") + e.what());
     return false;
@@ -406,51 +388,42 @@ bool RenderSession::buildIntegrator() {
 
 bool RenderSession::iterate() {
   const auto t0 = Clock::now();
-  if (tracer_) {
-    tracer_->renderPass();
-  } else {
-    // A long iteration publishes its running estimate as it goes and stops when cancelled,
-    // so the viewer refreshes and answers Esc within a second whatever an iteration costs.
-    IterationControl control;
-    control.cancel = &cancel_;
-    control.progressPeriod = kRunningFramePeriod;
-    control.onProgress = [this](const IterationProgress& p) { publishRunning(p); };
-    photon_->setChainImages(chainView_.load(std::memory_order_relaxed) != kEstimateView);
-    if (!photon_->runIteration(&control)) {
-      integratorStale_ = true;
-      return false;
-    }
+  // A long photon iteration publishes its running estimate as it goes and stops when cancelled,
+  // so the viewer refreshes and answers Esc within a second whatever an iteration costs.
+  IterationControl control;
+  control.cancel = &cancel_;
+  control.progressPeriod = kRunningFramePeriod;
+  control.onProgress = [this](const IterationProgress& p) { publishRunning(p); };
+  integrator_->setChainImages(chainView_.load(std::memory_order_relaxed) != kEstimateView);
+  if (!integrator_->step(&control)) {
+    integratorStale_ = true;
+    return false;
   }
   lastIterationSeconds_ = secondsSince(t0);
   elapsed_ += lastIterationSeconds_;
 
-  if (photon_) {
-    const PhotonStats& st = photon_->stats();
-    if (!st.visiblePathFound && !warnedNoVisiblePath_ && st.iterations >= 1) {
-      log_->warning("no visible light path found yet");
-      warnedNoVisiblePath_ = true;
-    }
-    if (st.droppedNonFinite > droppedReported_) {
-      log_->warning(std::to_string(st.droppedNonFinite - droppedReported_) +
-                    " non-finite contributions dropped");
-      droppedReported_ = st.droppedNonFinite;
-    }
-  } else if (tracer_->stats().droppedNonFinite > droppedReported_) {
-    log_->warning(std::to_string(tracer_->stats().droppedNonFinite - droppedReported_) +
-                  " non-finite samples dropped");
-    droppedReported_ = tracer_->stats().droppedNonFinite;
+  const ProgressiveStats st = integrator_->progressiveStats();
+  // Light sub-paths that never reach a measurement point: a photon method's failure alone.
+  if (st.photon && !st.photon->visiblePathFound && !warnedNoVisiblePath_ && st.iterations >= 1) {
+    log_->warning("no visible light path found yet");
+    warnedNoVisiblePath_ = true;
+  }
+  if (st.droppedNonFinite > droppedReported_) {
+    log_->warning(std::to_string(st.droppedNonFinite - droppedReported_) +
+                  " non-finite contributions dropped");
+    droppedReported_ = st.droppedNonFinite;
   }
   return true;
 }
 
 void RenderSession::recordHistory(const Image& image) {
   StatsHistory& h = history_;
-  const uint64_t iterations =
-      photon_ ? photon_->stats().iterations : tracer_->film().samplesPerPixel();
+  const ProgressiveStats progress = integrator_->progressiveStats();
+  const uint64_t iterations = progress.iterations;
   if (iterations % h.stride != 0) return;
   h.seconds.push_back(static_cast<float>(elapsed_));
-  if (photon_) {
-    const PhotonStats& st = photon_->stats();
+  if (const PhotonStats* photon = progress.photon) {  // the path tracer has no chains
+    const PhotonStats& st = *photon;
     for (int c = 0; c < kChainCount; ++c) {
       const ChainReport& r = st.chains[c];
       h.normalization[c].push_back(static_cast<float>(r.normalization));
@@ -479,24 +452,15 @@ std::shared_ptr<SessionFrame> RenderSession::makeFrame() {
   auto frame = std::make_shared<SessionFrame>();
   frame->image.width = settings_.photon.width;
   frame->image.height = settings_.photon.height;
-  const size_t pixels = frame->image.pixelCount();
+  frame->radius = integrator_->radii();
+  frame->sampleCount = integrator_->sampleCounts();
   StatsSnapshot& s = frame->stats;
-  if (photon_) {
-    frame->radius = photon_->film().radii();
-    frame->sampleCount.resize(pixels);
-    const auto sppm = photon_->film().pixels();
-    for (size_t i = 0; i < pixels; ++i) frame->sampleCount[i] = static_cast<float>(sppm[i].n);
-    s.photon = photon_->stats();
-    s.iterations = s.photon.iterations;
-    s.lightPathsPerSecond =
-        elapsed_ > 0.0 ? static_cast<double>(s.photon.lightPaths) / elapsed_ : 0.0;
-  } else {
-    s.pathTracer = tracer_->stats();
-    s.iterations = tracer_->film().samplesPerPixel();
-    frame->sampleCount.assign(pixels, static_cast<float>(s.iterations));
-    s.lightPathsPerSecond =
-        elapsed_ > 0.0 ? static_cast<double>(s.pathTracer.samples) / elapsed_ : 0.0;
-  }
+  const ProgressiveStats progress = integrator_->progressiveStats();
+  // The panels read the method's own statistics from the snapshot, each method's in its field.
+  if (progress.photon) s.photon = *progress.photon;
+  if (progress.pathTracer) s.pathTracer = *progress.pathTracer;
+  s.iterations = progress.iterations;
+  s.lightPathsPerSecond = elapsed_ > 0.0 ? static_cast<double>(progress.paths) / elapsed_ : 0.0;
   s.settings = settings_;
   s.sceneName = settings_.scenePath;
   s.environment = settings_.environment.enabled() ? settings_.environment.describe() : "";
@@ -540,7 +504,7 @@ void RenderSession::publishRunning(const IterationProgress& progress) {
 
 void RenderSession::publish() {
   std::shared_ptr<SessionFrame> frame = makeFrame();
-  frame->image.rgb = photon_ ? photon_->radiance() : tracer_->film().meanRgb();
+  frame->image.rgb = integrator_->radiance();
   fillChainView(*frame);
   recordHistory(frame->image);
   frame->stats.history = history_;
@@ -572,18 +536,16 @@ void RenderSession::fillChainView(SessionFrame& frame) const {
   frame.chainView = kEstimateView;
   frame.chainImage = Image{};
   const int view = chainView_.load(std::memory_order_relaxed);
-  if (!photon_ || view < 0 || view >= kChainCount) return;
-  const PhotonMethod* method = findPhotonMethod(settings_.method);
-  if (!method || !method->chains[view]) return;
+  if (!integrator_ || !integrator_->hasChain(view)) return;
   // One image per frame, and only while it is shown: at 512² a copy of 3 MB instead of 12.
-  frame.chainImage = Image{frame.image.width, frame.image.height, photon_->chainRadiance(view)};
+  frame.chainImage = Image{frame.image.width, frame.image.height, integrator_->chainRadiance(view)};
   frame.chainView = view;
 }
 
 void RenderSession::republishChainView() {
   const std::shared_ptr<const SessionFrame> latest = frames_.latest();
   // A frame of an earlier integrator would pair its estimate with this one's chain image.
-  if (!latest || !photon_ || latest->stats.integratorGeneration != integratorGeneration_ ||
+  if (!latest || !integrator_ || latest->stats.integratorGeneration != integratorGeneration_ ||
       latest->stats.sceneGeneration != sceneGeneration_)
     return;
   auto frame = std::make_shared<SessionFrame>(*latest);
@@ -595,18 +557,14 @@ void RenderSession::republishChainView() {
 void RenderSession::checkBudget() {
   if (budgetReached_) {
     // A raised budget lets the render continue.
-    const uint64_t n = photon_   ? photon_->stats().iterations
-                       : tracer_ ? tracer_->film().samplesPerPixel()
-                                 : 0;
+    const uint64_t n = iterationsDone();
     const bool stillReached =
         (settings_.budgetIterations > 0 && n >= settings_.budgetIterations) ||
         (settings_.budgetSeconds > 0.0 && elapsed_ >= settings_.budgetSeconds);
     budgetReached_ = stillReached;
     return;
   }
-  const uint64_t n = photon_   ? photon_->stats().iterations
-                     : tracer_ ? tracer_->film().samplesPerPixel()
-                               : 0;
+  const uint64_t n = iterationsDone();
   if ((settings_.budgetIterations > 0 && n >= settings_.budgetIterations) ||
       (settings_.budgetSeconds > 0.0 && elapsed_ >= settings_.budgetSeconds)) {
     budgetReached_ = true;
@@ -615,6 +573,10 @@ void RenderSession::checkBudget() {
                   static_cast<unsigned long long>(n), elapsed_);
     log_->info(line);
   }
+}
+
+uint64_t RenderSession::iterationsDone() const {
+  return integrator_ ? integrator_->progressiveStats().iterations : 0;
 }
 
 void RenderSession::loadReference(const std::string& path) {

@@ -16,8 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "integrator/path_tracer.h"
-#include "integrator/photon_integrator.h"
+#include "integrator/progressive_integrator.h"
 #include "io/output_set.h"
 #include "scene/embree_bvh.h"
 #include "scene/scene.h"
@@ -114,6 +113,7 @@ class RenderSession {
   void republishChainView();
   void recordHistory(const Image& image);
   void checkBudget();
+  uint64_t iterationsDone() const;  // of the current integrator; 0 without one
   SnapshotRequest snapshotRequest(SnapshotKind kind) const;  // mutex_ held
   void loadReference(const std::string& path);
 
@@ -121,13 +121,12 @@ class RenderSession {
   SessionSettings settings_;
   DisplaySettings display_;
 
-  // Render-thread state. Destruction order matters: integrators hold references to the BVH and
-  // scene, so they are declared after them.
+  // Render-thread state. Destruction order matters: the integrator holds references to the BVH
+  // and scene, so it is declared after them.
   std::unique_ptr<Scene> scene_;
   std::unique_ptr<EmbreeBvh> bvh_;
   CameraRig rig_;
-  std::unique_ptr<PhotonIntegrator> photon_;
-  std::unique_ptr<PathTracer> tracer_;
+  std::unique_ptr<ProgressiveIntegrator> integrator_;
   uint64_t integratorGeneration_ = 0, sceneGeneration_ = 0;
   std::array<uint64_t, kEditTierCount> appliedEdits_{};
   double elapsed_ = 0.0, lastIterationSeconds_ = 0.0;

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <type_traits>
 
-#include "integrator/photon_methods.h"
+#include "integrator/render_methods.h"
 #include "sampling/path_depth.h"
 #include "scene/environment_json.h"
 
@@ -15,10 +15,9 @@ namespace {
 // An upper bound that finite values pass and infinity does not.
 constexpr double kUnbounded = 1e30;
 
-constexpr std::array<std::string_view, 1 + std::size(kPhotonMethods)> methodWords() {
-  std::array<std::string_view, 1 + std::size(kPhotonMethods)> w{};
-  w[0] = "pt";
-  for (size_t i = 0; i < std::size(kPhotonMethods); ++i) w[i + 1] = kPhotonMethods[i].name;
+constexpr std::array<std::string_view, std::size(kRenderMethods)> methodWords() {
+  std::array<std::string_view, std::size(kRenderMethods)> w{};
+  for (size_t i = 0; i < std::size(kRenderMethods); ++i) w[i] = kRenderMethods[i].name;
   return w;
 }
 constexpr auto kMethodWords = methodWords();
@@ -35,7 +34,7 @@ const SettingSpec kSettings[] = {
      .tier = EditTier::Estimator, .scope = SettingScope::Every,
      .word = {[](const SessionSettings& s) { return s.method; },
               [](SessionSettings& s, std::string_view w) {
-                if (w != "pt" && !findPhotonMethod(w)) return false;
+                if (!findRenderMethod(w)) return false;
                 s.method = std::string(w);
                 return true;
               }},

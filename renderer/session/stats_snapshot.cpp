@@ -3,17 +3,8 @@
 namespace quartet {
 
 nlohmann::json statsJson(const StatsSnapshot& s) {
-  nlohmann::json j;
-  if (s.settings.pathTracer()) {
-    const PathTracerStats& st = s.pathTracer;
-    j = {{"samplesPerPixel", s.iterations},
-         {"samples", st.samples},
-         {"rays", st.rays},
-         {"shadowRays", st.shadowRays},
-         {"droppedNonFinite", st.droppedNonFinite}};
-  } else {
-    j = toJson(s.photon);
-  }
+  nlohmann::json j =
+      s.settings.pathTracer() ? toJson(s.pathTracer, s.iterations) : toJson(s.photon);
   j["session"] = {{"iterations", s.iterations},
                   {"elapsedSeconds", s.elapsedSeconds},
                   {"pathsPerSecond", s.lightPathsPerSecond},

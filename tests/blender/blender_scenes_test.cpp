@@ -165,14 +165,13 @@ std::vector<float> renderPt(const BlenderScene& bs) {
 
 std::vector<float> renderPhotons(const BlenderScene& bs, const std::string& method, uint64_t seed) {
   PhotonSettings s;
-  s.method = method;
   s.width = kWidth;
   s.height = kHeight;
   s.photonsPerIteration = 20000;
   s.seedCandidates = 2000;
   s.seed = seed;
   s.threads = 2;
-  PhotonIntegrator integrator(bs.scene, *bs.bvh, bs.camera, s);
+  PhotonIntegrator integrator(bs.scene, *bs.bvh, bs.camera, method, s);
   for (int i = 0; i < 20; ++i) integrator.runIteration();
   return integrator.radiance();
 }

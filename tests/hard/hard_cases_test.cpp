@@ -21,9 +21,8 @@ bool hasWarningContaining(const Scene& s, const std::string& text) {
   return false;
 }
 
-PhotonSettings small(const std::string& method) {
+PhotonSettings small() {
   PhotonSettings s;
-  s.method = method;
   s.width = s.height = 16;
   s.photonsPerIteration = 2000;
   s.seedCandidates = 1000;
@@ -34,12 +33,11 @@ PhotonSettings small(const std::string& method) {
 // Renders `hs` with every photon method and the path tracer and expects an exactly black image
 // (not merely small) of surfaces the camera does see, with statistics saying no visible path was
 // found, so b_c of every chain after L0 is still unknown (0).
-void expectExactlyBlack(const test::HardScene& hs, PhotonSettings base, float minMeanRadius) {
+void expectExactlyBlack(const test::HardScene& hs, const PhotonSettings& base,
+                        float minMeanRadius) {
   for (const PhotonMethod& m : kPhotonMethods) {
     SCOPED_TRACE(std::string(m.name));
-    PhotonSettings s = base;
-    s.method = std::string(m.name);
-    PhotonIntegrator integrator(hs.scene, *hs.bvh, hs.camera, s);
+    PhotonIntegrator integrator(hs.scene, *hs.bvh, hs.camera, m.name, base);
     for (int i = 0; i < 3; ++i) integrator.runIteration();
     EXPECT_TRUE(test::allZero(integrator.radiance()));
     const PhotonStats& st = integrator.stats();
@@ -47,7 +45,7 @@ void expectExactlyBlack(const test::HardScene& hs, PhotonSettings base, float mi
     EXPECT_EQ(st.uniformVisible, 0u);
     EXPECT_EQ(st.visibleFraction, 0.0);
     EXPECT_EQ(st.deposits, 0u);
-    EXPECT_EQ(st.validPoints, static_cast<uint64_t>(s.width) * s.height);
+    EXPECT_EQ(st.validPoints, static_cast<uint64_t>(base.width) * base.height);
     // The radius the kernel had to reach through the walls with (else the test proves nothing).
     EXPECT_GE(st.meanRadius, minMeanRadius);
     for (int c = 1; c < kChainCount; ++c)
@@ -66,7 +64,7 @@ void expectExactlyBlack(const test::HardScene& hs, PhotonSettings base, float mi
 
 // No light path can leave the sealed box (20 cm walls), at the automatic radius of 16² pixels.
 TEST(SealedLight, EveryMethodRendersExactlyBlackAndReportsNoVisiblePath) {
-  expectExactlyBlack(hardScene("sealed-light"), small("sppm"), 0.f);
+  expectExactlyBlack(hardScene("sealed-light"), small(), 0.f);
 }
 
 // The box with 2 cm walls on the floor (tools/assetgen scene comment): at 24² and 32² the mean
@@ -78,7 +76,7 @@ TEST(ThinWalledBox, EveryMethodRendersExactlyBlackAtARadiusOfSeveralWallThicknes
   const test::HardScene& hs = hardScene("thin-walled-box");
   for (const int size : {24, 32}) {
     SCOPED_TRACE(size);
-    PhotonSettings s = small("sppm");
+    PhotonSettings s = small();
     s.width = s.height = size;
     expectExactlyBlack(hs, s, 5 * 0.02f);
   }
@@ -110,10 +108,10 @@ class NearlySealed : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(NearlySealed, VisibleFractionOfUniformPathsIsBelow1e4) {
   const test::HardScene& hs = hardScene(GetParam());
-  PhotonSettings s = small("sppm");
+  PhotonSettings s = small();
   s.radiusScale = 0.06f;
   s.photonsPerIteration = 100000;
-  PhotonIntegrator integrator(hs.scene, *hs.bvh, hs.camera, s);
+  PhotonIntegrator integrator(hs.scene, *hs.bvh, hs.camera, "sppm", s);
   for (int i = 0; i < 3; ++i) integrator.runIteration();
   const PhotonStats& st = integrator.stats();
   EXPECT_EQ(st.uniformPaths, 300000u);

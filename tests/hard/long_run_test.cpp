@@ -16,14 +16,13 @@ namespace {
 TEST(HardLongRun, FourChainStaysFiniteAndConvergesOnTheIorOneFurnace) {
   const test::HardScene& hs = test::hardScene("ior-one");
   PhotonSettings s;
-  s.method = "fourchain";
   s.width = s.height = 8;
   s.photonsPerIteration = 600;  // traced paths: 200 rounds of seed Alg. 1
   s.seedCandidates = 200;
   s.threads = 1;
   s.seed = 11;
   const std::vector<float> exact(3 * 8 * 8, 2.f);
-  PhotonIntegrator integrator(hs.scene, *hs.bvh, hs.camera, s);
+  PhotonIntegrator integrator(hs.scene, *hs.bvh, hs.camera, "fourchain", s);
   double error100 = 0.0;
   for (int i = 1; i <= 1000; ++i) {
     integrator.runIteration();
@@ -54,14 +53,13 @@ TEST(HardLongRun, NoSeedsErrorGrowsWithDirectLightFromPhotons) {
   const std::vector<float> exact(3 * 8 * 8, 2.f);
   for (uint64_t seed = 1; seed <= 8; ++seed) {
     PhotonSettings s;
-    s.method = "fourchain";
     s.width = s.height = 8;
     s.direct = DirectLight::Photons;
     s.photonsPerIteration = 600;  // 200 rounds of seed Alg. 1
     s.seedCandidates = 200;
     s.threads = 1;
     s.seed = seed;
-    PhotonIntegrator integrator(hs.scene, *hs.bvh, hs.camera, s);
+    PhotonIntegrator integrator(hs.scene, *hs.bvh, hs.camera, "fourchain", s);
     double error100 = 0.0;
     for (int i = 1; i <= 1000; ++i) {
       integrator.runIteration();
@@ -86,12 +84,11 @@ TEST(HardLongRun, SpatialTargetNormalizationIsStationary) {
   const EmbreeBvh bvh(scene);
   const Camera camera = selectCamera(scene, "", nullptr);
   PhotonSettings s;
-  s.method = "fourchain";
   s.width = s.height = 32;
   s.photonsPerIteration = 30000;
   s.seedCandidates = 20000;
   s.seed = 3;
-  PhotonIntegrator integrator(scene, bvh, camera, s);
+  PhotonIntegrator integrator(scene, bvh, camera, "fourchain", s);
   for (int i = 0; i < 200; ++i) integrator.runIteration();
   const auto& b2 = integrator.stats().chains[2].normalizationHistory;
   const auto& b3 = integrator.stats().chains[3].normalizationHistory;

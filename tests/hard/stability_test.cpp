@@ -24,9 +24,8 @@ std::vector<std::string> allMethods() {
   return methods;
 }
 
-PhotonSettings tinySettings(const std::string& method) {
+PhotonSettings tinySettings() {
   PhotonSettings s;
-  s.method = method;
   s.width = s.height = kSize;
   s.photonsPerIteration = 2000;
   s.seedCandidates = 1000;
@@ -51,7 +50,7 @@ TEST_P(HardStability, FilmFiniteAndStatisticsConsistent) {
     EXPECT_EQ(pt.stats().samples, 16u * kSize * kSize);
     return;
   }
-  PhotonIntegrator integrator(hs.scene, *hs.bvh, hs.camera, tinySettings(method));
+  PhotonIntegrator integrator(hs.scene, *hs.bvh, hs.camera, method, tinySettings());
   for (int i = 0; i < kIterations; ++i) {
     integrator.runIteration();
     test::expectStablePhotonState(integrator, "after iteration " + std::to_string(i + 1));

@@ -44,14 +44,13 @@ void expectFurnaceValueOnFlatAndCurved(const Scene& scene, const EmbreeBvh& bvh,
   std::vector<double> classMeans[2];
   for (int run = 0; run < kRuns; ++run) {
     PhotonSettings s;
-    s.method = method;
     s.width = s.height = kSize;
     s.direct = DirectLight::Photons;
     s.photonsPerIteration = 20000;
     s.seedCandidates = 2000;
     s.seed = 300 + run;
     s.threads = 2;
-    PhotonIntegrator integrator(scene, bvh, camera, s);
+    PhotonIntegrator integrator(scene, bvh, camera, method, s);
     for (int i = 0; i < 10; ++i) integrator.runIteration();
     const std::vector<float> rgb = integrator.radiance();
     double sum[2] = {0, 0};

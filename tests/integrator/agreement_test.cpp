@@ -14,9 +14,8 @@ using namespace test;
 
 constexpr int kSize = 24;
 
-PhotonSettings smallSettings(const char* method, uint64_t seed) {
+PhotonSettings smallSettings(uint64_t seed) {
   PhotonSettings s;
-  s.method = method;
   s.width = s.height = kSize;
   s.photonsPerIteration = 10000;
   s.seed = seed;
@@ -40,7 +39,7 @@ class AgreementTest : public ::testing::TestWithParam<const char*> {};
 TEST_P(AgreementTest, ImageMeanAgreesWithThePathTracer) {
   std::vector<double> means;
   for (int run = 0; run < 4; ++run)
-    means.push_back(imageMean(renderPhotons(spheres(), smallSettings(GetParam(), 10 + run), 6)));
+    means.push_back(imageMean(renderPhotons(spheres(), GetParam(), smallSettings(10 + run), 6)));
   Spread sp = spreadOf(means);
   const double ref = imageMean(spheresReference());
   // 4σ across independent runs plus 3% for SPPM's finite-radius bias after 6 iterations (blur
@@ -53,8 +52,8 @@ TEST_P(AgreementTest, ErrorFallsAsIterationsGrow) {
   // error (variance + bias²) must fall with iterations for every method.
   double early = 0, late = 0;
   for (int run = 0; run < 3; ++run) {
-    PhotonIntegrator integrator(spheres().scene, *spheres().bvh, spheres().camera,
-                                smallSettings(GetParam(), 70 + run));
+    PhotonIntegrator integrator(spheres().scene, *spheres().bvh, spheres().camera, GetParam(),
+                                smallSettings(70 + run));
     for (int i = 0; i < 24; ++i) {
       integrator.runIteration();
       if (i == 2) early += computeErrorMetrics(integrator.radiance(), spheresReference()).relMse;
@@ -70,17 +69,17 @@ INSTANTIATE_TEST_SUITE_P(Methods, AgreementTest, ::testing::Values("sppm", "rapt
 TEST(PhotonIntegrator, SameSeedAndThreadCountReproduceTheImageExactly) {
   std::vector<float> images[2];
   for (int k = 0; k < 2; ++k) {
-    PhotonSettings s = smallSettings("fourchain", 5);
+    PhotonSettings s = smallSettings(5);
     s.threads = 2;
-    images[k] = renderPhotons(spheres(), s, 3);
+    images[k] = renderPhotons(spheres(), "fourchain", s, 3);
   }
   ASSERT_EQ(images[0].size(), images[1].size());
   EXPECT_EQ(std::memcmp(images[0].data(), images[1].data(), images[0].size() * sizeof(float)), 0);
 }
 
 TEST(PhotonIntegrator, StatisticsAreConsistent) {
-  PhotonIntegrator integrator(spheres().scene, *spheres().bvh, spheres().camera,
-                              smallSettings("fourchain", 9));
+  PhotonIntegrator integrator(spheres().scene, *spheres().bvh, spheres().camera, "fourchain",
+                              smallSettings(9));
   for (int i = 0; i < 3; ++i) integrator.runIteration();
   const PhotonStats& st = integrator.stats();
   EXPECT_EQ(st.iterations, 3u);
@@ -128,11 +127,11 @@ TEST(DoorAjar, FourChainBeatsUniformSppmAtEqualIterations) {
   double visible = 1;
   for (int run = 0; run < 3; ++run) {
     for (const char* method : {"sppm", "fourchain"}) {
-      PhotonSettings s = smallSettings(method, 300 + run);
+      PhotonSettings s = smallSettings(300 + run);
       s.radiusScale =
           1.f;  // the visible fraction below is a property of the scene at the footprint radius
       s.width = s.height = size;
-      PhotonIntegrator integrator(ls.scene, *ls.bvh, ls.camera, s);
+      PhotonIntegrator integrator(ls.scene, *ls.bvh, ls.camera, method, s);
       for (int i = 0; i < 6; ++i) integrator.runIteration();
       const double e = computeErrorMetrics(integrator.radiance(), ref).relMse;
       (std::string(method) == "sppm" ? sppm : fourchain) += e;

@@ -12,12 +12,11 @@ namespace {
 int directSamplesAfterTwoIterations(const test::LoadedScene& ls, const std::string& method,
                                     uint64_t photons) {
   PhotonSettings s;
-  s.method = method;
   s.width = s.height = 32;
   s.photonsPerIteration = photons;
   s.seedCandidates = 2000;
   s.threads = 2;
-  PhotonIntegrator integrator(ls.scene, *ls.bvh, ls.camera, s);
+  PhotonIntegrator integrator(ls.scene, *ls.bvh, ls.camera, method, s);
   integrator.runIteration();
   EXPECT_EQ(integrator.stats().directSamples, 1)
       << "the first iteration has no light pass to follow";

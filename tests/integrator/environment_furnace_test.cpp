@@ -166,13 +166,12 @@ std::vector<float> renderMethod(const Loaded& l, const std::string& method, Dire
     return pt.film().meanRgb();
   }
   PhotonSettings s;
-  s.method = method;
   s.width = s.height = size;
   s.photonsPerIteration = 40000;
   s.seedCandidates = 4000;
   s.direct = direct;
   s.seed = seed;
-  PhotonIntegrator integrator(l.scene, *l.bvh, l.camera, s);
+  PhotonIntegrator integrator(l.scene, *l.bvh, l.camera, method, s);
   for (int i = 0; i < 6; ++i) integrator.runIteration();
   return integrator.radiance();
 }

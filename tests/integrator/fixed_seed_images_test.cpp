@@ -97,9 +97,8 @@ uint64_t photonHash(const PhotonIntegrator& integrator) {
 // clusters, lazy splats). Edited: the other side of each of those branches of an iteration.
 enum class Settings { Shipped, Edited };
 
-PhotonSettings settingsOf(const std::string& method, Settings which, int threads) {
+PhotonSettings settingsOf(Settings which, int threads) {
   PhotonSettings s;
-  s.method = method;
   s.width = kWidth;
   s.height = kHeight;
   s.seed = kSeed;
@@ -124,7 +123,7 @@ PhotonSettings settingsOf(const std::string& method, Settings which, int threads
 uint64_t renderPhotons(const std::string& scene, const std::string& method, Settings which,
                        int threads, bool watched) {
   const LoadedScene& ls = loaded(scene);
-  PhotonIntegrator integrator(ls.scene, *ls.bvh, ls.camera, settingsOf(method, which, threads));
+  PhotonIntegrator integrator(ls.scene, *ls.bvh, ls.camera, method, settingsOf(which, threads));
   std::atomic<bool> cancel{false};
   IterationControl control;
   control.cancel = &cancel;

@@ -25,14 +25,13 @@ TEST_P(FurnacePhotonTest, ImageMeanMatchesTheNeumannSeries) {
   std::vector<double> means;
   for (int run = 0; run < 5; ++run) {
     PhotonSettings s;
-    s.method = c.method;
     s.width = s.height = 16;
     s.photonsPerIteration = 6000;
     s.maxDepth = c.maxDepth;
     s.direct = c.direct;
     s.seed = 100 + run;
     s.seedCandidates = 2000;
-    means.push_back(imageMean(renderPhotons(ls, s, 8)));
+    means.push_back(imageMean(renderPhotons(ls, c.method, s, 8)));
   }
   Spread sp = spreadOf(means);
   // 4 standard errors across independent runs (MCMC correlation stays inside a run), plus 1%

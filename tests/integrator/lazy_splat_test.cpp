@@ -21,7 +21,6 @@ struct Render {
 
 Render render(const test::LoadedScene& ls, bool lazy, int iterations) {
   PhotonSettings s;
-  s.method = "fourchain";
   s.width = 32;
   s.height = 24;
   s.photonsPerIteration = 30000;
@@ -29,7 +28,7 @@ Render render(const test::LoadedScene& ls, bool lazy, int iterations) {
   s.seed = 5;
   s.threads = 2;
   s.lazySplat = lazy;
-  PhotonIntegrator integrator(ls.scene, *ls.bvh, ls.camera, s);
+  PhotonIntegrator integrator(ls.scene, *ls.bvh, ls.camera, "fourchain", s);
   for (int i = 0; i < iterations; ++i) integrator.runIteration();
   return {integrator.radiance(), integrator.stats()};
 }

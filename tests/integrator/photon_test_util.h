@@ -52,8 +52,9 @@ inline Spread spreadOf(std::vector<double> v) {
   return s;
 }
 
-inline std::vector<float> renderPhotons(const LoadedScene& ls, PhotonSettings s, int iterations) {
-  PhotonIntegrator integrator(ls.scene, *ls.bvh, ls.camera, s);
+inline std::vector<float> renderPhotons(const LoadedScene& ls, const std::string& method,
+                                        const PhotonSettings& s, int iterations) {
+  PhotonIntegrator integrator(ls.scene, *ls.bvh, ls.camera, method, s);
   for (int i = 0; i < iterations; ++i) integrator.runIteration();
   return integrator.radiance();
 }

@@ -15,9 +15,8 @@ const LoadedScene& box() {
   return ls;
 }
 
-PhotonSettings settings(const char* method, uint64_t seed) {
+PhotonSettings settings(uint64_t seed) {
   PhotonSettings s;
-  s.method = method;
   s.width = s.height = 16;
   s.photonsPerIteration = 8000;
   s.seed = seed;
@@ -25,12 +24,12 @@ PhotonSettings settings(const char* method, uint64_t seed) {
   return s;
 }
 
-Spread meansOver(int runs, int iterations, PhotonSettings base) {
+Spread meansOver(const char* method, int runs, int iterations, PhotonSettings base) {
   std::vector<double> means;
   for (int run = 0; run < runs; ++run) {
     PhotonSettings s = base;
     s.seed = base.seed + run;
-    means.push_back(imageMean(renderPhotons(box(), s, iterations)));
+    means.push_back(imageMean(renderPhotons(box(), method, s, iterations)));
   }
   return spreadOf(means);
 }
@@ -39,20 +38,20 @@ TEST(Reduction, IndependenceSamplingChainsReproduceUniformSppm) {
   // Same camera pass, radius schedule and seeds' camera streams: the two estimators differ only
   // in how light paths are drawn, so their run means agree within the combined 4σ (plus 1%:
   // the radius schedules differ slightly since M_j counts the paths each method traces).
-  PhotonSettings independent = settings("fourchain", 500);
+  PhotonSettings independent = settings(500);
   independent.independentProposals = true;
-  const Spread a = meansOver(5, 6, independent);
-  const Spread b = meansOver(5, 6, settings("sppm", 500));
+  const Spread a = meansOver("fourchain", 5, 6, independent);
+  const Spread b = meansOver("sppm", 5, 6, settings(500));
   EXPECT_NEAR(a.mean, b.mean, 4 * std::hypot(a.stdErr, b.stdErr) + 0.01 * b.mean)
       << a.mean << " ± " << a.stdErr << " vs " << b.mean << " ± " << b.stdErr;
 }
 
 TEST(Reduction, MeanRadianceDoesNotDriftWithIterationsWithOrWithoutBurnIn) {
   for (int burnIn : {0, 200}) {
-    PhotonSettings s = settings("fourchain", 900);
+    PhotonSettings s = settings(900);
     s.burnIn = burnIn;
-    const Spread early = meansOver(5, 4, s);
-    const Spread late = meansOver(5, 24, s);
+    const Spread early = meansOver("fourchain", 5, 4, s);
+    const Spread late = meansOver("fourchain", 5, 24, s);
     // The drift reported for the public implementation is ≥ 8%; 4σ + 1.5% (SPPM's own bias
     // change as radii shrink) would catch it.
     EXPECT_NEAR(late.mean, early.mean,
@@ -72,12 +71,11 @@ TEST(ChainImages, SumToThePhotonTerm) {
   // seen directly (Le = 1 exactly), so radiance − Σ_c chain images = 1 at every pixel.
   static test::LoadedScene ls("furnace.gltf");
   PhotonSettings s;
-  s.method = "fourchain";
   s.width = s.height = 8;
   s.photonsPerIteration = 3000;
   s.seedCandidates = 1000;
   s.direct = DirectLight::Photons;
-  PhotonIntegrator integrator(ls.scene, *ls.bvh, ls.camera, s);
+  PhotonIntegrator integrator(ls.scene, *ls.bvh, ls.camera, "fourchain", s);
   for (int i = 0; i < 3; ++i) integrator.runIteration();
   const std::vector<float> total = integrator.radiance();
   std::vector<double> sum(total.size(), 0.0);

@@ -12,9 +12,8 @@ namespace {
 
 using namespace test;
 
-PhotonSettings watchedSettings(const char* method) {
+PhotonSettings watchedSettings() {
   PhotonSettings s;
-  s.method = method;
   s.width = s.height = 32;
   s.photonsPerIteration = 40000;
   s.seed = 3;
@@ -35,7 +34,7 @@ struct Watched {
 
 // Two iterations with a progress period of 0 (a piece of ~256 paths, a call after every piece).
 Watched runWatched(const char* method) {
-  PhotonIntegrator integrator(box().scene, *box().bvh, box().camera, watchedSettings(method));
+  PhotonIntegrator integrator(box().scene, *box().bvh, box().camera, method, watchedSettings());
   Watched w;
   IterationControl control;
   control.progressPeriod = 1e-9;
@@ -48,7 +47,7 @@ Watched runWatched(const char* method) {
 class RunningEstimateTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RunningEstimateTest, PiecesChangeNothingAndTheEstimateApproachesTheImage) {
-  PhotonIntegrator whole(box().scene, *box().bvh, box().camera, watchedSettings(GetParam()));
+  PhotonIntegrator whole(box().scene, *box().bvh, box().camera, GetParam(), watchedSettings());
   whole.runIteration();
   const std::vector<float> afterOne = whole.radiance();
   whole.runIteration();
@@ -100,10 +99,10 @@ TEST_P(RunningEstimateTest, PiecesChangeNothingAndTheEstimateApproachesTheImage)
 // 10^8 paths per iteration: hours in one piece, so only a working cancel lets the test end.
 TEST_P(RunningEstimateTest, CancelStopsTheProbeAndTheLightPass) {
   for (bool duringProbe : {true, false}) {
-    PhotonSettings s = watchedSettings(GetParam());
+    PhotonSettings s = watchedSettings();
     s.photonsPerIteration = 100000000;
     if (!duringProbe) s.radiusScale = 2.f;  // no probe: straight to the light pass
-    PhotonIntegrator integrator(box().scene, *box().bvh, box().camera, s);
+    PhotonIntegrator integrator(box().scene, *box().bvh, box().camera, GetParam(), s);
     std::atomic<bool> cancel{false};
     IterationControl control;
     control.cancel = &cancel;
@@ -123,7 +122,7 @@ TEST_P(RunningEstimateTest, CancelStopsTheProbeAndTheLightPass) {
 // a cancel raised at the first of them stops it at the next piece boundary: one frame, no
 // iteration.
 TEST_P(RunningEstimateTest, CancelStopsTheFirstCameraPass) {
-  PhotonIntegrator integrator(box().scene, *box().bvh, box().camera, watchedSettings(GetParam()));
+  PhotonIntegrator integrator(box().scene, *box().bvh, box().camera, GetParam(), watchedSettings());
   std::atomic<bool> cancel{false};
   IterationControl control;
   control.cancel = &cancel;

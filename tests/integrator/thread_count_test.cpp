@@ -20,14 +20,13 @@ struct Render {
 
 Render render(int threads) {
   PhotonSettings s;
-  s.method = "sppm";
   s.width = 24;
   s.height = 16;
   s.photonsPerIteration = 20000;
   s.seed = 3;
   s.threads = threads;  // the radius scale is left to the probe
   PhotonIntegrator integrator(test::cornellBox().scene, *test::cornellBox().bvh,
-                              test::cornellBox().camera, s);
+                              test::cornellBox().camera, "sppm", s);
   for (int i = 0; i < 3; ++i) integrator.runIteration();
   return {integrator.radiance(), integrator.stats()};
 }

@@ -12,9 +12,8 @@ namespace {
 
 using namespace test;
 
-PhotonSettings settingsFor(const char* method) {
+PhotonSettings smallSettings() {
   PhotonSettings s;
-  s.method = method;
   s.width = 48;
   s.height = 32;
   // Enough paths for several chunks per iteration (kMaxChunkPaths = 16384), so the merges'
@@ -29,17 +28,17 @@ PhotonSettings settingsFor(const char* method) {
 class WorkingMemoryTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(WorkingMemoryTest, TwoRunsWithTwoWorkersAgreeBitForBit) {
-  const std::vector<float> a = renderPhotons(cornellBox(), settingsFor(GetParam()), 3);
-  const std::vector<float> b = renderPhotons(cornellBox(), settingsFor(GetParam()), 3);
+  const std::vector<float> a = renderPhotons(cornellBox(), GetParam(), smallSettings(), 3);
+  const std::vector<float> b = renderPhotons(cornellBox(), GetParam(), smallSettings(), 3);
   ASSERT_EQ(a, b);
   EXPECT_GT(imageMean(a), 0.0);
 }
 
 TEST_P(WorkingMemoryTest, FreeingTheWorkingMemoryBetweenIterationsChangesNothing) {
-  PhotonIntegrator kept(cornellBox().scene, *cornellBox().bvh, cornellBox().camera,
-                        settingsFor(GetParam()));
-  PhotonIntegrator freed(cornellBox().scene, *cornellBox().bvh, cornellBox().camera,
-                         settingsFor(GetParam()));
+  PhotonIntegrator kept(cornellBox().scene, *cornellBox().bvh, cornellBox().camera, GetParam(),
+                        smallSettings());
+  PhotonIntegrator freed(cornellBox().scene, *cornellBox().bvh, cornellBox().camera, GetParam(),
+                         smallSettings());
   for (int i = 0; i < 3; ++i) {
     kept.runIteration();
     freed.runIteration();

@@ -19,7 +19,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "integrator/progressive_run.h"
+#include "integrator/progressive_integrator.h"
 #include "io/exr_io.h"
 #include "io/json_io.h"
 #include "io/png_io.h"
@@ -63,14 +63,13 @@ Half renderHalf(const Scene& scene, const EmbreeBvh& bvh, const Camera& camera, 
   const auto t0 = Clock::now();
   PhotonSettings s = o.settings.photon;
   s.seed = seed;
-  s.method = o.settings.method;
   s.chainImages = false;
-  ProgressiveRun run(scene, bvh, camera, o.settings.method, s);
+  const std::unique_ptr<ProgressiveIntegrator> run =
+      makeIntegrator(scene, bvh, camera, o.settings.method, s);
   const int steps = o.settings.pathTracer() ? o.spp : o.iterations;
-  for (int i = 0; i < steps; ++i) run.step();
-  half.rgb = run.image();
-  half.dropped = run.pathTracer() ? run.pathTracer()->stats().droppedNonFinite
-                                  : run.photonIntegrator()->stats().droppedNonFinite;
+  for (int i = 0; i < steps; ++i) run->step();
+  half.rgb = run->radiance();
+  half.dropped = run->progressiveStats().droppedNonFinite;
   half.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return half;
 }
@@ -105,7 +104,6 @@ int main(int argc, char** argv) {
                     "pt takes --spp N, sppm and rapt take --iterations N (N > 0)");
   o.settings.scenePath = o.scene;
   o.settings.environment = o.environment.settings();
-  o.settings.photon.method = method;
   if (std::string problem = validateSessionSettings(o.settings); !problem.empty())
     return failWith("quartet-reference", problem);
 
