@@ -21,28 +21,18 @@ namespace quartet {
 namespace fs = std::filesystem;
 
 std::vector<std::string> memoryRunArguments(const MemoryRunSettings& s) {
-  std::vector<std::string> a{s.renderExecutable.string(),
-                             s.scene.string(),
-                             "--method",
-                             s.method,
-                             s.method == "pt" ? "--spp" : "--iterations",
-                             std::to_string(s.iterations),
-                             "--width",
-                             std::to_string(s.width),
-                             "--height",
-                             std::to_string(s.height),
-                             "--threads",
-                             std::to_string(s.threads),
-                             "--max-depth",
-                             std::to_string(s.maxDepth)};
-  if (s.method != "pt")
-    for (const std::string& x :
-         {std::string("--photons"), std::to_string(s.photons), std::string("--seed-candidates"),
-          std::to_string(s.seedCandidates)})
-      a.push_back(x);
-  for (const std::string& x : {std::string("--out"), s.outPrefix.string(),
-                               std::string("--overwrite"), std::string("--quiet")})
-    a.push_back(x);
+  const bool pt = s.settings.pathTracer();
+  std::vector<std::string> a{s.renderExecutable.string(), s.scene.string(),
+                             pt ? "--spp" : "--iterations", std::to_string(s.iterations)};
+  for (std::string_view key : kMemoryRunSettings) {
+    const SettingSpec* spec = findSetting(key);
+    if (!spec) throw std::logic_error("memoryRunArguments: no setting " + std::string(key));
+    if (pt && spec->scope == SettingScope::Photon) continue;
+    a.emplace_back(spec->flag);
+    a.push_back(settingText(*spec, s.settings));
+  }
+  for (const char* x : {"--out", "", "--overwrite", "--quiet"})
+    a.push_back(*x ? std::string(x) : s.outPrefix.string());
   return a;
 }
 
@@ -89,8 +79,9 @@ MemoryMeasurement measurePeakRss(const MemoryRunSettings& s) {
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   const std::string log = s.outPrefix.string() + ".log";
-  const std::string what = s.renderExecutable.filename().string() + " --method " + s.method +
-                           " at " + std::to_string(s.width) + "x" + std::to_string(s.height);
+  const std::string what = s.renderExecutable.filename().string() + " --method " +
+                           s.settings.method + " at " + std::to_string(s.settings.photon.width) +
+                           "x" + std::to_string(s.settings.photon.height);
 
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);

@@ -9,22 +9,27 @@
 #include <string>
 #include <vector>
 
-#include "sampling/path_depth.h"
+#include "session/setting_table.h"
 
 namespace quartet {
 
 struct MemoryRunSettings {
-  std::filesystem::path renderExecutable;
+  std::filesystem::path renderExecutable;  // the quartet-render to run (siblingExecutable)
   std::filesystem::path scene;
-  std::string method = "sppm";  // "pt" renders one sample per pixel, photon methods iterations
-  int width = 256, height = 256;
-  int threads = 0;
-  int maxDepth = kDefaultMaxDepth;
-  int iterations = 1;  // photon iterations, or samples per pixel of the path tracer
-  uint64_t photons = 100000;
-  int seedCandidates = 100000;
+  // The run's settings; kMemoryRunSettings of them are passed, by their declared flags.
+  SessionSettings settings = [] {
+    SessionSettings s;
+    s.method = "sppm";
+    return s;
+  }();
+  int iterations = 1;               // photon iterations, or samples per pixel of the path tracer
   std::filesystem::path outPrefix;  // the child writes PREFIX.exr/.png/.json/.log there
 };
+
+// The settings a memory run passes to quartet-render (the photon-only ones for photon methods),
+// each as its setting_table.h flag and value: the child renders what the bench's runs render.
+inline constexpr std::string_view kMemoryRunSettings[] = {
+    "method", "width", "height", "threads", "maxDepth", "photonsPerIteration", "seedCandidates"};
 
 // quartet-render's argv (argv[0] included) for the run.
 std::vector<std::string> memoryRunArguments(const MemoryRunSettings& s);

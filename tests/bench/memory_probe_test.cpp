@@ -46,11 +46,11 @@ TEST(MemoryRunArguments, BudgetAndOptionsFollowTheMethod) {
   MemoryRunSettings s;
   s.renderExecutable = "/opt/q/quartet-render";
   s.scene = "scenes/box.gltf";
-  s.method = "fourchain";
-  s.width = 512;
-  s.height = 256;
-  s.threads = 2;
-  s.photons = 5000;
+  s.settings.method = "fourchain";
+  s.settings.photon.width = 512;
+  s.settings.photon.height = 256;
+  s.settings.photon.threads = 2;
+  s.settings.photon.photonsPerIteration = 5000;
   s.outPrefix = "/tmp/x/fourchain-512";
   std::vector<std::string> a = memoryRunArguments(s);
   ASSERT_GE(a.size(), 2u);
@@ -66,15 +66,22 @@ TEST(MemoryRunArguments, BudgetAndOptionsFollowTheMethod) {
   EXPECT_EQ(after("--height"), "256");
   EXPECT_EQ(after("--threads"), "2");
   EXPECT_EQ(after("--photons"), "5000");
+  // Every setting the run passes, by its declared flag: what the bench's runs render.
+  EXPECT_EQ(after("--max-depth"), std::to_string(kDefaultMaxDepth));
+  EXPECT_EQ(after("--seed-candidates"), "100000");
+  for (std::string_view key : kMemoryRunSettings)
+    EXPECT_TRUE(has(a, std::string(findSetting(key)->flag))) << key;
   EXPECT_EQ(after("--out"), "/tmp/x/fourchain-512");
   EXPECT_TRUE(has(a, "--overwrite"));
   EXPECT_FALSE(has(a, "--spp"));
 
-  s.method = "pt";
+  s.settings.method = "pt";
   a = memoryRunArguments(s);
   EXPECT_EQ(after("--spp"), "1");
   EXPECT_FALSE(has(a, "--iterations"));
   EXPECT_FALSE(has(a, "--photons"));
+  EXPECT_FALSE(has(a, "--seed-candidates"));
+  EXPECT_EQ(after("--method"), "pt");
 }
 
 TEST(MeasurePeakRss, AFailedChildIsOneLineNamingTheRun) {
@@ -83,8 +90,8 @@ TEST(MeasurePeakRss, AFailedChildIsOneLineNamingTheRun) {
   fs::create_directories(dir);
   MemoryRunSettings s;
   s.renderExecutable = "/bin/false";
-  s.method = "sppm";
-  s.width = s.height = 64;
+  s.settings.method = "sppm";
+  s.settings.photon.width = s.settings.photon.height = 64;
   s.outPrefix = dir / "run";
   const std::string failed = errorOf([&] { measurePeakRss(s); });
   EXPECT_NE(failed.find("sppm at 64x64: exit 1"), std::string::npos) << failed;
