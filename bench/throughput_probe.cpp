@@ -48,34 +48,15 @@ std::vector<ProbeTiming> interleave(const std::vector<Side>& sides, const Interl
   return timings;
 }
 
-// The raw side of the ray probe: the scene's triangles in a device and scene of its own, built
-// with EmbreeBvh's flags and quality, traced by a loop of rtcIntersect1 calls only.
+// The raw side of the ray probe: EmbreeBvh's own scene (the same BVH, instances included),
+// traced by a loop of rtcIntersect1 calls only, without the wrapper's validation and hit decoding
+// (an alpha-masked scene keeps its filter: the BVH is shared).
+// Under an instance Embree 3 reports Ng in the prototype's space, which only turns a bounce
+// direction here: the rate, not the image, is what is measured.
 class RawEmbreeLoop {
  public:
-  RawEmbreeLoop(const Scene& scene, const Camera& camera, int width, int height, int bounces)
-      : camera_(camera), width_(width), height_(height), bounces_(bounces) {
-    device_ = rtcNewDevice(nullptr);
-    if (!device_) throw std::runtime_error("raw Embree loop: rtcNewDevice failed");
-    scene_ = rtcNewScene(device_);
-    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
-    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-    // One spare vertex: Embree may read 16 bytes at the last vertex's 12.
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, scene.positions.size() + 1));
-    std::memcpy(v, scene.positions.data(), scene.positions.size() * 12);
-    auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
-        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, scene.triangles.size()));
-    std::memcpy(idx, scene.triangles.data(), scene.triangles.size() * 12);
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(scene_, g);
-    rtcReleaseGeometry(g);
-    rtcCommitScene(scene_);
-  }
-  ~RawEmbreeLoop() {
-    rtcReleaseScene(scene_);
-    rtcReleaseDevice(device_);
-  }
+  RawEmbreeLoop(const EmbreeBvh& bvh, const Camera& camera, int width, int height, int bounces)
+      : camera_(camera), width_(width), height_(height), bounces_(bounces), scene_(bvh.handle()) {}
   RawEmbreeLoop(const RawEmbreeLoop&) = delete;
   RawEmbreeLoop& operator=(const RawEmbreeLoop&) = delete;
 
@@ -99,6 +80,7 @@ class RawEmbreeLoop {
           rh.ray.tnear = 0.f, rh.ray.tfar = kInfinity, rh.ray.time = 0.f;
           rh.ray.mask = ~0u, rh.ray.id = 0, rh.ray.flags = 0;
           rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+          rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
           rtcIntersect1(scene_, &ctx, &rh);
           ++rays;
           if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
@@ -117,8 +99,7 @@ class RawEmbreeLoop {
   Camera camera_;
   int width_, height_, bounces_;
   uint64_t pass_ = 0;
-  RTCDevice device_ = nullptr;
-  RTCScene scene_ = nullptr;
+  RTCScene scene_;
 };
 
 uint64_t tracedRays(const PathTracer& pt) {
@@ -148,7 +129,7 @@ RayThroughput measureRayThroughput(const Scene& scene, const EmbreeBvh& bvh, con
   PathTracer tracer(scene, bvh, camera, ps);
   ps.genericKernel = true;
   PathTracer generic(scene, bvh, camera, ps);
-  RawEmbreeLoop raw(scene, camera, s.width, s.height, s.bounces);
+  RawEmbreeLoop raw(bvh, camera, s.width, s.height, s.bounces);
   const std::vector<ProbeTiming> t = interleave(
       {[&raw] { return raw.pass(); }, tracerSide(tracer), tracerSide(generic)}, s.budget);
   return RayThroughput{t[0], t[1], t[2]};

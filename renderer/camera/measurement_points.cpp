@@ -13,6 +13,7 @@
 #include "sampling/rng.h"
 #include "sampling/warp.h"
 #include "scene/light_sampler.h"
+#include "scene/placed_triangle.h"
 
 namespace quartet {
 namespace {
@@ -72,16 +73,14 @@ struct CameraTracer {
               bs.isDelta() ? 1.f : powerHeuristic(bs.pdf, environmentLiPdf(scene, bs.wi));
           L += bs.weight * environmentLe(scene, bs.wi) * w;
         }
-      } else if (scene.triLight[rh.triangle] >= 0) {
+      } else if (lightOfTriangle(scene, rh.instance, rh.triangle) >= 0) {
         // Only an emitter's hit is interpolated: most of these rays end on unlit surfaces,
         // whose attributes the estimate never reads.
         const SurfaceHit lightHit = makeSurfaceHit(scene, ray, rh);
         const vec3 le = areaLightLe(scene, lightHit, -bs.wi);
         if (!isBlack(le)) {
-          const float w = bs.isDelta()
-                              ? 1.f
-                              : powerHeuristic(bs.pdf, areaLightLiPdf(scene, lightHit.light, hit.p,
-                                                                      lightHit.p, lightHit.ng));
+          const float w =
+              bs.isDelta() ? 1.f : powerHeuristic(bs.pdf, areaLightLiPdf(scene, lightHit, hit.p));
           L += bs.weight * le * w;
         }
       }
@@ -147,7 +146,7 @@ struct CameraTracer {
         mp->alpha = bsdf.alpha;
         mp->metallic = metallicUnorm(bsdf.metallic);
         mp->material = static_cast<uint16_t>(hit.material);
-        mp->curvature = triangleCurvature(scene, hit.triangle);
+        mp->curvature = triangleCurvature(scene, hit.instance, hit.triangle);
         if (footprint) *footprint = {footprintRadius(rd), hit.errorMagnitude};
         ++counters.valid;
         if (s.directLight == DirectLight::NextEvent) {

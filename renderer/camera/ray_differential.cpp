@@ -1,5 +1,7 @@
 #include "camera/ray_differential.h"
 
+#include "scene/placed_triangle.h"
+
 namespace quartet {
 namespace {
 
@@ -34,12 +36,12 @@ void transferDifferential(RayDifferential* rd, vec3 d, float t, vec3 ng) {
 void shadingNormalDifferential(const Scene& scene, const SurfaceHit& hit, const RayDifferential& rd,
                                vec3* dndx, vec3* dndy) {
   *dndx = *dndy = vec3(0.f);
-  const uvec3 tri = scene.triangles[hit.triangle];
-  const vec3 n0 = scene.normals[tri.x], n1 = scene.normals[tri.y], n2 = scene.normals[tri.z];
+  const PlacedTriangle tri = placedTriangle(scene, hit.instance, hit.triangle);
+  const vec3 n0 = tri.n[0], n1 = tri.n[1], n2 = tri.n[2];
   const vec3 dn1 = n1 - n0, dn2 = n2 - n0;
   if (isBlack(dn1) && isBlack(dn2)) return;  // flat shading: ns is constant over the triangle
-  const vec3 p0 = scene.positions[tri.x];
-  const vec3 e1 = scene.positions[tri.y] - p0, e2 = scene.positions[tri.z] - p0;
+  const vec3 p0 = tri.p[0];
+  const vec3 e1 = tri.p[1] - p0, e2 = tri.p[2] - p0;
   const float a = glm::dot(e1, e1), b = glm::dot(e1, e2), c = glm::dot(e2, e2);
   const float det = a * c - b * b;
   if (!(det > 0.f)) return;

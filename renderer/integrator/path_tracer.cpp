@@ -62,7 +62,7 @@ struct Tracer {
         if (!isBlack(le)) {
           float w = 1.f;
           if (!lastDelta) {
-            float lightPdf = areaLightLiPdf(scene, hit.light, lastP, hit.p, hit.ng);
+            float lightPdf = areaLightLiPdf(scene, hit, lastP);
             w = powerHeuristic(lastPdf, lightPdf);
           }
           L += beta * le * w;

@@ -6,6 +6,9 @@
 
 namespace quartet {
 
+// SurfaceHit::instance (and RayHit's) of geometry baked into world space (scene/instances.h).
+inline constexpr uint32_t kNoInstance = 0xffffffffu;
+
 struct SurfaceHit {
   vec3 p{0.f};
   vec3 ng{0.f, 0.f, 1.f};  // geometric normal of the front face (unit)
@@ -14,6 +17,7 @@ struct SurfaceHit {
   vec3 vertexColor{1.f};  // COLOR_0 interpolated (1 when the mesh has none)
   float t = 0.f;
   uint32_t triangle = 0;
+  uint32_t instance = kNoInstance;  // Scene::instances entry that placed the triangle
   uint32_t material = 0;
   int32_t light = -1;  // emitter index if the triangle emits
   // Scale of p's rounding error, which ray origins are offset by (math/ray_offset.h).

@@ -1,10 +1,14 @@
 #pragma once
-// The scene's triangles in one Embree 3 BVH, built once; closest-hit and any-hit queries. The BVH
-// keeps a pointer to the scene when it has alpha-masked materials (its filter reads them).
+// The scene's triangles in Embree 3, built once; closest-hit and any-hit queries. Baked geometry
+// is one triangle geometry of the top-level scene; each MeshPrototype is a scene of its own, drawn
+// by one instance geometry per Scene::instances entry (a two-level BVH). The BVH keeps a pointer
+// to the scene when it has alpha-masked materials (its filter reads them).
 // Only rtcIntersect1/rtcOccluded1 are used: Debian's Embree has internal assertions on and its
 // stream API aborts on large streams (deps.md pitfall 1). Rays are validated here, because an
 // invalid ray asserts inside the library.
 #include <embree3/rtcore.h>
+
+#include <vector>
 
 #include "material/surface_hit.h"
 #include "math/ray_offset.h"
@@ -15,8 +19,9 @@ namespace quartet {
 
 struct RayHit {
   float t = kInfinity;
-  uint32_t triangle = 0;
-  float b1 = 0.f, b2 = 0.f;  // barycentrics of vertices 1 and 2
+  uint32_t triangle = 0;            // Scene::triangles index
+  uint32_t instance = kNoInstance;  // Scene::instances entry, or baked geometry
+  float b1 = 0.f, b2 = 0.f;         // barycentrics of vertices 1 and 2
 };
 
 class EmbreeBvh {
@@ -29,13 +34,30 @@ class EmbreeBvh {
   bool intersect(const Ray& ray, RayHit* hit) const;
   bool occluded(const Ray& ray) const;
 
+  // The top-level scene, for the bench's raw-Embree loop (bench/throughput_probe.cpp).
+  RTCScene handle() const { return scene_; }
+
+  // What the alpha-mask filter of one triangle geometry needs: its primIDs are triangles
+  // firstTriangle + primID of the scene.
+  struct GeometryData {
+    const Scene* scene;
+    uint32_t firstTriangle;
+  };
+
  private:
+  void attachTriangles(RTCScene target, const Scene& scene, uint32_t firstTriangle, uint32_t count,
+                       uint32_t firstVertex, uint32_t vertexCount, GeometryData* data);
+
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
+  std::vector<RTCScene> meshScenes_;
+  std::vector<GeometryData> geometryData_;   // sized once: filters hold pointers into it
+  std::vector<uint32_t> meshFirstTriangle_;  // per instance geometry (ID − 1): its mesh's range
 };
 
-// Interpolates the hit's attributes. p is recomputed from barycentrics (not o + t·d), which keeps
-// it on the triangle's plane to float precision, so offsetRayOrigin's small offsets suffice.
+// Interpolates the hit's attributes where the triangle is drawn (scene/placed_triangle.h). p is
+// recomputed from barycentrics (not o + t·d), which keeps it on the triangle's plane to float
+// precision, so offsetRayOrigin's small offsets suffice.
 SurfaceHit makeSurfaceHit(const Scene& scene, const Ray& ray, const RayHit& hit);
 
 // Ray from a surface point towards dir, offset off the surface (math/ray_offset.h).

@@ -56,6 +56,10 @@ void collectEffects(Scene& scene) {
         fx.add(Effect::AreaLights);
         if (scene.materials[scene.triMaterial[l.triangle]].emissiveTexture.present())
           fx.add(Effect::EmissiveTextures);
+        if (l.instance != kNoInstance)
+          for (uint32_t t : scene.meshes[scene.instances[l.instance].mesh].emitters)
+            if (scene.materials[scene.triMaterial[t]].emissiveTexture.present())
+              fx.add(Effect::EmissiveTextures);
         break;
       case LightKind::Point:
         fx.add(Effect::PointLights);

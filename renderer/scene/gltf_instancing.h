@@ -1,8 +1,8 @@
 #pragma once
 // EXT_mesh_gpu_instancing: a node drawing its mesh many times, each instance placed by per-
 // instance TRANSLATION, ROTATION and SCALE accessors (glTF-Transform, three.js, Babylon and
-// gltfpack write it). Today each instance is appended as transformed triangles, as a node would
-// be; the instance matrices are the input a two-level BVH will keep as instances.
+// gltfpack write it). Each instance is a draw of the mesh like a node's (gltf_placement.h): kept
+// as an Instance, or flattened when the layout asks.
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -19,8 +19,8 @@ inline constexpr const char* kGpuInstancing = "EXT_mesh_gpu_instancing";
 // counts differ.
 std::vector<glm::dmat4> gpuInstanceMatrices(const Context& ctx, int nodeIndex);
 
-// Triangles mesh `meshIndex` appends per instance (indices / 3, or vertices / 3 unindexed), for
-// refusing an expansion too large to hold before any of it is allocated.
+// Triangles mesh `meshIndex` appends per draw (indices / 3, or vertices / 3 unindexed), for
+// refusing geometry too large to hold before any of it is allocated.
 size_t meshTriangleCount(const Context& ctx, int meshIndex);
 
 }  // namespace quartet::gltf

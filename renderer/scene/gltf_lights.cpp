@@ -2,12 +2,68 @@
 
 #include <algorithm>
 
+#include "scene/placed_triangle.h"
+
 namespace quartet::gltf {
 namespace {
 
-float triangleArea(const Scene& s, uvec3 t) {
-  glm::dvec3 p0(s.positions[t.x]), p1(s.positions[t.y]), p2(s.positions[t.z]);
+float triangleArea(const Scene& s, uint32_t instance, uint32_t t) {
+  const PlacedTriangle pt = placedTriangle(s, instance, t);
+  glm::dvec3 p0(pt.p[0]), p1(pt.p[1]), p2(pt.p[2]);
   return static_cast<float>(0.5 * glm::length(glm::cross(p1 - p0, p2 - p0)));
+}
+
+// The luminance of m's emission averaged over its emissive texture: a one-sided Lambertian
+// emitter of area A sends Φ = π·A·L.
+float averageLuminance(const Scene& s, const Material& m) {
+  const vec3 average =
+      m.emissiveTexture.present() ? s.textures[m.emissiveTexture.texture].average : vec3(1.f);
+  return luminance(m.emission * average);
+}
+
+void warnOneSided(Context& ctx, const Material& m) {
+  if (m.doubleSided)
+    ctx.warnOnce("emission is one-sided (front face only), also for double-sided materials");
+}
+
+// Each prototype's emissive triangles get a slot in MeshPrototype::emitters and a pmf ∝ their
+// object-space flux; each instance of an emissive prototype is one Light whose power is the flux
+// as drawn. Under a non-uniform scale the pmf is not proportional to the drawn flux, which costs
+// variance, not bias: the sampler's density divides by the drawn area (light_sampler.cpp).
+void addInstanceLights(Context& ctx) {
+  Scene& s = ctx.scene;
+  for (MeshPrototype& mesh : s.meshes) {
+    std::vector<float> weights;
+    for (uint32_t t = mesh.firstTriangle; t < mesh.firstTriangle + mesh.triangleCount; ++t) {
+      const Material& m = s.materials[s.triMaterial[t]];
+      if (!m.emissive()) continue;
+      warnOneSided(ctx, m);
+      s.triLight[t] = static_cast<int32_t>(mesh.emitters.size());
+      mesh.emitters.push_back(t);
+      weights.push_back(averageLuminance(s, m) * triangleArea(s, kNoInstance, t) * kPi);
+    }
+    if (!mesh.emitters.empty()) mesh.emitterPower = Distribution1D(weights);
+  }
+  for (size_t i = 0; i < s.instances.size(); ++i) {
+    const MeshPrototype& mesh = s.meshes[s.instances[i].mesh];
+    if (mesh.emitters.empty() || !(mesh.emitterPower.total() > 0.0)) continue;
+    Light l;
+    l.kind = LightKind::Area;
+    l.instance = static_cast<uint32_t>(i);
+    l.triangle = mesh.emitters.front();
+    l.intensity = s.materials[s.triMaterial[l.triangle]].emission;
+    double area = 0.0, power = 0.0;
+    for (uint32_t t : mesh.emitters) {
+      const double a = triangleArea(s, l.instance, t);
+      area += a;
+      power += a * averageLuminance(s, s.materials[s.triMaterial[t]]) * kPi;
+    }
+    l.area = static_cast<float>(area);
+    l.power = static_cast<float>(power);
+    if (!(l.power > 0.f)) continue;  // a singular transform: nothing is drawn to emit
+    s.instances[i].light = static_cast<int32_t>(s.lights.size());
+    s.lights.push_back(l);
+  }
 }
 
 vec3 lightColor(const Context& ctx, const tinygltf::Light& l, const std::string& what) {
@@ -34,23 +90,20 @@ void spotCone(Context& ctx, const tinygltf::SpotLight& spot, const std::string& 
 
 void addAreaLights(Context& ctx) {
   Scene& s = ctx.scene;
-  for (size_t t = 0; t < s.triangles.size(); ++t) {
+  for (uint32_t t = 0; t < s.worldTriangleCount(); ++t) {
     const Material& m = s.materials[s.triMaterial[t]];
     if (!m.emissive()) continue;
-    if (m.doubleSided)
-      ctx.warnOnce("emission is one-sided (front face only), also for double-sided materials");
+    warnOneSided(ctx, m);
     Light l;
     l.kind = LightKind::Area;
-    l.triangle = static_cast<uint32_t>(t);
-    l.area = triangleArea(s, s.triangles[t]);
+    l.triangle = t;
+    l.area = triangleArea(s, kNoInstance, t);
     l.intensity = m.emission;
-    // Flux of a one-sided Lambertian emitter: Φ = π·A·L (L averaged over the emissive texture).
-    vec3 average =
-        m.emissiveTexture.present() ? s.textures[m.emissiveTexture.texture].average : vec3(1.f);
-    l.power = luminance(m.emission * average) * l.area * kPi;
+    l.power = averageLuminance(s, m) * l.area * kPi;
     s.triLight[t] = static_cast<int32_t>(s.lights.size());
     s.lights.push_back(l);
   }
+  addInstanceLights(ctx);
 }
 
 void addPunctualLights(Context& ctx, const std::vector<PunctualLightNode>& nodes) {

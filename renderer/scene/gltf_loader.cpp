@@ -13,10 +13,10 @@
 #include "scene/gltf_context.h"
 #include "scene/gltf_effects.h"
 #include "scene/gltf_geometry.h"
-#include "scene/gltf_instancing.h"
 #include "scene/gltf_lights.h"
 #include "scene/gltf_materials.h"
 #include "scene/gltf_nodes.h"
+#include "scene/gltf_placement.h"
 
 namespace quartet {
 namespace {
@@ -154,7 +154,7 @@ struct CameraNode {
   glm::dmat4 world;
 };
 
-void buildScene(gltf::Context& ctx, const EnvironmentSettings& environment) {
+void buildScene(gltf::Context& ctx, const EnvironmentSettings& environment, GeometryLayout layout) {
   Scene& scene = ctx.scene;
   const auto& model = ctx.model;
   checkExtensions(ctx);
@@ -165,6 +165,7 @@ void buildScene(gltf::Context& ctx, const EnvironmentSettings& environment) {
   gltf::GeometryStats stats;
   std::vector<CameraNode> cameraNodes;
   std::vector<gltf::PunctualLightNode> lightNodes;
+  std::vector<gltf::MeshDraw> draws;
   gltf::walkNodes(ctx, gltf::sceneRoots(ctx), [&](int index, const glm::dmat4& world) {
     const tinygltf::Node& n = model.nodes[index];
     if (n.mesh >= 0) {
@@ -172,37 +173,13 @@ void buildScene(gltf::Context& ctx, const EnvironmentSettings& environment) {
         ctx.fail(gltf::describeObject("node", index, n.name) + " refers to mesh " +
                  std::to_string(n.mesh) + ", which does not exist");
       if (n.skin >= 0) ctx.warnOnce("skins are ignored (meshes drawn in their bind pose)");
-      const std::vector<glm::dmat4> instances = gltf::gpuInstanceMatrices(ctx, index);
-      if (instances.empty()) {
-        gltf::appendMeshInstance(ctx, n.mesh, world, stats);
-      } else {
-        // Flattened: each instance's triangles are appended, so the expansion is refused
-        // before it is allocated when it cannot be indexed (32-bit triangle indices).
-        const double expanded =
-            double(gltf::meshTriangleCount(ctx, n.mesh)) * double(instances.size()) +
-            double(scene.triangles.size());
-        if (expanded >= double(std::numeric_limits<uint32_t>::max()))
-          ctx.fail(gltf::describeObject("node", index, n.name) + ": " +
-                   std::to_string(instances.size()) +
-                   " EXT_mesh_gpu_instancing instances expand to " +
-                   std::to_string(uint64_t(expanded)) +
-                   " triangles, more than Quartet can hold (instances are flattened)");
-        for (size_t i = 0; i < instances.size(); ++i) {
-          const glm::dmat4 placed = world * instances[i];
-          for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r)
-              if (!(std::abs(placed[c][r]) <= std::numeric_limits<float>::max()))
-                ctx.fail(gltf::describeObject("node", index, n.name) +
-                         ": EXT_mesh_gpu_instancing " + "instance " + std::to_string(i) +
-                         " has a non-finite transform");
-          gltf::appendMeshInstance(ctx, n.mesh, placed, stats);
-        }
-      }
+      gltf::collectDraws(ctx, index, world, &draws);
     }
     if (n.camera >= 0) cameraNodes.push_back({index, world});
     const int light = nodeLight(ctx, index);
     if (light >= 0) lightNodes.push_back({index, light, world});
   });
+  gltf::placeDraws(ctx, draws, layout, stats);
   gltf::reportDegenerates(ctx, stats);
 
   std::stable_sort(cameraNodes.begin(), cameraNodes.end(),
@@ -210,7 +187,6 @@ void buildScene(gltf::Context& ctx, const EnvironmentSettings& environment) {
   for (const CameraNode& c : cameraNodes) gltf::addNodeCamera(ctx, c.node, c.world);
 
   if (scene.triangles.empty()) ctx.fail("scene has no triangles");
-  for (const vec3& p : scene.positions) scene.bounds.extend(p);
 
   gltf::addAreaLights(ctx);
   gltf::addPunctualLights(ctx, lightNodes);
@@ -245,18 +221,19 @@ void setEnvironment(Scene& scene, const EnvironmentSettings& environment) {
   gltf::collectEffects(scene);
 }
 
-Scene loadGltfScene(const std::string& path, const EnvironmentSettings& environment) {
+Scene loadGltfScene(const std::string& path, const EnvironmentSettings& environment,
+                    GeometryLayout layout) {
   std::vector<unsigned char> bytes;
   try {
     bytes = readWholeFile(path);
   } catch (const std::bad_alloc&) {
     throw SceneError(path, "out of memory while loading (scene too large)");
   }
-  return loadGltfSceneFromMemory(path, bytes, environment);
+  return loadGltfSceneFromMemory(path, bytes, environment, layout);
 }
 
 Scene loadGltfSceneFromMemory(const std::string& path, const std::vector<unsigned char>& bytes,
-                              const EnvironmentSettings& environment) {
+                              const EnvironmentSettings& environment, GeometryLayout layout) {
   Scene scene;
   scene.path = path;
   try {
@@ -265,7 +242,7 @@ Scene loadGltfSceneFromMemory(const std::string& path, const std::vector<unsigne
       throw SceneError(path, "file is larger than 4 GB");
     const tinygltf::Model model = parseModel(path, bytes, scene.warnings);
     gltf::Context ctx(path, model, scene);
-    buildScene(ctx, environment);
+    buildScene(ctx, environment, layout);
   } catch (const std::bad_alloc&) {
     throw SceneError(path, "out of memory while loading (scene too large)");
   } catch (const std::length_error&) {

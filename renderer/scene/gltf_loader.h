@@ -16,9 +16,14 @@ inline constexpr const char* kSupportedExtensions[] = {
     "KHR_texture_transform",           "KHR_mesh_quantization", "EXT_mesh_gpu_instancing",
 };
 
+// How meshes drawn more than once are stored (scene/instances.h): once, placed by instances, or
+// flattened into world space per draw (what instancing is checked against; more memory).
+enum class GeometryLayout { Instanced, Flattened };
+
 // environment, when enabled, lights the scene too (scene/environment.h); a scene lit only by it
 // needs no light of its own.
-Scene loadGltfScene(const std::string& path, const EnvironmentSettings& environment = {});
+Scene loadGltfScene(const std::string& path, const EnvironmentSettings& environment = {},
+                    GeometryLayout layout = GeometryLayout::Instanced);
 
 // Replaces the scene's environment (none when !environment.enabled()) without reloading its file:
 // the emitters' power distribution and the effects follow. Throws SceneError (the scene left as it
@@ -29,6 +34,7 @@ void setEnvironment(Scene& scene, const EnvironmentSettings& environment);
 // file in errors, picks GLB by its extension when the magic is absent, and is the base that
 // relative buffer and image URIs resolve against.
 Scene loadGltfSceneFromMemory(const std::string& path, const std::vector<unsigned char>& bytes,
-                              const EnvironmentSettings& environment = {});
+                              const EnvironmentSettings& environment = {},
+                              GeometryLayout layout = GeometryLayout::Instanced);
 
 }  // namespace quartet

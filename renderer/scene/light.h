@@ -8,6 +8,7 @@
 // S W/m² as 683·S lux), so a Blender scene renders at Cycles' brightness.
 #include <cstdint>
 
+#include "material/surface_hit.h"
 #include "math/vec.h"
 
 namespace quartet {
@@ -32,9 +33,13 @@ struct Light {
   vec3 intensity{0.f};             // point, spot: W/sr; directional: W/m²; area: radiance Le
   float cosInner = 1.f;            // spot: full intensity inside, smooth fall-off to cosOuter
   float cosOuter = 0.f;
-  uint32_t triangle = 0;  // area: index into Scene::triangles
-  float area = 0.f;       // area: triangle area
-  float power = 0.f;      // total emitted flux, W (luminance), drives the choice of emitter
+  // Area: a baked triangle (Scene::triangles index) and its area; or, for an instance
+  // (instance ≠ kNoInstance), every emissive triangle of its prototype as one emitter, chosen among
+  // by MeshPrototype::emitterPower, triangle its first and area their total area as drawn.
+  uint32_t triangle = 0;
+  uint32_t instance = kNoInstance;
+  float area = 0.f;
+  float power = 0.f;  // total emitted flux, W (luminance), drives the choice of emitter
 };
 
 }  // namespace quartet

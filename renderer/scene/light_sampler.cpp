@@ -2,6 +2,7 @@
 
 #include "math/ray_offset.h"
 #include "sampling/warp.h"
+#include "scene/placed_triangle.h"
 
 namespace quartet {
 namespace {
@@ -10,26 +11,58 @@ struct TrianglePoint {
   vec3 p, n;
   vec2 uv0, uv1;
   float errorMagnitude;
+  uint32_t material;
+  // The light's area as its density sees it: the triangle's own area for a baked emitter, for
+  // an instance's the drawn area of the chosen triangle over its probability, so that the area
+  // density is 1/area either way.
+  float area;
 };
 
-TrianglePoint pointOnTriangle(const Scene& scene, uint32_t t, vec2 u) {
-  const uvec3 tri = scene.triangles[t];
+TrianglePoint pointOnTriangle(const Scene& scene, uint32_t instance, uint32_t t, vec2 u) {
+  const PlacedTriangle pt = placedTriangle(scene, instance, t);
+  const uvec3 tri = pt.index;
   vec2 b = sampleUniformTriangle(u);
   float b2 = 1.f - b.x - b.y;
-  const vec3 p0 = scene.positions[tri.x], p1 = scene.positions[tri.y], p2 = scene.positions[tri.z];
+  const vec3 p0 = pt.p[0], p1 = pt.p[1], p2 = pt.p[2];
   TrianglePoint tp;
   // Barycentrics (b.x, b.y, b2) weight vertices 0, 1, 2.
   tp.p = b.x * p0 + b.y * p1 + b2 * p2;
-  tp.errorMagnitude = errorMagnitude(b.x, b.y, b2, p0, p1, p2);
-  tp.n = glm::normalize(glm::cross(p1 - p0, p2 - p0));
+  tp.errorMagnitude =
+      errorMagnitude(b.x, b.y, b2, pt.magnitude[0], pt.magnitude[1], pt.magnitude[2]);
+  tp.n = glm::normalize(frontFaceCross(pt));
   tp.uv0 = b.x * scene.uv0[tri.x] + b.y * scene.uv0[tri.y] + b2 * scene.uv0[tri.z];
   tp.uv1 = b.x * scene.uv1[tri.x] + b.y * scene.uv1[tri.y] + b2 * scene.uv1[tri.z];
+  tp.material = scene.triMaterial[t];
   return tp;
 }
 
-vec3 emittedRadiance(const Scene& scene, const Light& l, vec2 uv0, vec2 uv1) {
-  const Material& m = scene.materials[scene.triMaterial[l.triangle]];
-  vec3 le = l.intensity;
+float drawnArea(const Scene& scene, uint32_t instance, uint32_t t) {
+  const PlacedTriangle pt = placedTriangle(scene, instance, t);
+  return 0.5f * glm::length(glm::cross(pt.p[1] - pt.p[0], pt.p[2] - pt.p[0]));
+}
+
+// A point on area light l: its triangle, or for an instance one of its prototype's emissive
+// triangles drawn by uChoice ∝ MeshPrototype::emitterPower, then uniform on it.
+bool pointOnAreaLight(const Scene& scene, const Light& l, float uChoice, vec2 u,
+                      TrianglePoint* out) {
+  if (l.instance == kNoInstance) {
+    *out = pointOnTriangle(scene, kNoInstance, l.triangle, u);
+    out->area = l.area;
+    return true;
+  }
+  const MeshPrototype& mesh = scene.meshes[scene.instances[l.instance].mesh];
+  float pmf = 0.f;
+  const uint32_t t = mesh.emitters[mesh.emitterPower.sample(uChoice, &pmf)];
+  *out = pointOnTriangle(scene, l.instance, t, u);
+  out->area = drawnArea(scene, l.instance, t) / pmf;
+  return pmf > 0.f && out->area > 0.f && std::isfinite(out->area);
+}
+
+// Radiance of area light l at a point of `material`: the light's own radiance for a baked
+// triangle, the material's for an instance (whose prototype may hold several emissive materials).
+vec3 emittedRadiance(const Scene& scene, const Light& l, uint32_t material, vec2 uv0, vec2 uv1) {
+  const Material& m = scene.materials[material];
+  vec3 le = l.instance == kNoInstance ? l.intensity : m.emission;
   if (m.emissiveTexture.present())
     le *= scene.textures[m.emissiveTexture.texture].lookup(m.emissiveTexture.uv(uv0, uv1));
   return le;
@@ -51,13 +84,14 @@ float spotFalloff(const Light& l, vec3 w) {
 
 bool sampleLightLi(const Scene& scene, vec3 ref, float uLight, vec2 u, LightLiSample* out) {
   if (scene.lights.empty()) return false;
-  float pmf;
-  const size_t index = scene.lightPower.sample(uLight, &pmf);
+  float pmf, uChoice;
+  const size_t index = scene.lightPower.sample(uLight, &pmf, &uChoice);
   if (pmf <= 0.f) return false;
   const Light& l = scene.lights[index];
   switch (l.kind) {
     case LightKind::Area: {
-      TrianglePoint tp = pointOnTriangle(scene, l.triangle, u);
+      TrianglePoint tp;
+      if (!pointOnAreaLight(scene, l, uChoice, u, &tp)) return false;
       vec3 d = tp.p - ref;
       float dist2 = glm::dot(d, d);
       if (!(dist2 > 0.f)) return false;
@@ -66,8 +100,8 @@ bool sampleLightLi(const Scene& scene, vec3 ref, float uLight, vec2 u, LightLiSa
       if (cosLight <= 0.f) return false;  // one-sided emitters: the back face is dark
       out->wi = wi;
       out->pLight = tp.p;
-      out->Li = emittedRadiance(scene, l, tp.uv0, tp.uv1);
-      out->pdf = pmf * dist2 / (cosLight * l.area);
+      out->Li = emittedRadiance(scene, l, tp.material, tp.uv0, tp.uv1);
+      out->pdf = pmf * dist2 / (cosLight * tp.area);
       out->delta = false;
       return std::isfinite(out->pdf);
     }
@@ -119,41 +153,48 @@ float environmentLiPdf(const Scene& scene, vec3 w) {
          scene.environment->pdf(w);
 }
 
-float areaLightLiPdf(const Scene& scene, int light, vec3 ref, vec3 pl, vec3 nl) {
-  const Light& l = scene.lights[light];
-  vec3 d = pl - ref;
+float areaLightLiPdf(const Scene& scene, const SurfaceHit& lightHit, vec3 ref) {
+  const Light& l = scene.lights[lightHit.light];
+  float area = l.area;
+  if (l.instance != kNoInstance) {
+    const MeshPrototype& mesh = scene.meshes[scene.instances[l.instance].mesh];
+    area = drawnArea(scene, l.instance, lightHit.triangle) /
+           mesh.emitterPower.pmf(static_cast<size_t>(scene.triLight[lightHit.triangle]));
+  }
+  vec3 d = lightHit.p - ref;
   float dist2 = glm::dot(d, d);
-  float cosLight = std::fabs(glm::dot(nl, d)) / std::sqrt(dist2);
-  if (!(cosLight > 0.f) || l.area <= 0.f) return 0.f;
-  return scene.lightPower.pmf(light) * dist2 / (cosLight * l.area);
+  float cosLight = std::fabs(glm::dot(lightHit.ng, d)) / std::sqrt(dist2);
+  if (!(cosLight > 0.f) || !(area > 0.f) || !std::isfinite(area)) return 0.f;
+  return scene.lightPower.pmf(lightHit.light) * dist2 / (cosLight * area);
 }
 
 vec3 areaLightLe(const Scene& scene, const SurfaceHit& hit, vec3 w) {
   if (hit.light < 0 || glm::dot(hit.ng, w) <= 0.f) return vec3(0.f);
-  return emittedRadiance(scene, scene.lights[hit.light], hit.uv0, hit.uv1);
+  return emittedRadiance(scene, scene.lights[hit.light], hit.material, hit.uv0, hit.uv1);
 }
 
 bool sampleLightLe(const Scene& scene, float uLight, vec2 uPos, vec2 uDir, LightLeSample* out) {
   if (scene.lights.empty()) return false;
-  float pmf;
-  const size_t index = scene.lightPower.sample(uLight, &pmf);
+  float pmf, uChoice;
+  const size_t index = scene.lightPower.sample(uLight, &pmf, &uChoice);
   if (pmf <= 0.f) return false;
   const Light& l = scene.lights[index];
   out->pmf = pmf;
   out->light = static_cast<int>(index);
   switch (l.kind) {
     case LightKind::Area: {
-      TrianglePoint tp = pointOnTriangle(scene, l.triangle, uPos);
+      TrianglePoint tp;
+      if (!pointOnAreaLight(scene, l, uChoice, uPos, &tp)) return false;
       vec3 local = sampleCosineHemisphere(uDir);
       if (local.z <= 0.f) return false;
       out->p = tp.p;
       out->n = tp.n;
       out->pErrorMagnitude = tp.errorMagnitude;
       out->dir = Frame::fromNormal(tp.n).toWorld(local);
-      out->pdfPos = 1.f / l.area;
+      out->pdfPos = 1.f / tp.area;
       out->pdfDir = cosineHemispherePdf(local.z);
       // Le·cos / (pmf · (1/A) · cos/π) = Le·π·A / pmf.
-      out->beta = emittedRadiance(scene, l, tp.uv0, tp.uv1) * (kPi * l.area / pmf);
+      out->beta = emittedRadiance(scene, l, tp.material, tp.uv0, tp.uv1) * (kPi * tp.area / pmf);
       return true;
     }
     case LightKind::Point: {

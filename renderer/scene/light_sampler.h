@@ -18,9 +18,9 @@ struct LightLiSample {
 
 // uLight picks the emitter, u a point on it. False when nothing was sampled (no light, back face).
 bool sampleLightLi(const Scene& scene, vec3 ref, float uLight, vec2 u, LightLiSample* out);
-// Solid-angle density with which sampleLightLi picks point pl (normal nl) on area light `light`
+// Solid-angle density with which sampleLightLi picks lightHit's point (on emitter lightHit.light)
 // from ref. Used for the MIS weight of BSDF-sampled rays that hit an emitter.
-float areaLightLiPdf(const Scene& scene, int light, vec3 ref, vec3 pl, vec3 nl);
+float areaLightLiPdf(const Scene& scene, const SurfaceHit& lightHit, vec3 ref);
 // Radiance leaving an emissive triangle at hit towards w: one-sided, front face only (glTF).
 vec3 areaLightLe(const Scene& scene, const SurfaceHit& hit, vec3 w);
 // Radiance of the environment seen along w (a ray that left the scene in direction w); 0 when

@@ -9,20 +9,23 @@
 
 #include "material/material.h"
 #include "math/vec.h"
+#include "scene/placed_triangle.h"
 #include "scene/scene.h"
 
 namespace quartet {
 
 // The shading normal ns perturbed by material m's normal texture at the hit's uv (uv0, uv1
 // interpolated); ns unchanged where the triangle's uvs are degenerate or the mapped normal would
-// fall below the geometric one's side.
-inline vec3 normalMapped(const Scene& scene, const Material& m, uvec3 tri, vec3 ng, vec3 ns,
-                         vec2 uv0, vec2 uv1) {
+// fall below the geometric one's side. The tangent frame comes from the triangle as drawn, so an
+// instance's scale and mirroring turn the map's normals with the surface.
+inline vec3 normalMapped(const Scene& scene, const Material& m, const PlacedTriangle& placed,
+                         vec3 ng, vec3 ns, vec2 uv0, vec2 uv1) {
+  const uvec3 tri = placed.index;
   const TextureSlot& slot = m.normalTexture;
   if (static_cast<size_t>(slot.texture) >= scene.textures.size()) return ns;
   const std::vector<vec2>& uvs = slot.texCoord == 1 ? scene.uv1 : scene.uv0;
-  const vec3 dp1 = scene.positions[tri.y] - scene.positions[tri.x];
-  const vec3 dp2 = scene.positions[tri.z] - scene.positions[tri.x];
+  const vec3 dp1 = placed.p[1] - placed.p[0];
+  const vec3 dp2 = placed.p[2] - placed.p[0];
   // The frame of the coordinates the map is looked up at: under KHR_texture_transform the
   // image's +x and "up" turn, scale and mirror with it on the surface, and so do its normals
   // (the offset cancels in the differences).

@@ -1,7 +1,8 @@
 #pragma once
-// A scene flattened to world space: one triangle soup (per-vertex attributes, per-triangle
-// material and emitter), materials, textures, emitters with their power distribution, cameras.
-// Flat arrays keep the per-hit path to a few indexed loads.
+// A scene as one triangle soup (per-vertex attributes, per-triangle material and emitter):
+// meshes drawn once baked into world space, meshes drawn more often stored once in their own
+// space and placed by instances (scene/instances.h); materials, textures, emitters with their
+// power distribution, cameras. Flat arrays keep the per-hit path to a few indexed loads.
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "scene/camera.h"
 #include "scene/effects.h"
 #include "scene/environment.h"
+#include "scene/instances.h"
 #include "scene/light.h"
 
 namespace quartet {
@@ -23,16 +25,23 @@ inline constexpr size_t kMaxMaterials = 65536;
 struct Scene {
   std::string path;  // the file it came from, for messages
 
-  // Geometry. Triangles are wound so that the geometric normal cross(p1−p0, p2−p0) is the
-  // glTF front face (the loader flips winding under negative-determinant transforms).
+  // Geometry. Triangles and vertices below the first mesh's (worldTriangleCount(),
+  // worldVertexCount()) are in world space,
+  // wound so that the geometric normal cross(p1−p0, p2−p0) is the glTF front face (the loader
+  // flips winding under negative-determinant transforms); the rest belong to `meshes`, in glTF's
+  // own winding and space (scene/placed_triangle.h places them).
   std::vector<vec3> positions;
-  std::vector<vec3> normals;  // unit, world space; generated when the file has none
+  std::vector<vec3> normals;  // unit; generated when the file has none
   std::vector<vec2> uv0;      // TEXCOORD_0, (0,0) when absent
   std::vector<vec2> uv1;      // TEXCOORD_1, copies uv0 when absent
   std::vector<vec3> colors;   // COLOR_0 (RGB, linear); empty when no primitive has one
   std::vector<uvec3> triangles;
   std::vector<uint32_t> triMaterial;
-  std::vector<int32_t> triLight;  // index into lights for emissive triangles, −1 otherwise
+  // Emissive triangles: world triangles' index into lights, a prototype triangle's slot in its
+  // MeshPrototype::emitters; −1 otherwise (lightOfTriangle in placed_triangle.h reads both).
+  std::vector<int32_t> triLight;
+  std::vector<MeshPrototype> meshes;  // in triangle and vertex order, after the baked geometry
+  std::vector<Instance> instances;
 
   std::vector<Material> materials;
   std::vector<Texture> textures;
@@ -49,6 +58,19 @@ struct Scene {
   Bounds3 bounds;
   Effects effects;
   std::vector<std::string> warnings;  // non-fatal findings of the loader, one line each
+
+  uint32_t worldTriangleCount() const {
+    return static_cast<uint32_t>(meshes.empty() ? triangles.size() : meshes.front().firstTriangle);
+  }
+  uint32_t worldVertexCount() const {
+    return static_cast<uint32_t>(meshes.empty() ? positions.size() : meshes.front().firstVertex);
+  }
+  // Triangles as drawn: the baked ones plus each instance's prototype.
+  uint64_t drawnTriangleCount() const {
+    uint64_t n = worldTriangleCount();
+    for (const Instance& in : instances) n += meshes[in.mesh].triangleCount;
+    return n;
+  }
 };
 
 }  // namespace quartet

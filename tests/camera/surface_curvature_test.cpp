@@ -19,7 +19,8 @@ TEST(SurfaceCurvature, IsTheInverseRadiusOnASphereAndZeroOnPlanes) {
   s.positions = {R * n0, R * n1, R * n2, vec3(0.f), vec3(1.f, 0.f, 0.f), vec3(0.f, 1.f, 0.f)};
   s.normals = {n0, n1, n2, vec3(0.f, 0.f, 1.f), vec3(0.f, 0.f, 1.f), vec3(0.f, 0.f, 1.f)};
   s.triangles = {uvec3(0, 1, 2), uvec3(3, 4, 5)};
-  const SurfaceCurvature sphere = triangleCurvature(s, 0), plane = triangleCurvature(s, 1);
+  const SurfaceCurvature sphere = triangleCurvature(s, kNoInstance, 0),
+                         plane = triangleCurvature(s, kNoInstance, 1);
   EXPECT_NEAR(sphere.curvature, 1.f / R, 1e-3f / R);
   EXPECT_NEAR(sphere.edge, glm::length(R * n1 - R * n2), 1e-6f);
   EXPECT_EQ(plane.curvature, 0.f);

@@ -23,6 +23,11 @@ struct LoadedScene {
       : scene(loadGltfScene(std::string(QUARTET_ASSETS_DIR) + "/scenes/" + name)),
         bvh(std::make_unique<EmbreeBvh>(scene)),
         camera(selectCamera(scene, "", nullptr)) {}
+  // A scene file anywhere, its repeated meshes stored as `layout` says.
+  LoadedScene(const std::string& path, GeometryLayout layout)
+      : scene(loadGltfScene(path, {}, layout)),
+        bvh(std::make_unique<EmbreeBvh>(scene)),
+        camera(selectCamera(scene, "", nullptr)) {}
 };
 
 // The Cornell box, loaded once per test process.

@@ -277,8 +277,8 @@ void rootsAll(GltfBuilder& b) {
   b.setScene(roots);
 }
 
-Scene load(const GltfBuilder& b, const std::string& name) {
-  return loadGltfScene(b.writeGltf(scratchDir(name) + "/scene.gltf"));
+Scene load(const GltfBuilder& b, const std::string& name, GeometryLayout layout) {
+  return loadGltfScene(b.writeGltf(scratchDir(name) + "/scene.gltf"), {}, layout);
 }
 
 void expectVecNear(vec3 a, vec3 b, float tol) {

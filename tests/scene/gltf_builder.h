@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "math/vec.h"
+#include "scene/gltf_loader.h"
 #include "scene/scene.h"
 
 namespace quartet::test {
@@ -69,7 +70,8 @@ GltfBuilder litBuilder();
 // Makes every node so far a root of scene 0.
 void rootsAll(GltfBuilder& b);
 // Writes `b` as scratchDir(name)/scene.gltf and loads it.
-Scene load(const GltfBuilder& b, const std::string& name);
+Scene load(const GltfBuilder& b, const std::string& name,
+           GeometryLayout layout = GeometryLayout::Instanced);
 void expectVecNear(vec3 a, vec3 b, float tol = 1e-5f);
 bool hasWarningContaining(const Scene& s, const std::string& text);
 

@@ -265,7 +265,7 @@ TEST(GltfGeometry, SceneSelection) {
 
   b.doc.erase("scenes");  // no scenes → every root node
   Scene all = load(b, "scene-none");
-  EXPECT_EQ(all.triangles.size(), 4u);
+  EXPECT_EQ(all.drawnTriangleCount(), 4u);
 }
 
 TEST(GltfGeometry, MeshInstancedByTwoNodes) {
@@ -274,9 +274,17 @@ TEST(GltfGeometry, MeshInstancedByTwoNodes) {
   b.addNode({{"mesh", quad}});
   b.addNode({{"mesh", quad}, {"translation", {3, 0, 0}}});
   rootsAll(b);
+  // Flattened, each node's copy is its own world-space geometry; instanced, the quad is stored
+  // once and drawn twice (instancing_test.cpp compares the two).
+  Scene flat = load(b, "instances-flat", GeometryLayout::Flattened);
+  EXPECT_EQ(flat.triangles.size(), 4u);
+  EXPECT_EQ(flat.positions.size(), 8u);
+  expectVecNear(flat.bounds.hi, {4, 1, 0});
   Scene s = load(b, "instances");
-  EXPECT_EQ(s.triangles.size(), 4u);
-  EXPECT_EQ(s.positions.size(), 8u);
+  EXPECT_EQ(s.triangles.size(), 2u);
+  EXPECT_EQ(s.positions.size(), 4u);
+  ASSERT_EQ(s.instances.size(), 2u);
+  EXPECT_EQ(s.drawnTriangleCount(), 4u);
   expectVecNear(s.bounds.hi, {4, 1, 0});
 }
 

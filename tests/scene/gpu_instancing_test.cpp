@@ -87,9 +87,12 @@ GltfBuilder instancedQuads(bool gpuInstancing, int material = -1) {
   return b;
 }
 
+// Flattened, both files give the same world-space triangles; instancing_test.cpp checks the
+// instanced layout against this one.
 TEST(GpuInstancing, InstancesPlaceTheMeshAsNodesWouldMirroredAndScaledIncluded) {
-  const Scene gpu = test::load(instancedQuads(true), "gpu-instances");
-  const Scene nodes = test::load(instancedQuads(false), "node-instances");
+  const Scene gpu = test::load(instancedQuads(true), "gpu-instances", GeometryLayout::Flattened);
+  const Scene nodes =
+      test::load(instancedQuads(false), "node-instances", GeometryLayout::Flattened);
   ASSERT_EQ(gpu.triangles.size(), 2 * instances().size());
   ASSERT_EQ(gpu.positions.size(), nodes.positions.size());
   for (size_t i = 0; i < gpu.positions.size(); ++i) {
@@ -111,17 +114,25 @@ TEST(GpuInstancing, InstancesPlaceTheMeshAsNodesWouldMirroredAndScaledIncluded) 
 TEST(GpuInstancing, AnInstancedEmitterIsOneLightPerInstanceWithItsFlattenedPower) {
   const Scene gpu = test::load(instancedQuads(true, 0), "gpu-lamps");
   const Scene nodes = test::load(instancedQuads(false, 0), "node-lamps");
-  ASSERT_EQ(gpu.lights.size(), nodes.lights.size());
-  ASSERT_EQ(gpu.lights.size(), 2 * instances().size());  // one per emissive triangle
-  double gpuPower = 0.0, nodePower = 0.0;
+  const Scene flat = test::load(instancedQuads(true, 0), "flat-lamps", GeometryLayout::Flattened);
+  ASSERT_EQ(gpu.meshes.size(), 1u);
+  EXPECT_EQ(gpu.triangles.size(), 2u);  // the quad, stored once
+  ASSERT_EQ(gpu.lights.size(), instances().size());
+  ASSERT_EQ(nodes.lights.size(), instances().size());
+  ASSERT_EQ(flat.lights.size(), 2 * instances().size());  // one per emissive triangle
+  auto totalPower = [](const Scene& s) {
+    double p = 0.0;
+    for (const Light& l : s.lights) p += l.power;
+    return p;
+  };
+  // Areas 1, 6 (2·3, rotation keeps it) and 1 (mirroring keeps it): 8 in all, Φ = π·A·L.
+  EXPECT_NEAR(totalPower(flat), kPi * 8.0, 1e-3);
+  EXPECT_NEAR(totalPower(gpu), totalPower(flat), 1e-5 * totalPower(flat));
+  EXPECT_NEAR(totalPower(nodes), totalPower(flat), 1e-5 * totalPower(flat));
   for (size_t i = 0; i < gpu.lights.size(); ++i) {
-    gpuPower += gpu.lights[i].power;
-    nodePower += nodes.lights[i].power;
+    EXPECT_EQ(gpu.lights[i].instance, i);
     EXPECT_NEAR(gpu.lights[i].area, nodes.lights[i].area, 1e-5f);
   }
-  // Areas 1, 6 (2·3, rotation keeps it) and 1 (mirroring keeps it): 8 in all, Φ = π·A·L.
-  EXPECT_NEAR(gpuPower, kPi * 8.0, 1e-3);
-  EXPECT_NEAR(gpuPower, nodePower, 1e-5 * nodePower);
 }
 
 std::string loadError(GltfBuilder b, const std::string& name) {

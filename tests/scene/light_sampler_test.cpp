@@ -87,7 +87,12 @@ TEST(AreaLightLi, PdfFunctionMatchesTheSampler) {
     ASSERT_TRUE(sampleLightLi(s, ref, rng.uniform(), vec2{rng.uniform(), rng.uniform()}, &ls));
     // Which light was hit: the sampler's point lies on one of the two planes.
     int light = std::fabs(ls.pLight.y - 2.f) < 1e-4f ? 0 : 1;
-    float pdf = areaLightLiPdf(s, light, ref, ls.pLight, vec3(0, -1, 0));
+    SurfaceHit hit;
+    hit.light = light;
+    hit.triangle = s.lights[light].triangle;
+    hit.p = ls.pLight;
+    hit.ng = vec3(0, -1, 0);
+    float pdf = areaLightLiPdf(s, hit, ref);
     EXPECT_NEAR(pdf, ls.pdf, 1e-4f * ls.pdf);
     EXPECT_FALSE(ls.delta);
   }

@@ -1,0 +1,90 @@
+#include "scene/gltf_placement.h"
+
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "scene/gltf_instancing.h"
+
+namespace quartet::gltf {
+namespace {
+
+void extendByInstance(Bounds3* bounds, const Bounds3& local, const Instance& in) {
+  for (int corner = 0; corner < 8; ++corner) {
+    const vec3 p((corner & 1) ? local.hi.x : local.lo.x, (corner & 2) ? local.hi.y : local.lo.y,
+                 (corner & 4) ? local.hi.z : local.lo.z);
+    bounds->extend(in.linear * p + in.translation);
+  }
+}
+
+}  // namespace
+
+void collectDraws(const Context& ctx, int index, const glm::dmat4& world,
+                  std::vector<MeshDraw>* draws) {
+  const tinygltf::Node& n = ctx.model.nodes[index];
+  const std::vector<glm::dmat4> instances = gpuInstanceMatrices(ctx, index);
+  if (instances.empty()) {
+    draws->push_back({index, n.mesh, world});
+    return;
+  }
+  for (size_t i = 0; i < instances.size(); ++i) {
+    const glm::dmat4 placed = world * instances[i];
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r)
+        if (!(std::abs(placed[c][r]) <= std::numeric_limits<float>::max()))
+          ctx.fail(describeObject("node", index, n.name) + ": EXT_mesh_gpu_instancing instance " +
+                   std::to_string(i) + " has a non-finite transform");
+    draws->push_back({index, n.mesh, placed});
+  }
+}
+
+void placeDraws(Context& ctx, const std::vector<MeshDraw>& draws, GeometryLayout layout,
+                GeometryStats& stats) {
+  Scene& scene = ctx.scene;
+  std::vector<uint32_t> uses(ctx.model.meshes.size(), 0);
+  for (const MeshDraw& d : draws) ++uses[d.mesh];
+  auto baked = [&](int mesh) { return layout == GeometryLayout::Flattened || uses[mesh] == 1; };
+
+  // Baked triangles are counted before any is allocated: past 32-bit indices the scene cannot
+  // be held, and the message says what would hold it.
+  double bakedTriangles = 0.0;
+  for (const MeshDraw& d : draws)
+    if (baked(d.mesh)) bakedTriangles += double(meshTriangleCount(ctx, d.mesh));
+  for (size_t m = 0; m < uses.size(); ++m)
+    if (!baked(static_cast<int>(m)) && uses[m] > 0)
+      bakedTriangles += double(meshTriangleCount(ctx, static_cast<int>(m)));
+  if (bakedTriangles >= double(std::numeric_limits<uint32_t>::max()))
+    ctx.fail(std::to_string(uint64_t(bakedTriangles)) + " triangles to store" +
+             (layout == GeometryLayout::Flattened ? " with instances flattened" : "") +
+             ", more than Quartet can hold (32-bit triangle indices)");
+
+  for (const MeshDraw& d : draws)
+    if (baked(d.mesh)) appendMeshInstance(ctx, d.mesh, d.world, stats);
+  for (size_t i = 0; i < scene.positions.size(); ++i) scene.bounds.extend(scene.positions[i]);
+
+  // One prototype per mesh drawn more than once, in mesh order.
+  std::vector<int32_t> prototypeOf(uses.size(), -1);
+  for (size_t m = 0; m < uses.size(); ++m) {
+    if (uses[m] == 0 || baked(static_cast<int>(m))) continue;
+    MeshPrototype proto;
+    proto.firstTriangle = static_cast<uint32_t>(scene.triangles.size());
+    proto.firstVertex = static_cast<uint32_t>(scene.positions.size());
+    appendMeshInstance(ctx, static_cast<int>(m), glm::dmat4(1.0), stats);
+    proto.triangleCount = static_cast<uint32_t>(scene.triangles.size()) - proto.firstTriangle;
+    proto.vertexCount = static_cast<uint32_t>(scene.positions.size()) - proto.firstVertex;
+    if (proto.triangleCount == 0) continue;  // every triangle degenerate: nothing to draw
+    for (uint32_t v = 0; v < proto.vertexCount; ++v)
+      proto.bounds.extend(scene.positions[proto.firstVertex + v]);
+    prototypeOf[m] = static_cast<int32_t>(scene.meshes.size());
+    scene.meshes.push_back(std::move(proto));
+  }
+  for (const MeshDraw& d : draws) {
+    if (prototypeOf[d.mesh] < 0) continue;
+    scene.instances.push_back(
+        makeInstance(mat4(d.world), static_cast<uint32_t>(prototypeOf[d.mesh])));
+    extendByInstance(&scene.bounds, scene.meshes[prototypeOf[d.mesh]].bounds,
+                     scene.instances.back());
+  }
+}
+
+}  // namespace quartet::gltf
