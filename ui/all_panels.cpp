@@ -20,7 +20,8 @@ void drawAllPanels(RenderSession& session, UiState& ui) {
       ImGui::EndMenu();
     }
     ImGui::TextDisabled(
-        "Space pause  R reset  F false colour  +/- exposure  Ctrl+S snapshot  Esc quit");
+        "Space pause  R reset  F false colour  +/- exposure  Ctrl+S snapshot  Esc quit (cancel a "
+        "load)");
     ImGui::EndMainMenuBar();
   }
   if (ui.panels.render) drawRenderPanel(session, ui);
@@ -31,6 +32,7 @@ void drawAllPanels(RenderSession& session, UiState& ui) {
   if (ui.panels.convergence) drawConvergencePanel(session, ui);
   if (ui.panels.snapshot) drawSnapshotPanel(session, ui);
   if (ui.panels.log) drawLogPanel(session, ui);
+  drawLoadPanel(session);
   syncDisplaySettings(session, ui);
 }
 

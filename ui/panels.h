@@ -13,6 +13,7 @@ void drawSettingsPanel(RenderSession& session, UiState& ui);
 void drawConvergencePanel(RenderSession& session, UiState& ui);
 void drawSnapshotPanel(RenderSession& session, UiState& ui);
 void drawLogPanel(RenderSession& session, UiState& ui);
+void drawLoadPanel(const RenderSession& session);
 
 // Every open panel, and the main menu bar that opens and closes them.
 void drawAllPanels(RenderSession& session, UiState& ui);

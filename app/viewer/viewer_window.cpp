@@ -65,7 +65,13 @@ void handleKeys(WindowEvents& events, GLFWwindow* window, RenderSession& session
   const bool typing = ImGui::GetIO().WantTextInput;
   for (const WindowEvents::Key& k : events.keys) {
     const bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0;
-    if (k.key == GLFW_KEY_ESCAPE && !typing) glfwSetWindowShouldClose(window, GLFW_TRUE);
+    if (k.key == GLFW_KEY_ESCAPE && !typing) {
+      // During a load Esc stops the load and keeps the viewer; otherwise it quits.
+      if (session.loadStatus().loading)
+        session.cancelLoad();
+      else
+        glfwSetWindowShouldClose(window, GLFW_TRUE);
+    }
     if (typing) continue;
     if (ctrl && k.key == GLFW_KEY_S) session.requestSnapshot();
     if (ctrl) continue;

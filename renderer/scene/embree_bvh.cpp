@@ -3,6 +3,7 @@
 #include <pmmintrin.h>
 #include <xmmintrin.h>
 
+#include <chrono>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -60,6 +61,31 @@ void alphaMaskFilter(const RTCFilterFunctionNArguments* args) {
   }
 }
 
+// One scene's build as a share [base, base + span) of the load's fraction.
+struct BuildShare {
+  const LoadProgress* progress;
+  double base, span;
+};
+
+bool reportBuild(void* ptr, double n) {
+  const auto& share = *static_cast<const BuildShare*>(ptr);
+  if (share.progress->report) share.progress->report("BVH", share.base + share.span * n);
+  return !share.progress->cancelled();  // false stops Embree's build: RTC_ERROR_CANCELLED
+}
+
+// Commits `scene`, reporting its build as `share` of the load when watched.
+void commitWatched(RTCDevice device, RTCScene scene, const LoadProgress* progress, double base,
+                   double span) {
+  BuildShare share{progress, base, span};
+  if (progress) rtcSetSceneProgressMonitorFunction(scene, reportBuild, &share);
+  rtcCommitScene(scene);
+  if (progress) {
+    rtcSetSceneProgressMonitorFunction(scene, nullptr, nullptr);
+    if (progress->cancelled()) throw LoadCancelled();
+  }
+  throwOnDeviceError(device, "building the BVH");
+}
+
 RTCScene newScene(RTCDevice device) {
   RTCScene scene = rtcNewScene(device);
   // Robust mode: watertight traversal, so rays through shared edges and corners do not slip
@@ -114,11 +140,25 @@ void EmbreeBvh::attachTriangles(RTCScene target, const Scene& scene, uint32_t fi
   rtcReleaseGeometry(geom);
 }
 
-EmbreeBvh::EmbreeBvh(const Scene& scene) {
+EmbreeBvh::EmbreeBvh(const Scene& scene, const LoadProgress* progress) {
+  const auto start = std::chrono::steady_clock::now();
   device_ = rtcNewDevice(nullptr);
   if (!device_) throw std::runtime_error("Embree: cannot create a device");
+  try {
+    build(scene, progress);
+  } catch (...) {
+    release();  // a cancelled or failed build: no destructor will run
+    throw;
+  }
+  buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void EmbreeBvh::build(const Scene& scene, const LoadProgress* progress) {
   scene_ = newScene(device_);
   geometryData_.resize(1 + scene.meshes.size());
+  // The builds' shares of the BVH phase: by triangles, an instance counting as one.
+  const double total = double(scene.triangles.size() + scene.instances.size()) + 1.0;
+  double built = 0.0;
   if (scene.worldTriangleCount() > 0)
     attachTriangles(scene_, scene, 0, scene.worldTriangleCount(), 0, scene.worldVertexCount(),
                     &geometryData_[0]);
@@ -127,8 +167,10 @@ EmbreeBvh::EmbreeBvh(const Scene& scene) {
     RTCScene child = newScene(device_);
     attachTriangles(child, scene, mesh.firstTriangle, mesh.triangleCount, mesh.firstVertex,
                     mesh.vertexCount, &geometryData_[1 + m]);
-    rtcCommitScene(child);
     meshScenes_.push_back(child);
+    commitWatched(device_, child, progress, kLoadBvhStart + (1.0 - kLoadBvhStart) * built / total,
+                  (1.0 - kLoadBvhStart) * mesh.triangleCount / total);
+    built += mesh.triangleCount;
   }
   // Instance i is geometry i + 1 of the top-level scene (0 is the baked triangles), so a hit's
   // instID names it without a lookup.
@@ -147,14 +189,21 @@ EmbreeBvh::EmbreeBvh(const Scene& scene) {
     rtcReleaseGeometry(geom);
     meshFirstTriangle_[i] = scene.meshes[in.mesh].firstTriangle;
   }
-  rtcCommitScene(scene_);
-  throwOnDeviceError(device_, "building the BVH");
+  commitWatched(device_, scene_, progress, kLoadBvhStart + (1.0 - kLoadBvhStart) * built / total,
+                (1.0 - kLoadBvhStart) * (total - built) / total);
 }
 
 EmbreeBvh::~EmbreeBvh() {
+  release();
+}
+
+void EmbreeBvh::release() {
   for (RTCScene s : meshScenes_) rtcReleaseScene(s);
+  meshScenes_.clear();
   if (scene_) rtcReleaseScene(scene_);
   if (device_) rtcReleaseDevice(device_);
+  scene_ = nullptr;
+  device_ = nullptr;
 }
 
 bool EmbreeBvh::intersect(const Ray& ray, RayHit* hit) const {

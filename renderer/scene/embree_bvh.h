@@ -13,6 +13,7 @@
 #include "material/surface_hit.h"
 #include "math/ray_offset.h"
 #include "math/vec.h"
+#include "scene/load_progress.h"
 #include "scene/scene.h"
 
 namespace quartet {
@@ -26,7 +27,9 @@ struct RayHit {
 
 class EmbreeBvh {
  public:
-  explicit EmbreeBvh(const Scene& scene);
+  // progress (may be null) sees the "BVH" phase advance to 1, from Embree's build threads, and
+  // can cancel it (LoadCancelled).
+  explicit EmbreeBvh(const Scene& scene, const LoadProgress* progress = nullptr);
   ~EmbreeBvh();
   EmbreeBvh(const EmbreeBvh&) = delete;
   EmbreeBvh& operator=(const EmbreeBvh&) = delete;
@@ -36,6 +39,8 @@ class EmbreeBvh {
 
   // The top-level scene, for the bench's raw-Embree loop (bench/throughput_probe.cpp).
   RTCScene handle() const { return scene_; }
+  // Wall seconds the constructor took: the load readouts' "BVH" phase.
+  double buildSeconds() const { return buildSeconds_; }
 
   // What the alpha-mask filter of one triangle geometry needs: its primIDs are triangles
   // firstTriangle + primID of the scene.
@@ -45,6 +50,8 @@ class EmbreeBvh {
   };
 
  private:
+  void build(const Scene& scene, const LoadProgress* progress);
+  void release();
   void attachTriangles(RTCScene target, const Scene& scene, uint32_t firstTriangle, uint32_t count,
                        uint32_t firstVertex, uint32_t vertexCount, GeometryData* data);
 
@@ -53,6 +60,7 @@ class EmbreeBvh {
   std::vector<RTCScene> meshScenes_;
   std::vector<GeometryData> geometryData_;   // sized once: filters hold pointers into it
   std::vector<uint32_t> meshFirstTriangle_;  // per instance geometry (ID − 1): its mesh's range
+  double buildSeconds_ = 0.0;
 };
 
 // Interpolates the hit's attributes where the triangle is drawn (scene/placed_triangle.h). p is

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +23,25 @@ namespace quartet {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Appends the wall time since the previous mark (or construction) as phase `name`, and tells the
+// observer the next phase has started at `next` of the whole load.
+class PhaseClock {
+ public:
+  PhaseClock(Scene& scene, const LoadProgress* progress) : scene_(scene), progress_(progress) {}
+  void mark(const char* name, const char* nextPhase, double next) {
+    const auto now = std::chrono::steady_clock::now();
+    scene_.loadPhases.push_back({name, std::chrono::duration<double>(now - last_).count()});
+    last_ = now;
+    if (progress_) progress_->at(nextPhase, next);
+  }
+  const LoadProgress* progress() const { return progress_; }
+
+ private:
+  Scene& scene_;
+  const LoadProgress* progress_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
 
 // tinygltf reports several problems as newline-separated text, sometimes quoting a whole data
 // URI: one line, whitespace collapsed, bounded length.
@@ -154,12 +174,14 @@ struct CameraNode {
   glm::dmat4 world;
 };
 
-void buildScene(gltf::Context& ctx, const EnvironmentSettings& environment, GeometryLayout layout) {
+void buildScene(gltf::Context& ctx, const EnvironmentSettings& environment, GeometryLayout layout,
+                PhaseClock& clock) {
   Scene& scene = ctx.scene;
   const auto& model = ctx.model;
   checkExtensions(ctx);
   if (!model.animations.empty()) ctx.warn("animations are ignored (static scene at rest pose)");
   gltf::convertMaterials(ctx);
+  clock.mark("materials and textures", "geometry", kLoadGeometryStart);
   gltf::validateNodeGraph(ctx);
 
   gltf::GeometryStats stats;
@@ -179,7 +201,7 @@ void buildScene(gltf::Context& ctx, const EnvironmentSettings& environment, Geom
     const int light = nodeLight(ctx, index);
     if (light >= 0) lightNodes.push_back({index, light, world});
   });
-  gltf::placeDraws(ctx, draws, layout, stats);
+  gltf::placeDraws(ctx, draws, layout, stats, clock.progress());
   gltf::reportDegenerates(ctx, stats);
 
   std::stable_sort(cameraNodes.begin(), cameraNodes.end(),
@@ -187,6 +209,7 @@ void buildScene(gltf::Context& ctx, const EnvironmentSettings& environment, Geom
   for (const CameraNode& c : cameraNodes) gltf::addNodeCamera(ctx, c.node, c.world);
 
   if (scene.triangles.empty()) ctx.fail("scene has no triangles");
+  clock.mark("geometry", "lights", kLoadLightsStart);
 
   gltf::addAreaLights(ctx);
   gltf::addPunctualLights(ctx, lightNodes);
@@ -199,6 +222,7 @@ void buildScene(gltf::Context& ctx, const EnvironmentSettings& environment, Geom
   if (!(scene.lightPower.total() > 0.0))
     ctx.fail("scene has no lights with positive power (every emitter is black)");
   gltf::collectEffects(scene);
+  clock.mark("lights", "BVH", kLoadBvhStart);
 }
 
 }  // namespace
@@ -222,27 +246,38 @@ void setEnvironment(Scene& scene, const EnvironmentSettings& environment) {
 }
 
 Scene loadGltfScene(const std::string& path, const EnvironmentSettings& environment,
-                    GeometryLayout layout) {
+                    GeometryLayout layout, const LoadProgress* progress) {
   std::vector<unsigned char> bytes;
+  const auto start = std::chrono::steady_clock::now();
+  if (progress) progress->at("read", 0.0);
   try {
     bytes = readWholeFile(path);
   } catch (const std::bad_alloc&) {
     throw SceneError(path, "out of memory while loading (scene too large)");
   }
-  return loadGltfSceneFromMemory(path, bytes, environment, layout);
+  const double read =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  Scene scene = loadGltfSceneFromMemory(path, bytes, environment, layout, progress);
+  scene.loadPhases.insert(scene.loadPhases.begin(), {"read", read});
+  return scene;
 }
 
 Scene loadGltfSceneFromMemory(const std::string& path, const std::vector<unsigned char>& bytes,
-                              const EnvironmentSettings& environment, GeometryLayout layout) {
+                              const EnvironmentSettings& environment, GeometryLayout layout,
+                              const LoadProgress* progress) {
   Scene scene;
   scene.path = path;
   try {
     if (bytes.empty()) throw SceneError(path, "file is empty");
     if (bytes.size() > std::numeric_limits<uint32_t>::max())
       throw SceneError(path, "file is larger than 4 GB");
+    PhaseClock clock(scene, progress);
+    if (progress) progress->at("parse", kLoadParseStart);
     const tinygltf::Model model = parseModel(path, bytes, scene.warnings);
+    // tinygltf decodes the images here too.
+    clock.mark("parse", "materials and textures", kLoadMaterialsStart);
     gltf::Context ctx(path, model, scene);
-    buildScene(ctx, environment, layout);
+    buildScene(ctx, environment, layout, clock);
   } catch (const std::bad_alloc&) {
     throw SceneError(path, "out of memory while loading (scene too large)");
   } catch (const std::length_error&) {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/load_progress.h"
 #include "scene/scene.h"
 
 namespace quartet {
@@ -21,9 +22,11 @@ inline constexpr const char* kSupportedExtensions[] = {
 enum class GeometryLayout { Instanced, Flattened };
 
 // environment, when enabled, lights the scene too (scene/environment.h); a scene lit only by it
-// needs no light of its own.
+// needs no light of its own. progress, when given, sees the phases up to the BVH's (which
+// EmbreeBvh reports) and can cancel (LoadCancelled).
 Scene loadGltfScene(const std::string& path, const EnvironmentSettings& environment = {},
-                    GeometryLayout layout = GeometryLayout::Instanced);
+                    GeometryLayout layout = GeometryLayout::Instanced,
+                    const LoadProgress* progress = nullptr);
 
 // Replaces the scene's environment (none when !environment.enabled()) without reloading its file:
 // the emitters' power distribution and the effects follow. Throws SceneError (the scene left as it
@@ -35,6 +38,7 @@ void setEnvironment(Scene& scene, const EnvironmentSettings& environment);
 // relative buffer and image URIs resolve against.
 Scene loadGltfSceneFromMemory(const std::string& path, const std::vector<unsigned char>& bytes,
                               const EnvironmentSettings& environment = {},
-                              GeometryLayout layout = GeometryLayout::Instanced);
+                              GeometryLayout layout = GeometryLayout::Instanced,
+                              const LoadProgress* progress = nullptr);
 
 }  // namespace quartet

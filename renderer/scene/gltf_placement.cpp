@@ -1,5 +1,6 @@
 #include "scene/gltf_placement.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -39,7 +40,7 @@ void collectDraws(const Context& ctx, int index, const glm::dmat4& world,
 }
 
 void placeDraws(Context& ctx, const std::vector<MeshDraw>& draws, GeometryLayout layout,
-                GeometryStats& stats) {
+                GeometryStats& stats, const LoadProgress* progress) {
   Scene& scene = ctx.scene;
   std::vector<uint32_t> uses(ctx.model.meshes.size(), 0);
   for (const MeshDraw& d : draws) ++uses[d.mesh];
@@ -58,8 +59,19 @@ void placeDraws(Context& ctx, const std::vector<MeshDraw>& draws, GeometryLayout
              (layout == GeometryLayout::Flattened ? " with instances flattened" : "") +
              ", more than Quartet can hold (32-bit triangle indices)");
 
-  for (const MeshDraw& d : draws)
-    if (baked(d.mesh)) appendMeshInstance(ctx, d.mesh, d.world, stats);
+  // Progress by triangles stored, reported every 64 draws (a draw is at most one mesh's worth).
+  double stored = 0.0;
+  auto advance = [&](int mesh, size_t k) {
+    stored += double(meshTriangleCount(ctx, mesh));
+    if (progress && k % 64 == 0)
+      progress->at("geometry", kLoadGeometryStart + (kLoadLightsStart - kLoadGeometryStart) *
+                                                        stored / std::max(bakedTriangles, 1.0));
+  };
+  for (size_t k = 0; k < draws.size(); ++k) {
+    if (!baked(draws[k].mesh)) continue;
+    appendMeshInstance(ctx, draws[k].mesh, draws[k].world, stats);
+    advance(draws[k].mesh, k);
+  }
   for (size_t i = 0; i < scene.positions.size(); ++i) scene.bounds.extend(scene.positions[i]);
 
   // One prototype per mesh drawn more than once, in mesh order.
@@ -70,6 +82,7 @@ void placeDraws(Context& ctx, const std::vector<MeshDraw>& draws, GeometryLayout
     proto.firstTriangle = static_cast<uint32_t>(scene.triangles.size());
     proto.firstVertex = static_cast<uint32_t>(scene.positions.size());
     appendMeshInstance(ctx, static_cast<int>(m), glm::dmat4(1.0), stats);
+    advance(static_cast<int>(m), 0);
     proto.triangleCount = static_cast<uint32_t>(scene.triangles.size()) - proto.firstTriangle;
     proto.vertexCount = static_cast<uint32_t>(scene.positions.size()) - proto.firstVertex;
     if (proto.triangleCount == 0) continue;  // every triangle degenerate: nothing to draw

@@ -27,7 +27,8 @@ void collectDraws(const Context& ctx, int index, const glm::dmat4& world,
 // Fills the scene's geometry, prototypes and instances from the draws, in their order (baked
 // geometry first, then prototypes), and Scene::bounds. Refuses a flattening that 32-bit
 // triangle indices cannot hold before allocating it.
+// progress (may be null) advances through the geometry phase and can cancel.
 void placeDraws(Context& ctx, const std::vector<MeshDraw>& draws, GeometryLayout layout,
-                GeometryStats& stats);
+                GeometryStats& stats, const LoadProgress* progress);
 
 }  // namespace quartet::gltf

@@ -19,6 +19,16 @@
 
 namespace quartet {
 
+// One phase of reading a scene and its wall time, for the load-time readouts (quartet-render, the
+// session log, the bench).
+struct LoadPhaseTime {
+  std::string name;
+  double seconds = 0.0;
+};
+
+// "read 0.01 s, parse 0.40 s, …": the phases in order.
+std::string describeLoadPhases(const std::vector<LoadPhaseTime>& phases);
+
 // Scene::materials' size limit: a measurement point stores its material in 16 bits.
 inline constexpr size_t kMaxMaterials = 65536;
 
@@ -57,7 +67,8 @@ struct Scene {
   std::vector<Camera> cameras;  // in glTF node order; may be empty
   Bounds3 bounds;
   Effects effects;
-  std::vector<std::string> warnings;  // non-fatal findings of the loader, one line each
+  std::vector<std::string> warnings;      // non-fatal findings of the loader, one line each
+  std::vector<LoadPhaseTime> loadPhases;  // the loader's, in order (EmbreeBvh adds its build)
 
   uint32_t worldTriangleCount() const {
     return static_cast<uint32_t>(meshes.empty() ? triangles.size() : meshes.front().firstTriangle);

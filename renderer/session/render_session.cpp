@@ -180,9 +180,15 @@ void RenderSession::requestReference(std::string path) {
   wake_.notify_one();
 }
 
+RenderSession::LoadStatus RenderSession::loadStatus() const {
+  std::lock_guard lock(loadMutex_);
+  return load_;
+}
+
 void RenderSession::requestStop() {
   stop_.store(true);
   cancel_.store(true);
+  cancelLoad_.store(true);
   wake_.notify_one();
 }
 
@@ -322,14 +328,38 @@ bool RenderSession::loadScene(const SessionSettings& next) {
   const auto t0 = Clock::now();
   loadStart_ = t0;
   firstImageSeconds_ = -1.0;
+  cancelLoad_.store(stop_.load());
+  {
+    std::lock_guard lock(loadMutex_);
+    load_ = {true, next.scenePath, "", 0.0, 0.0};
+  }
+  LoadProgress progress;
+  progress.cancel = &cancelLoad_;
+  progress.report = [this, t0](const char* phase, double fraction) {
+    std::lock_guard lock(loadMutex_);
+    if (load_.phase != phase) log_->info("loading: " + std::string(phase));
+    load_.phase = phase;
+    load_.fraction = fraction;
+    load_.seconds = secondsSince(t0);
+  };
+  struct Done {
+    RenderSession* s;
+    ~Done() {
+      std::lock_guard lock(s->loadMutex_);
+      s->load_.loading = false;
+    }
+  } done{this};
   try {
-    auto scene = std::make_unique<Scene>(loadGltfScene(next.scenePath, next.environment));
+    auto scene = std::make_unique<Scene>(
+        loadGltfScene(next.scenePath, next.environment, GeometryLayout::Instanced, &progress));
     std::vector<std::string> warnings = scene->warnings;
     const Camera camera = selectCamera(*scene, next.cameraSpec, &warnings);
+    // Built beside the loaded scene's, so that a cancelled build leaves that one whole.
+    auto bvh = std::make_unique<EmbreeBvh>(*scene, &progress);
+    scene->loadPhases.push_back({"BVH", bvh->buildSeconds()});
     // The integrator references the old scene: drop it before it goes.
     integrator_.reset();
-    bvh_.reset();
-    bvh_ = std::make_unique<EmbreeBvh>(*scene);
+    bvh_ = std::move(bvh);
     scene_ = std::move(scene);
     rig_ = makeCameraRig(camera, scene_->bounds);
     {
@@ -337,16 +367,23 @@ bool RenderSession::loadScene(const SessionSettings& next) {
       postedWarnings_ = warnings;
     }
     ++sceneGeneration_;
-    char line[512];
+    char line[1024];
     std::snprintf(line, sizeof line,
-                  "loaded %s in %.2fs: %zu triangles, %zu lights, camera '%s'; effects: %s",
-                  next.scenePath.c_str(), secondsSince(t0), scene_->triangles.size(),
-                  scene_->lights.size(), camera.name.c_str(), scene_->effects.describe().c_str());
+                  "loaded %s in %.2fs (%s): %zu triangles stored, %llu drawn by %zu instances, "
+                  "%zu lights, camera '%s'; effects: %s",
+                  next.scenePath.c_str(), secondsSince(t0),
+                  describeLoadPhases(scene_->loadPhases).c_str(), scene_->triangles.size(),
+                  static_cast<unsigned long long>(scene_->drawnTriangleCount()),
+                  scene_->instances.size(), scene_->lights.size(), camera.name.c_str(),
+                  scene_->effects.describe().c_str());
     log_->info(line);
     for (const std::string& w : warnings) log_->warning(w);
     for (const std::string& ext : scene_->effects.ignoredExtensions)
       log_->warning("unsupported extension ignored: " + ext);
     return true;
+  } catch (const LoadCancelled&) {
+    log_->info("loading " + next.scenePath + " cancelled");
+    return false;
   } catch (const std::exception& e) {
     log_->error(std::string("cannot load scene: ") + e.what());
     return false;

@@ -78,6 +78,18 @@ class RenderSession {
   uint64_t appliedSettingsVersion() const { return appliedVersion_.load(); }
   bool editsPending() const;
 
+  // A scene load in progress, as its phases report (scene/load_progress.h): any thread.
+  struct LoadStatus {
+    bool loading = false;
+    std::string scene, phase;
+    double fraction = 0.0;  // of the whole load, BVH included
+    double seconds = 0.0;   // since the load began
+  };
+  LoadStatus loadStatus() const;
+  // Any thread: stops the load in progress within one piece of its work; the scene loaded
+  // before it, if any, stays.
+  void cancelLoad() { cancelLoad_.store(true); }
+
   // The render thread's loop, until requestStop().
   void run();
   // One turn of the loop: applies queued edits and requests, then runs one iteration unless
@@ -154,6 +166,9 @@ class RenderSession {
   // stops within a few light-pass rounds instead of finishing (so Esc and camera drags
   // answer within a second whatever an iteration costs).
   std::atomic<bool> cancel_{false};
+  std::atomic<bool> cancelLoad_{false};
+  mutable std::mutex loadMutex_;  // guards load_ (reported from Embree's build threads too)
+  LoadStatus load_;
   SessionSettings appliedSettings_;  // guarded by mutex_
   // Guarded by mutex_: the display as the posted edits leave it (a snapshot's PNG shows what the
   // user sees even while those edits wait for the iteration to end), the scene's warnings.

@@ -16,6 +16,10 @@ if(TARGET quartet)
                    $<TARGET_FILE:quartet-snapshot-check>
                    ${QUARTET_ASSETS_DIR}/blender/blender-environment.glb)
   set_tests_properties(gui.viewer_environment PROPERTIES TIMEOUT 90 LABELS gui)
+  add_test(NAME gui.viewer_load_progress
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_e2e.sh load $<TARGET_FILE:quartet>
+                   $<TARGET_FILE:quartet-snapshot-check> ${PROJECT_SOURCE_DIR}/tools/scale_scenes.py)
+  set_tests_properties(gui.viewer_load_progress PROPERTIES TIMEOUT 90 LABELS gui)
   add_test(NAME gui.viewer_without_display
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_e2e.sh no-display $<TARGET_FILE:quartet>)
   set_tests_properties(gui.viewer_without_display PROPERTIES TIMEOUT 30 LABELS gui)

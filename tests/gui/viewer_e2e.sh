@@ -7,6 +7,10 @@
 #   viewer_e2e.sh environment VIEWER CHECKER SCENE: a missing --environment map is one line and
 #     exit 2; the Blender world map lights SCENE (blender-environment.glb, no lights of its own),
 #     the log lists the effect and a Ctrl+S snapshot records strength and rotation.
+#   viewer_e2e.sh load VIEWER CHECKER SCALE_SCENES_PY: a scene of ~4 M stored triangles (made by
+#     tools/scale_scenes.py) loads for seconds: the log must show its phases as they start, Esc
+#     during the load must cancel it and leave the viewer running, a second Esc quit it (exit 0).
+#     The progress bar itself is ui/load_panel.cpp, drawn from the same status.
 #   viewer_e2e.sh long VIEWER CHECKER SCENE: 512x512 with iterations of minutes:
 #     an image (direct light, then running estimates) must appear, Ctrl+S must write the running
 #     estimate and Esc must quit while the first iteration is still far from done. The latencies
@@ -101,8 +105,30 @@ if [[ $mode == environment ]]; then
   exit 0
 fi
 
+if [[ $mode == load ]]; then
+  python3 "$scene" "$work" --floor 1400 --instances 2000 --name big >/dev/null \
+    || die "tools/scale_scenes.py failed"
+  "$viewer" "$work/big.gltf" --width 128 --height 72 --threads 1 \
+    --window-width 1024 --window-height 768 >"$work/viewer.log" 2>&1 &
+  viewer_pid=$!
+  wait_for 30 'grep -q "loading: parse" "$work/viewer.log"' || die "no load phase in the log"
+  window=$(xdotool search --name '^Quartet' | head -n1)
+  [[ -n "$window" ]] || die "no viewer window"
+  wait_for 30 'grep -q "loading: geometry" "$work/viewer.log"' || die "the load never reached its geometry"
+  grep -q "loaded $work/big.gltf" "$work/viewer.log" && die "the load finished before Esc: too small to test"
+  xdotool key --window "$window" Escape
+  wait_for 20 'grep -q "loading $work/big.gltf cancelled" "$work/viewer.log"' || die "Esc did not cancel the load"
+  sleep 1
+  kill -0 "$viewer_pid" 2>/dev/null || die "the viewer quit instead of cancelling the load"
+  grep -q "loaded $work/big.gltf" "$work/viewer.log" && die "the cancelled load was kept"
+  grep "loading" "$work/viewer.log"
+  quit_with_esc
+  echo "ok: load phases in the log, Esc cancels the load, the viewer stays, Esc quits"
+  exit 0
+fi
+
 if [[ $mode == long ]]; then
-  # 2·10^7 light paths per iteration: a minute or more per iteration on two cores.
+  # M = 2·10^7 light paths per iteration: a minute or more per iteration on two cores.
   "$viewer" "$scene" --photons 20000000 --snapshot-dir "$work/snaps" \
     --window-width 1024 --window-height 768 >"$work/viewer.log" 2>&1 &
   viewer_pid=$!
