@@ -4,6 +4,8 @@
 // in std::bad_alloc or the kernel's OOM killer part way through.
 #include <string>
 
+#include "io/process_memory.h"  // usableMemoryBytes, which the check compares with
+
 namespace quartet {
 
 struct RenderFootprint {
@@ -15,10 +17,6 @@ struct RenderFootprint {
 
 // Peak resident bytes, estimated from above (the .cpp says where the constants come from).
 double estimatePeakBytes(const RenderFootprint& f);
-
-// The least of physical memory, this process's address-space and data limits (setrlimit) and
-// its cgroup's memory.max: more than this can never be allocated here.
-double usableMemoryBytes();
 
 // Empty when the estimate fits in usableMemoryBytes(), else one line for the user, e.g.
 // "image 16384x16384 (fourchain, 2 threads) needs about 270 GB of memory, more than the 24 GB

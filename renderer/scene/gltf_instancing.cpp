@@ -3,6 +3,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -64,6 +65,23 @@ std::vector<glm::dmat4> gpuInstanceMatrices(const Context& ctx, int nodeIndex) {
   return out;
 }
 
+namespace {
+
+// An accessor's element count as far as its buffer view can back it: a count the file cannot hold
+// is the accessor reader's error to report, not a size to estimate memory from.
+size_t backedCount(const Context& ctx, int accessor) {
+  const tinygltf::Accessor& a = ctx.model.accessors[accessor];
+  if (a.bufferView < 0 || static_cast<size_t>(a.bufferView) >= ctx.model.bufferViews.size())
+    return a.count;
+  const int component = tinygltf::GetComponentSizeInBytes(a.componentType);
+  const int components = tinygltf::GetNumComponentsInType(a.type);
+  if (component <= 0 || components <= 0) return 0;
+  return std::min<size_t>(a.count, ctx.model.bufferViews[a.bufferView].byteLength /
+                                       (size_t(component) * size_t(components)));
+}
+
+}  // namespace
+
 size_t meshTriangleCount(const Context& ctx, int meshIndex) {
   size_t triangles = 0;
   for (const tinygltf::Primitive& p : ctx.model.meshes[meshIndex].primitives) {
@@ -71,9 +89,21 @@ size_t meshTriangleCount(const Context& ctx, int meshIndex) {
                   : p.attributes.count("POSITION") ? p.attributes.at("POSITION")
                                                    : -1;
     if (a < 0 || static_cast<size_t>(a) >= ctx.model.accessors.size()) continue;
-    triangles += ctx.model.accessors[a].count / 3;  // strips and fans: at most this many
+    triangles += backedCount(ctx, a) / 3;  // strips and fans: at most this many
   }
   return triangles;
+}
+
+size_t meshVertexCount(const Context& ctx, int meshIndex) {
+  size_t vertices = 0;
+  for (const tinygltf::Primitive& p : ctx.model.meshes[meshIndex].primitives) {
+    const auto it = p.attributes.find("POSITION");
+    if (it == p.attributes.end() || it->second < 0 ||
+        static_cast<size_t>(it->second) >= ctx.model.accessors.size())
+      continue;
+    vertices += backedCount(ctx, it->second);
+  }
+  return vertices;
 }
 
 }  // namespace quartet::gltf

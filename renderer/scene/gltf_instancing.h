@@ -22,5 +22,7 @@ std::vector<glm::dmat4> gpuInstanceMatrices(const Context& ctx, int nodeIndex);
 // Triangles mesh `meshIndex` appends per draw (indices / 3, or vertices / 3 unindexed), for
 // refusing geometry too large to hold before any of it is allocated.
 size_t meshTriangleCount(const Context& ctx, int meshIndex);
+// Its vertices (POSITION counts), for the same estimate.
+size_t meshVertexCount(const Context& ctx, int meshIndex);
 
 }  // namespace quartet::gltf

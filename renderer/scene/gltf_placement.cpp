@@ -5,10 +5,20 @@
 #include <limits>
 #include <string>
 
+#include "io/process_memory.h"
 #include "scene/gltf_instancing.h"
 
 namespace quartet::gltf {
 namespace {
+
+// Resident bytes per stored triangle, vertex and instance once the BVH is built, fitted from
+// below to quartet-render's peak RSS (Debian 12, Embree 3.13, 2026-12-22): 2 M-triangle hall
+// with 1 000 instances 307 MB, flattened (22.5 M triangles, 11.3 M vertices) 3.42 GB, and
+// 10 000 → 50 000 instances +21 MB. Our arrays are 20 B per triangle and 40 per vertex; Embree
+// adds its index and vertex copies and the BVH. From below, so that no scene that fits is refused.
+constexpr double kBytesPerStoredTriangle = 100.0;
+constexpr double kBytesPerStoredVertex = 52.0;
+constexpr double kBytesPerInstance = 520.0;
 
 void extendByInstance(Bounds3* bounds, const Bounds3& local, const Instance& in) {
   for (int corner = 0; corner < 8; ++corner) {
@@ -46,18 +56,32 @@ void placeDraws(Context& ctx, const std::vector<MeshDraw>& draws, GeometryLayout
   for (const MeshDraw& d : draws) ++uses[d.mesh];
   auto baked = [&](int mesh) { return layout == GeometryLayout::Flattened || uses[mesh] == 1; };
 
-  // Baked triangles are counted before any is allocated: past 32-bit indices the scene cannot
-  // be held, and the message says what would hold it.
-  double bakedTriangles = 0.0;
-  for (const MeshDraw& d : draws)
-    if (baked(d.mesh)) bakedTriangles += double(meshTriangleCount(ctx, d.mesh));
+  // What will be stored is counted before any of it is allocated: past 32-bit indices the scene
+  // cannot be held, past this process's memory it cannot be loaded, and the message says so.
+  double bakedTriangles = 0.0, storedVertices = 0.0, instances = 0.0;
+  for (const MeshDraw& d : draws) {
+    if (!baked(d.mesh)) {
+      instances += 1.0;
+      continue;
+    }
+    bakedTriangles += double(meshTriangleCount(ctx, d.mesh));
+    storedVertices += double(meshVertexCount(ctx, d.mesh));
+  }
   for (size_t m = 0; m < uses.size(); ++m)
-    if (!baked(static_cast<int>(m)) && uses[m] > 0)
+    if (!baked(static_cast<int>(m)) && uses[m] > 0) {
       bakedTriangles += double(meshTriangleCount(ctx, static_cast<int>(m)));
+      storedVertices += double(meshVertexCount(ctx, static_cast<int>(m)));
+    }
+  const char* how = layout == GeometryLayout::Flattened ? " with instances flattened" : "";
   if (bakedTriangles >= double(std::numeric_limits<uint32_t>::max()))
-    ctx.fail(std::to_string(uint64_t(bakedTriangles)) + " triangles to store" +
-             (layout == GeometryLayout::Flattened ? " with instances flattened" : "") +
+    ctx.fail(std::to_string(uint64_t(bakedTriangles)) + " triangles to store" + how +
              ", more than Quartet can hold (32-bit triangle indices)");
+  const double needed = kBytesPerStoredTriangle * bakedTriangles +
+                        kBytesPerStoredVertex * storedVertices + kBytesPerInstance * instances;
+  if (const double usable = usableMemoryBytes(); needed > usable)
+    ctx.fail(std::to_string(uint64_t(bakedTriangles)) + " triangles to store" + how + " and " +
+             std::to_string(uint64_t(instances)) + " instances need about " + gigabytes(needed) +
+             " of memory, more than the " + gigabytes(usable) + " this process can use");
 
   // Progress by triangles stored, reported every 64 draws (a draw is at most one mesh's worth).
   double stored = 0.0;

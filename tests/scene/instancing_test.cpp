@@ -16,6 +16,7 @@
 #include "sampling/warp.h"
 #include "scene/embree_bvh.h"
 #include "scene/light_sampler.h"
+#include "scene/scene_error.h"
 
 namespace quartet {
 namespace {
@@ -248,6 +249,48 @@ TEST(Instancing, CurvatureSeesTheTransform) {
     ++compared;
   }
   EXPECT_EQ(compared, 2);
+}
+
+// A 64 × 64-quad grid under 400 000 EXT_mesh_gpu_instancing instances: 3.3·10⁹ triangles flattened
+// (inside 32-bit indices) would need some 400 GB, which the loader refuses in one line before
+// allocating any of it; instanced it is one grid and 400 000 placements (~0.2 GB).
+TEST(Instancing, TheMemoryCheckCountsInstancesAtTheirRealCost) {
+  GltfBuilder b = test::litBuilder();
+  const int n = 64;
+  std::vector<vec3> pos;
+  std::vector<uint32_t> idx;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) pos.emplace_back(float(i) / n, float(j) / n, 0.f);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const uint32_t a = j * (n + 1) + i, c = a + n + 2;
+      idx.insert(idx.end(), {a, a + 1, c, a, c, a + n + 1});
+    }
+  const int mesh = b.addMesh({{"POSITION", b.addPositions(pos)}}, b.addIndicesU32(idx));
+  const size_t count = 400000;
+  std::vector<vec3> t(count);
+  for (size_t i = 0; i < count; ++i) t[i] = vec3(float(i % 1000), float(i / 1000), 0.f);
+  b.addNode({{"mesh", mesh},
+             {"extensions",
+              {{"EXT_mesh_gpu_instancing", {{"attributes", {{"TRANSLATION", b.addVec3(t)}}}}}}}});
+  b.useExtension("EXT_mesh_gpu_instancing", true);
+  test::rootsAll(b);
+  const std::string path = b.writeGltf(test::scratchDir("instancing-memory") + "/scene.gltf");
+  std::string error;
+  try {
+    loadGltfScene(path, {}, GeometryLayout::Flattened);
+  } catch (const SceneError& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find(path), std::string::npos) << error;
+  EXPECT_NE(error.find("3276800000 triangles to store with instances flattened"), std::string::npos)
+      << error;
+  EXPECT_NE(error.find("GB of memory, more than the"), std::string::npos) << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos);
+  const Scene in = loadGltfScene(path);
+  EXPECT_EQ(in.instances.size(), count);
+  EXPECT_EQ(in.triangles.size(), size_t(2 * n * n));
+  EXPECT_EQ(in.drawnTriangleCount(), uint64_t(count) * 2 * n * n);
 }
 
 }  // namespace
