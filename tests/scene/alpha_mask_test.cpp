@@ -87,5 +87,35 @@ TEST(AlphaMask, OpaqueAndBlendKeepTheSurfaceAndPayNothing) {
   EXPECT_NEAR(firstHitZ(bvh, 0.2f, 0.5f), 0.f, 1e-4f);
 }
 
+// A masked quad drawn twice is a prototype with two instances (scene/instances.h): the filter
+// maps each instance's primitive to its triangle and cuts the same texels, also where the second
+// instance mirrors the quad (x → 3 − x: its transparent half lands on the right).
+TEST(AlphaMask, InstancesOfAMaskedMeshCutTheSameTexels) {
+  test::GltfBuilder b = test::litBuilder();
+  const int tex = halfTransparentTexture(b);
+  const int pos = b.addPositions({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
+  const int uv = b.addVec2({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  const int idx = b.addIndicesU16({0, 1, 2, 0, 2, 3});
+  const int leaf = b.addMaterial(
+      {{"alphaMode", "MASK"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", tex}}}}}});
+  const int mesh = b.addMesh({{"POSITION", pos}, {"TEXCOORD_0", uv}}, idx, leaf);
+  b.addNode({{"mesh", mesh}});
+  b.addNode({{"mesh", mesh}, {"matrix", {-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 3, 0, 0, 1}}});
+  // An opaque quad drawn once comes first in Scene::triangles, so the prototype's triangles do
+  // not start at 0 and a filter that forgot its offset would read the opaque material.
+  b.addNode({{"mesh", b.addQuadMesh()}, {"translation", {10, 10, 0}}});
+  test::rootsAll(b);
+  const Scene s = test::load(b, "alpha-instances");
+  ASSERT_EQ(s.instances.size(), 2u);
+  ASSERT_EQ(s.meshes[0].firstTriangle, 2u);
+  const EmbreeBvh bvh(s);
+  EXPECT_EQ(firstHitZ(bvh, 0.25f, 0.5f), kInfinity);  // first copy: left half cut out
+  EXPECT_NEAR(firstHitZ(bvh, 0.75f, 0.5f), 0.f, 1e-5f);
+  EXPECT_NEAR(firstHitZ(bvh, 2.25f, 0.5f), 0.f, 1e-5f);  // mirrored copy: u = 0.75, kept
+  EXPECT_EQ(firstHitZ(bvh, 2.75f, 0.5f), kInfinity);     // u = 0.25, cut out
+  EXPECT_TRUE(bvh.occluded(Ray{vec3(2.25f, 0.5f, 5), vec3(0, 0, -1), 0.f, 10.f}));
+  EXPECT_FALSE(bvh.occluded(Ray{vec3(2.75f, 0.5f, 5), vec3(0, 0, -1), 0.f, 10.f}));
+}
+
 }  // namespace
 }  // namespace quartet
