@@ -38,26 +38,19 @@ BenchReference loadBenchReference(const std::filesystem::path& directory, const 
                              " but the benchmark renders " + sizeText(width, height) +
                              " (pass --width and --height to match)");
 
-  int maskWidth = 0, maskHeight = 0;
-  if (const auto png = directory / (name + ".mask.png");
-      std::filesystem::is_regular_file(png, ec)) {
-    const DisplayImage mask = readPng(png);
-    ref.maskPath = png;
-    maskWidth = mask.width;
-    maskHeight = mask.height;
+  // The mask as PNG or EXR, whichever exists (PNG first); either is nonzero where hard.
+  auto loadMask = [&](const std::filesystem::path& path, auto read) {
+    if (!std::filesystem::is_regular_file(path, ec)) return false;
+    const auto mask = read(path);
+    ref.maskPath = path;
     ref.mask = nonzeroPixels(mask.rgb);
-  } else if (const auto exr = directory / (name + ".mask.exr");
-             std::filesystem::is_regular_file(exr, ec)) {
-    const Image mask = readExr(exr);
-    ref.maskPath = exr;
-    maskWidth = mask.width;
-    maskHeight = mask.height;
-    ref.mask = nonzeroPixels(mask.rgb);
-  }
-  if (!ref.maskPath.empty() && (maskWidth != width || maskHeight != height))
-    throw std::runtime_error(ref.maskPath.string() + ": mask is " +
-                             sizeText(maskWidth, maskHeight) + " but the reference is " +
-                             sizeText(width, height));
+    if (mask.width != width || mask.height != height)
+      throw std::runtime_error(path.string() + ": mask is " + sizeText(mask.width, mask.height) +
+                               " but the reference is " + sizeText(width, height));
+    return true;
+  };
+  if (!loadMask(directory / (name + ".mask.png"), readPng))
+    loadMask(directory / (name + ".mask.exr"), readExr);
   if (const auto direct = directory / (name + ".direct.exr");
       std::filesystem::is_regular_file(direct, ec)) {
     const Image d = readExr(direct);

@@ -10,6 +10,7 @@
 
 #include "panels.h"
 #include "session/setting_table.h"
+#include "settings_rows.h"
 
 namespace quartet::ui {
 namespace {
@@ -73,8 +74,9 @@ void drawEnvironmentControls(RenderSession& session, UiState& ui) {
 // One row of session/setting_table.h: a control by the setting's type, its tier beside it and its
 // help as the tooltip. Drags and text fields post when released, so one drag is one edit; the
 // edit carries this setting alone, applied on top of whatever else is queued.
-void drawSettingRow(RenderSession& session, const SettingSpec& spec, SessionSettings& s) {
-  const std::string label(spec.label);
+void drawSettingRow(RenderSession& session, const SettingRow& row, SessionSettings& s) {
+  const SettingSpec& spec = *row.spec;
+  const std::string& label = row.label;
   bool post = false;
   if (!spec.field) {
     const std::string current = spec.word.get(s);
@@ -97,9 +99,8 @@ void drawSettingRow(RenderSession& session, const SettingSpec& spec, SessionSett
     const double hi = !bounded ? 1e9 : spec.maxOpen ? spec.max - 1e-3 * span : spec.max;
     const ImGuiSliderFlags flags = spec.logarithmic ? ImGuiSliderFlags_Logarithmic : 0;
     // At 0 a setting with a meaning for it shows that meaning ("auto") instead of the number.
-    const std::string zero(spec.zeroMeans);
-    auto format = [&](auto value, const char* number) {
-      return value == 0 && !zero.empty() ? zero.c_str() : number;
+    auto format = [&](const char* number) {
+      return row.zeroText.empty() ? number : row.zeroText.c_str();
     };
     std::visit(
         [&](auto* v) {
@@ -111,7 +112,7 @@ void drawSettingRow(RenderSession& session, const SettingSpec& spec, SessionSett
             post = ImGui::IsItemDeactivatedAfterEdit();
           } else if constexpr (std::is_same_v<T, int>) {
             ImGui::DragInt(label.c_str(), v, spec.dragSpeed, int(lo), int(std::min(hi, 2e9)),
-                           format(*v, "%d"), flags);
+                           format("%d"), flags);
             post = ImGui::IsItemDeactivatedAfterEdit();
           } else if constexpr (std::is_same_v<T, uint64_t>) {
             const uint64_t min = uint64_t(lo), max = uint64_t(std::min(hi, 1.8e19));
@@ -119,13 +120,16 @@ void drawSettingRow(RenderSession& session, const SettingSpec& spec, SessionSett
                               nullptr, flags);
             post = ImGui::IsItemDeactivatedAfterEdit();
           } else if constexpr (std::is_same_v<T, float>) {
-            ImGui::DragFloat(label.c_str(), v, spec.dragSpeed, float(lo), float(hi),
-                             format(*v, "%.4g"), flags);
+            ImGui::DragFloat(label.c_str(), v, spec.dragSpeed, float(lo), float(hi), format("%.4g"),
+                             flags);
+            post = ImGui::IsItemDeactivatedAfterEdit();
+          } else if constexpr (std::is_same_v<T, double>) {
+            ImGui::DragScalar(label.c_str(), ImGuiDataType_Double, v, spec.dragSpeed, &lo, &hi,
+                              format("%.4g"), flags);
             post = ImGui::IsItemDeactivatedAfterEdit();
           } else {
-            ImGui::DragScalar(label.c_str(), ImGuiDataType_Double, v, spec.dragSpeed, &lo, &hi,
-                              "%.4g", flags);
-            post = ImGui::IsItemDeactivatedAfterEdit();
+            // Lists are an executable's own options (quartet-bench's); no session setting is one.
+            ImGui::TextDisabled("%s: %s", label.c_str(), row.value.c_str());
           }
         },
         spec.field(s));
@@ -148,17 +152,13 @@ void drawSettingsPanel(RenderSession& session, UiState& ui) {
   ImGui::SetNextWindowSize(ImVec2(540, std::max(200.f, screen.y - 680)), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Settings", &ui.panels.settings)) return ImGui::End();
   SessionSettings& s = ui.settings;
-  // Every row of the settings table, under its tier's header.
-  auto rows = [&](EditTier tier) {
-    for (const SettingSpec& spec : settingTable())
-      if (spec.settingsRow && spec.tier == tier) drawSettingRow(session, spec, s);
-  };
-  if (ImGui::CollapsingHeader("Proposal (Metropolis chains)", ImGuiTreeNodeFlags_DefaultOpen))
-    rows(EditTier::Proposal);
-  if (ImGui::CollapsingHeader("Estimator", ImGuiTreeNodeFlags_DefaultOpen))
-    rows(EditTier::Estimator);
-  if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) {
-    rows(EditTier::Scene);
+  // Every row of the settings table (settings_rows.h), under its tier's header; the scene header
+  // ends with the scene file.
+  for (const SettingsHeader& header : settingsHeaders()) {
+    const std::string title(header.title);
+    if (!ImGui::CollapsingHeader(title.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) continue;
+    for (const SettingRow& row : settingRows(s, header.tier)) drawSettingRow(session, row, s);
+    if (header.tier != EditTier::Scene) continue;
     ImGui::InputText("scene", &ui.scenePathInput);
     tierLabel(EditTier::Scene);
     if (ImGui::Button("Open")) {

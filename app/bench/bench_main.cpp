@@ -1,9 +1,9 @@
 // quartet-bench: equal-time accuracy benchmark. For each scene x method x seed, one run of
 // --time seconds whose image is compared with the scene's reference at log-spaced checkpoints
-// (bench/checkpoint_schedule.h); writes OUT/results.csv and OUT/report.md. With the
-// performance figures on (the default), first measures rays and paths per second, thread scaling
-// and peak memory against resolution (bench_performance.h) into OUT/performance.csv and a
-// Performance section of the report.
+// (bench/checkpoint_schedule.h); writes OUT/results.csv, OUT/results.json (every setting of the
+// runs, bench_options.h) and OUT/report.md. With the performance figures on (the default), first
+// measures rays and paths per second, thread scaling and peak memory against resolution
+// (bench_performance.h) into OUT/performance.csv and a Performance section of the report.
 #include <CLI/CLI.hpp>
 
 #include "../cli_support.h"
@@ -22,6 +22,7 @@
 #include "bench/bench_results.h"
 #include "bench/checkpoint_schedule.h"
 #include "bench/memory_probe.h"
+#include "bench_options.h"
 #include "bench_performance.h"
 #include "integrator/progressive_integrator.h"
 #include "integrator/render_methods.h"
@@ -37,34 +38,7 @@ namespace {
 using namespace quartet;
 namespace fs = std::filesystem;
 
-struct Options {
-  std::vector<std::string> scenes{"cornell-box"};
-  std::vector<std::string> methods{"sppm", "rapt", "fourchain"};
-  double time = 10.0;
-  int checkpoints = 8;
-  double firstCheckpoint = 0.0;  // 0: budget / 2^(K-1), checkpoints doubling in time
-  int seeds = 1;
-  // What every run shares (session/setting_table.h): size, depth, threads, M, seed candidates.
-  // The bench renders at its references' 128².
-  SessionSettings settings = [] {
-    SessionSettings s;
-    s.photon.width = s.photon.height = 128;
-    return s;
-  }();
-  std::string references = "assets/references";
-  std::string sceneDir = "assets/scenes";
-  std::string out;
-  bool overwrite = false;
-  bool quiet = false;
-  bool performance = true;
-  double performanceTime = 60.0;
-  std::vector<int> memorySizes{256, 512, 1024};
-  bool memory4k = true;
-  std::vector<std::string> gatherScenes{"assets/hard/glass-mirror-room.gltf"};
-  std::vector<int> gatherSizes{128, 512, 1024};
-  EnvironmentOptions environment;  // lights every scene of the run (references must match)
-  std::string effectScenes = "assets/blender";
-};
+using Options = BenchOptions;
 
 int fail(const std::string& message) {
   return quartet::failWith("quartet-bench", message);
@@ -80,20 +54,12 @@ fs::path scenePath(const Options& o, const std::string& scene) {
 
 std::string checkOptions(Options& o) {
   if (o.scenes.empty() || o.methods.empty()) return "give at least one scene and one method";
-  for (const std::string& m : o.methods)
-    if (!findRenderMethod(m)) return "unknown method '" + m + "'";
-  if (o.seeds < 1 || o.seeds > 1000) return "--seeds must be in 1..1000";
-  // The shared settings' ranges, as every renderer checks them (session/setting_table.h).
-  for (std::string_view key :
-       {"width", "height", "photonsPerIteration", "seedCandidates", "threads", "maxDepth"})
+  // The bench's own ranges and the shared settings', as every renderer checks them.
+  if (std::string problem = checkSettingRanges(benchOptionTable(), o); !problem.empty())
+    return problem;
+  for (std::string_view key : kBenchSessionSettings)
     if (std::string problem = checkSettingRange(*findSetting(key), o.settings); !problem.empty())
       return problem;
-  if (!(o.performanceTime >= 0.0) || o.performanceTime > 1e6)
-    return "--performance-time must be in 0..1e6 seconds";
-  for (int size : o.memorySizes)
-    if (size < 1 || size > 16384) return "--memory-sizes must be in 1..16384";
-  for (int size : o.gatherSizes)
-    if (size < 1 || size > 16384) return "--gather-sizes must be in 1..16384";
   // A bad environment is refused before the memory runs, not after them.
   if (std::string problem = validateEnvironmentSettings(o.environment.settings()); !problem.empty())
     return problem;
@@ -202,68 +168,17 @@ int main(int argc, char** argv) {
   CLI::App app{
       "quartet-bench: equal-time accuracy benchmark of Quartet's methods against reference "
       "images.\n"
-      "Writes OUT/results.csv (one row per scene, method, seed and checkpoint), OUT/report.md\n"
-      "and, unless --no-performance, OUT/performance.csv (rays and paths per second, thread\n"
-      "scaling, peak memory against resolution: a Performance section of the report);\n"
+      "Writes OUT/results.csv (one row per scene, method, seed and checkpoint), OUT/results.json\n"
+      "(every setting of the runs), OUT/report.md and, unless --no-performance,\n"
+      "OUT/performance.csv (rays and paths per second, thread scaling, peak memory against\n"
+      "resolution: a Performance section of the report);\n"
       "plot with: python3 tools/bench_plots.py OUT/results.csv OUT"};
-  app.add_option("--scenes", o.scenes,
-                 "scenes: names in --scene-dir or .gltf paths, comma-separated")
-      ->delimiter(',')
-      ->capture_default_str();
-  app.add_option("--methods", o.methods,
-                 "methods, comma-separated: pt, sppm, rapt, fourchain, l0l3, ...")
-      ->delimiter(',')
-      ->capture_default_str();
-  app.add_option("--time", o.time, "seconds of rendering per run")->capture_default_str();
-  app.add_option("--checkpoints", o.checkpoints,
-                 "K checkpoints, log-spaced from --first-checkpoint to --time")
-      ->capture_default_str();
-  app.add_option("--first-checkpoint", o.firstCheckpoint,
-                 "seconds of the first checkpoint (default: time / 2^(K-1))");
-  app.add_option("--seeds", o.seeds, "runs per scene and method, seeds 1..N")
-      ->capture_default_str();
-  addSettingOptions(app, o.settings, [](const SettingSpec& spec) {
-    for (std::string_view key :
-         {"width", "height", "photonsPerIteration", "seedCandidates", "threads", "maxDepth"})
-      if (spec.key == key) return true;
-    return false;
-  });
-  app.add_option("--references", o.references,
-                 "directory of NAME.exr references (and NAME.mask.png masks)")
-      ->capture_default_str();
-  app.add_option("--scene-dir", o.sceneDir, "where bare scene names are looked up")
-      ->capture_default_str();
+  addSettingOptions(app, benchOptionTable(), o);
+  addSettingOptions(app, o.settings, benchOffersSetting);
   app.add_option("--out", o.out, "output directory")->required();
-  app.add_flag("--overwrite", o.overwrite, "replace an existing OUT/results.csv and OUT/report.md");
+  app.add_flag("--overwrite", o.overwrite,
+               "replace an existing OUT/results.csv, results.json and report.md");
   app.add_flag("--quiet", o.quiet, "no progress lines");
-  app.add_flag("--performance,!--no-performance", o.performance,
-               "measure rays/s against raw Embree, paths/s per method, 1 to 2 thread scaling and "
-               "peak memory against resolution into OUT/performance.csv and the report (default: "
-               "on; pt is always included)");
-  app.add_option("--performance-time", o.performanceTime,
-                 "seconds aimed at for the whole performance section: the memory runs, then the "
-                 "rest (at least half) for rays and paths per second")
-      ->capture_default_str();
-  app.add_option("--memory-sizes", o.memorySizes,
-                 "square image sizes of the peak-memory runs (one quartet-render process each, "
-                 "on the first scene)")
-      ->delimiter(',')
-      ->capture_default_str();
-  app.add_flag("--memory-4k,!--no-memory-4k", o.memory4k,
-               "one more peak-memory run: fourchain at 3840x2160 on the first scene, against "
-               "the 3 GB budget (~3 GB and ~30 s; default: on)");
-  app.add_option("--gather-scenes", o.gatherScenes,
-                 "scenes (paths or names in --scene-dir) of the gather-scaling runs: one sppm "
-                 "iteration's light-pass cost per path at each --gather-sizes (none: skipped)")
-      ->delimiter(',')
-      ->capture_default_str();
-  app.add_option("--gather-sizes", o.gatherSizes, "square image sizes of the gather-scaling runs")
-      ->delimiter(',')
-      ->capture_default_str();
-  app.add_option("--effect-scenes", o.effectScenes,
-                 "folder of the Blender scenes whose effects' costs are measured (each with and "
-                 "without its effect, pt and sppm; empty: skipped)")
-      ->capture_default_str();
   addEnvironmentOptions(app, o.environment);
   if (std::optional<int> code = quartet::parseCommandLine(app, argc, argv, "quartet-bench"))
     return *code;
@@ -275,11 +190,13 @@ int main(int argc, char** argv) {
   try {
     const fs::path out(o.out);
     const fs::path csvPath = out / "results.csv", reportPath = out / "report.md";
+    const fs::path settingsPath = out / "results.json";
     const fs::path performancePath = out / "performance.csv";
     // Everything that can be refused is refused before the first run: outputs, the renderer
     // the memory runs need, then references.
     requireWritableDestination(csvPath, overwrite);
     requireWritableDestination(reportPath, overwrite);
+    requireWritableDestination(settingsPath, overwrite);
     for (const std::string& scene : o.scenes) {
       const std::string stem = scenePath(o, scene).stem().string();
       requireWritableDestination(out / "images" / (stem + "-reference.png"), overwrite);
@@ -302,12 +219,7 @@ int main(int argc, char** argv) {
     if (o.performance) {
       for (const std::string& scene : o.scenes) po.scenes.push_back(scenePath(o, scene));
       po.methods = o.methods;
-      po.width = o.settings.photon.width;
-      po.height = o.settings.photon.height;
-      po.maxDepth = o.settings.photon.maxDepth;
-      po.threads = o.settings.photon.threads;
-      po.photons = o.settings.photon.photonsPerIteration;
-      po.seedCandidates = o.settings.photon.seedCandidates;
+      po.settings = o.settings.photon;
       po.budgetSeconds = o.performanceTime;
       po.memorySizes = o.memorySizes;
       po.memory4k = o.memory4k;
@@ -336,14 +248,19 @@ int main(int argc, char** argv) {
     }
     fs::create_directories(out);
     writeFileAtomically(csvPath, formatResultsCsv(rows), overwrite);
+    const std::string settings = benchSettingsJson(o).dump(2);
+    writeFileAtomically(settingsPath, settings + "\n", overwrite);
     std::string report = formatBenchReport(rows);
     if (o.performance) {
       writeFileAtomically(performancePath, formatPerformanceCsv(performance.rows), overwrite);
       report += formatPerformanceReport(performance.rows, performance.context);
       std::printf("wrote %s (%zu rows)\n", performancePath.c_str(), performance.rows.size());
     }
+    report += "\n## Settings\n\nEvery setting of the runs (as in " +
+              settingsPath.filename().string() + "):\n\n```json\n" + settings + "\n```\n";
     writeFileAtomically(reportPath, report, overwrite);
-    std::printf("wrote %s (%zu rows), %s\n", csvPath.c_str(), rows.size(), reportPath.c_str());
+    std::printf("wrote %s (%zu rows), %s, %s\n", csvPath.c_str(), rows.size(), settingsPath.c_str(),
+                reportPath.c_str());
     return 0;
   } catch (const std::exception& e) {
     return fail(e.what());

@@ -74,14 +74,10 @@ std::string fixed(const char* pattern, double v) {
   return buffer;
 }
 
-// The timed runs' settings: the bench's size, depth, photons and seeding, for every method.
+// The timed runs' settings: the bench's size, depth, photons and seeding, for every method (each
+// probe sets its threads).
 PhotonSettings runSettingsOf(const PerformanceOptions& o) {
-  PhotonSettings base;
-  base.width = o.width;
-  base.height = o.height;
-  base.maxDepth = o.maxDepth;
-  base.photonsPerIteration = o.photons;
-  base.seedCandidates = o.seedCandidates;
+  PhotonSettings base = o.settings;
   base.chainImages = false;  // the bench reads the estimate only
   return base;
 }
@@ -97,7 +93,8 @@ void measureMemory(const PerformanceOptions& o, const std::vector<std::string>& 
     for (int size : o.memorySizes) runs.push_back({method, size, size});
   if (o.memory4k) {
     // quartet-render would refuse it on a machine without the memory: said, not failed.
-    const RenderFootprint f{false, kMemoryBudgetWidth, kMemoryBudgetHeight, o.threads, false};
+    const RenderFootprint f{false, kMemoryBudgetWidth, kMemoryBudgetHeight, o.settings.threads,
+                            false};
     if (const std::string problem = checkRenderMemory(f, "fourchain"); problem.empty())
       runs.push_back({"fourchain", kMemoryBudgetWidth, kMemoryBudgetHeight});
     else
@@ -114,19 +111,16 @@ void measureMemory(const PerformanceOptions& o, const std::vector<std::string>& 
       s.renderExecutable = o.renderExecutable;
       s.scene = scene;
       s.settings.method = method;
+      s.settings.photon = o.settings;
       s.settings.photon.width = run.width;
       s.settings.photon.height = run.height;
-      s.settings.photon.threads = o.threads;
-      s.settings.photon.maxDepth = o.maxDepth;
-      s.settings.photon.photonsPerIteration = o.photons;
-      s.settings.photon.seedCandidates = o.seedCandidates;
       s.outPrefix = temporary.path() / (method + "-" + size);
       const MemoryMeasurement m = measurePeakRss(s);
       PerformanceRow r;
       r.kind = PerformanceKind::Memory;
       r.scene = scene.stem().string();
       r.method = method;
-      r.threads = o.threads;
+      r.threads = o.settings.threads;
       r.width = run.width;
       r.height = run.height;
       r.steps = static_cast<uint64_t>(s.iterations);
@@ -147,12 +141,9 @@ void measureGather(const PerformanceOptions& o, std::vector<PerformanceRow>& row
     const Camera camera = selectCamera(scene, "", nullptr);
     const EmbreeBvh bvh(scene);
     for (int size : o.gatherSizes) {
-      PhotonSettings s;
+      PhotonSettings s = runSettingsOf(o);
       s.width = s.height = size;
-      s.maxDepth = o.maxDepth;
       s.threads = 2;
-      s.photonsPerIteration = o.photons;
-      s.chainImages = false;
       const std::unique_ptr<ProgressiveIntegrator> run =
           makeIntegrator(scene, bvh, camera, "sppm", s);
       run->step();
@@ -189,8 +180,8 @@ void measureScene(const PerformanceOptions& o, const fs::path& path,
   const EmbreeBvh bvh(scene);
 
   RayProbeSettings rs;
-  rs.width = o.width;
-  rs.height = o.height;
+  rs.width = o.settings.width;
+  rs.height = o.settings.height;
   rs.bounces = kRayBounces;
   rs.budget = share(seconds / 3.0);
   const RayThroughput rays = measureRayThroughput(scene, bvh, camera, rs);
@@ -201,8 +192,8 @@ void measureScene(const PerformanceOptions& o, const fs::path& path,
                     name,
                     method,
                     1,
-                    o.width,
-                    o.height,
+                    o.settings.width,
+                    o.settings.height,
                     t.steps,
                     t.count,
                     "rays",
@@ -229,8 +220,8 @@ void measureScene(const PerformanceOptions& o, const fs::path& path,
                       name,
                       m.probe.method,
                       m.probe.threads,
-                      o.width,
-                      o.height,
+                      o.settings.width,
+                      o.settings.height,
                       t.steps,
                       count,
                       std::move(unit),
@@ -348,7 +339,7 @@ void measureEffects(const PerformanceOptions& o, double seconds,
     for (std::size_t i = 0; i < sides.size(); ++i) {
       const std::string& method = sides[i].probe.method;
       rows.push_back({i % 2 == 0 ? PerformanceKind::EffectOn : PerformanceKind::EffectOff, scene,
-                      method, 1, o.width, o.height, t[i].steps, t[i].count,
+                      method, 1, o.settings.width, o.settings.height, t[i].steps, t[i].count,
                       method == "pt" ? "camera_paths" : "light_paths", t[i].wallSeconds,
                       t[i].cpuSeconds, 0, 0, effectName(c.effect)});
     }

@@ -6,7 +6,7 @@
 
 #include "bench/performance_report.h"
 #include "bench/performance_results.h"
-#include "sampling/path_depth.h"
+#include "integrator/photon_integrator.h"
 #include "scene/environment.h"
 
 namespace quartet {
@@ -15,11 +15,13 @@ struct PerformanceOptions {
   EnvironmentSettings environment;            // lights the timed scenes (not the memory runs)
   std::vector<std::filesystem::path> scenes;  // rays and paths per second for each
   std::vector<std::string> methods;           // the bench's; pt is added when missing
-  int width = 128, height = 128;              // the bench's size, for the timed measurements
-  int maxDepth = kDefaultMaxDepth;
-  int threads = 0;  // of the memory runs, as in the bench's accuracy runs
-  uint64_t photons = 100000;
-  int seedCandidates = 100000;
+  // The bench's runs' settings (size, depth, M, seeding; its threads those of the memory runs):
+  // every measurement starts from them, each setting its own size or threads where it needs to.
+  PhotonSettings settings = [] {
+    PhotonSettings s;
+    s.width = s.height = 128;
+    return s;
+  }();
   double budgetSeconds = 60.0;                   // the whole section (see measurePerformance)
   std::vector<int> memorySizes{256, 512, 1024};  // square images, on the first scene
   // The 4K memory-budget run: fourchain at 3840×2160 on the first scene, its peak against 3 GB.

@@ -19,6 +19,7 @@
 #include "integrator/render_memory.h"
 #include "io/output_set.h"
 #include "progress.h"
+#include "render_options.h"
 #include "scene/camera_select.h"
 #include "scene/embree_bvh.h"
 #include "scene/environment_json.h"
@@ -39,27 +40,7 @@ double secondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-struct Options {
-  // The render's settings (session/setting_table.h): quartet-render starts from the path tracer
-  // at 512², and its budget is exactly one of --spp, --iterations and --time (below).
-  SessionSettings settings = [] {
-    SessionSettings s;
-    s.method = "pt";
-    s.photon.width = 512;
-    s.photon.height = 512;
-    return s;
-  }();
-  std::string scene;
-  int spp = 0;
-  int iterations = 0;
-  double time = 0.0;
-  std::string out;
-  float exposure = 0.f;
-  std::string tonemap = "clamp";
-  bool overwrite = false;
-  bool quiet = false;
-  EnvironmentOptions environment;
-};
+using Options = RenderOptions;
 
 int fail(const std::string& message) {
   return quartet::failWith("quartet-render", message);
@@ -70,11 +51,14 @@ RenderFootprint footprintOf(const Options& o) {
   return {s.pathTracer(), s.photon.width, s.photon.height, s.photon.threads, false};
 }
 
-// Settings no render can honour, checked before any work is done: the budget here, every setting
-// by validateSessionSettings, as the viewer checks them.
+// Settings no render can honour, checked before any work is done: quartet-render's own by their
+// table's ranges and the budget's one rule, every setting by validateSessionSettings, as the viewer
+// checks them.
 std::string checkSettings(Options& o) {
   SessionSettings& s = o.settings;
   const bool pt = s.pathTracer();
+  if (std::string problem = checkSettingRanges(renderOptionTable(), o); !problem.empty())
+    return problem;
   const int budgets = (o.spp > 0) + (o.iterations > 0) + (o.time > 0.0);
   if (budgets != 1)
     return pt ? "give exactly one budget: --spp N or --time S"
@@ -82,13 +66,8 @@ std::string checkSettings(Options& o) {
   if (pt && o.iterations > 0)
     return "--iterations is for photon methods; the path tracer takes --spp";
   if (!pt && o.spp > 0) return "--spp is for the path tracer; photon methods take --iterations";
-  if (o.spp < 0 || o.iterations < 0 || o.time < 0.0 || !std::isfinite(o.time))
-    return "budgets must be positive";
   s.budgetIterations = static_cast<uint64_t>(pt ? o.spp : o.iterations);
   s.budgetSeconds = o.time;
-  if (!std::isfinite(o.exposure) || std::fabs(o.exposure) > 64.f)
-    return "--exposure must be a finite number of stops in -64..64";
-  if (!parseToneCurve(o.tonemap)) return "unknown --tonemap '" + o.tonemap + "' (clamp, aces)";
   s.scenePath = o.scene;
   s.environment = o.environment.settings();
   // Includes the memory check, refused here, before the scene loads, rather than by the OOM
@@ -133,17 +112,10 @@ int main(int argc, char** argv) {
       "PREFIX.png (tone-mapped sRGB) and PREFIX.json (scene, effects, settings, timings, "
       "statistics)."};
   app.add_option("scene", o.scene, "glTF 2.0 scene (.gltf or .glb)")->required();
-  app.add_option("--spp", o.spp, "budget: samples per pixel (pt)");
-  app.add_option("--iterations", o.iterations, "budget: iterations (photon methods)");
-  app.add_option("--time", o.time, "budget: seconds of rendering");
-  // The session's budgets are the viewer's pause points; quartet-render's are the trio above.
-  addSettingOptions(app, o.settings, [](const SettingSpec& spec) {
-    return spec.key != "budgetIterations" && spec.key != "budgetSeconds";
-  });
+  addSettingOptions(app, renderOptionTable(), o);
+  addSettingOptions(app, o.settings, renderOffersSetting);
   app.add_option("--out", o.out, "output prefix: writes PREFIX.exr, PREFIX.png, PREFIX.json")
       ->required();
-  app.add_option("--exposure", o.exposure, "PNG exposure in stops")->capture_default_str();
-  app.add_option("--tonemap", o.tonemap, "PNG tone curve: clamp or aces")->capture_default_str();
   app.add_flag("--overwrite", o.overwrite, "replace existing output files (default: refuse)");
   app.add_flag("--quiet", o.quiet, "no progress output");
   addEnvironmentOptions(app, o.environment);
@@ -191,13 +163,10 @@ int main(int argc, char** argv) {
     j["ignoredExtensions"] = scene.effects.ignoredExtensions;
     j["warnings"] = warnings;
     j["settings"] = settingsJson(o.settings);
-    j["settings"].update({{"spp", o.spp},
-                          {"iterations", o.iterations},
-                          {"time", o.time},
-                          {"exposure", o.exposure},
-                          {"tonemap", o.tonemap}});
+    j["settings"].update(settingsJsonOf(renderOptionTable(), o));
     j["timings"] = {
         {"loadSeconds", loadSeconds}, {"bvhSeconds", bvhSeconds}, {"renderSeconds", renderSeconds}};
+    for (const LoadPhaseTime& p : scene.loadPhases) j["timings"]["loadPhases"][p.name] = p.seconds;
     // The process's peak resident set so far (ru_maxrss, KiB on Linux): scene, BVH and render
     // state, before the image encoders run. quartet-bench runs one short render per size to chart
     // memory against resolution, since a process's peak never falls.

@@ -45,12 +45,6 @@ int main(int argc, char** argv) {
   app.add_option("--exposure", display.exposureStops, "display exposure in stops")
       ->capture_default_str();
   app.add_option("--tonemap", tonemap, "clamp or aces")->capture_default_str();
-  app.add_option("--snapshot-dir", s.snapshotFolder, "folder for Ctrl+S snapshots and autosaves")
-      ->capture_default_str();
-  app.add_option("--autosave-seconds", s.autosaveSeconds,
-                 "autosave every S seconds of rendering (0 = off)");
-  app.add_option("--autosave-iterations", s.autosaveIterations,
-                 "autosave every N iterations (0 = off)");
   app.add_option("--reference", viewer.reference,
                  "reference EXR for the Convergence panel and difference views");
   app.add_option("--window-width", viewer.windowWidth, "window width")->capture_default_str();

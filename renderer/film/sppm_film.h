@@ -58,15 +58,16 @@ class SppmFilm {
 
   // One iteration's update. phiHat[j]: flux per emitted light path deposited at pixel j's point
   // (Σ_c b_c/N_c Φ_{c,j}; one iteration's, so float, added to the double τ); photons[j]: M_j,
-  // distinct light paths that deposited there; nRef = M; direct[j]: this iteration's direct and
-  // emitted radiance. perChain (optional, one span per chain, summing to phiHat) keeps each chain's
-  // share of τ under the same radius schedule, for the viewer's per-chain contribution view.
-  void update(std::span<const vec3> phiHat, std::span<const uint32_t> photons, double nRef,
-              double alpha, std::span<const vec3> direct,
+  // distinct light paths that deposited there; photonsPerIteration: M, the light paths the
+  // iteration traced (added to N_e); direct[j]: this iteration's direct and emitted radiance.
+  // perChain (optional, one span per chain, summing to phiHat) keeps each chain's share of τ under
+  // the same radius schedule, for the viewer's per-chain contribution view.
+  void update(std::span<const vec3> phiHat, std::span<const uint32_t> photons,
+              double photonsPerIteration, double alpha, std::span<const vec3> direct,
               std::span<const std::vector<dvec3>> perChain = {}) {
     beginUpdate(perChain.size());
-    updatePixels(0, pixels_.size(), phiHat, photons, nRef, alpha, direct, perChain);
-    finishUpdate(nRef);
+    updatePixels(0, pixels_.size(), phiHat, photons, photonsPerIteration, alpha, direct, perChain);
+    finishUpdate(photonsPerIteration);
   }
 
   // The same update in parts, so a caller can split the image over threads: beginUpdate once,
@@ -77,7 +78,7 @@ class SppmFilm {
       chainTau_.assign(chains, std::vector<dvec3>(pixels_.size(), dvec3(0.0)));
   }
   void updatePixels(size_t begin, size_t end, std::span<const vec3> phiHat,
-                    std::span<const uint32_t> photons, double nRef, double alpha,
+                    std::span<const uint32_t> photons, double photonsPerIteration, double alpha,
                     std::span<const vec3> direct, std::span<const std::vector<dvec3>> perChain) {
     for (size_t j = begin; j < end; ++j) {
       SppmPixel& p = pixels_[j];
@@ -85,28 +86,29 @@ class SppmFilm {
       if (m > 0.0) {
         const double shrink = shrinkOf(p, m, alpha);
         for (size_t c = 0; c < perChain.size(); ++c)
-          chainTau_[c][j] = (chainTau_[c][j] + nRef * perChain[c][j]) * shrink;
+          chainTau_[c][j] = (chainTau_[c][j] + photonsPerIteration * perChain[c][j]) * shrink;
       }
-      p = updated(p, dvec3(phiHat[j]), m, nRef, alpha, direct[j]);
+      p = updated(p, dvec3(phiHat[j]), m, photonsPerIteration, alpha, direct[j]);
     }
   }
-  void finishUpdate(double nRef) {
-    emitted_ += nRef;
+  void finishUpdate(double photonsPerIteration) {
+    emitted_ += photonsPerIteration;
     ++iterations_;
   }
 
-  // radiance() as it would be after update(phiHat, photons, nRef, alpha, direct), the film left
-  // as it is: the viewer's running estimate of an iteration in flight (photons may be
+  // radiance() as it would be after update(phiHat, photons, photonsPerIteration, alpha, direct),
+  // the film left as it is: the viewer's running estimate of an iteration in flight (photons may be
   // fractional, extrapolated to the whole pass).
   std::vector<float> tentativeRadiance(std::span<const dvec3> phiHat,
-                                       std::span<const double> photons, double nRef, double alpha,
-                                       std::span<const vec3> direct) const {
+                                       std::span<const double> photons, double photonsPerIteration,
+                                       double alpha, std::span<const vec3> direct) const {
     std::vector<float> out(pixels_.size() * 3, 0.f);
-    const double emitted = emitted_ + nRef;
+    const double emitted = emitted_ + photonsPerIteration;
     const uint64_t iterations = iterations_ + 1;
     for (size_t j = 0; j < pixels_.size(); ++j) {
-      const dvec3 l = radianceOf(updated(pixels_[j], phiHat[j], photons[j], nRef, alpha, direct[j]),
-                                 emitted, iterations);
+      const dvec3 l = radianceOf(
+          updated(pixels_[j], phiHat[j], photons[j], photonsPerIteration, alpha, direct[j]),
+          emitted, iterations);
       for (int c = 0; c < 3; ++c) out[3 * j + c] = static_cast<float>(l[c]);
     }
     return out;
@@ -160,12 +162,12 @@ class SppmFilm {
     return (p.n + alpha * m) / (p.n + m);
   }
   // One pixel after an iteration's update (method.md §2.7).
-  static SppmPixel updated(SppmPixel p, dvec3 phiHat, double m, double nRef, double alpha,
-                           vec3 direct) {
+  static SppmPixel updated(SppmPixel p, dvec3 phiHat, double m, double photonsPerIteration,
+                           double alpha, vec3 direct) {
     p.directSum += dvec3(direct);
     if (!(m > 0.0)) return p;
     const double shrink = shrinkOf(p, m, alpha);
-    p.tau = (p.tau + nRef * phiHat) * shrink;
+    p.tau = (p.tau + photonsPerIteration * phiHat) * shrink;
     p.radius *= std::sqrt(shrink);
     p.n += alpha * m;
     return p;

@@ -113,17 +113,17 @@ std::vector<float> probeImage(const MeasurementPoints& points, const PhotonAccum
   return image;
 }
 
-// Expected photons per iteration of M = iterationPaths paths at s0 = 1 (radius = footprint), per
-// valid point: the count scales with the disc's area and with M. k(s0) = s0² k(1) =
+// Expected photons per iteration of M = photonsPerIteration paths at s0 = 1 (radius = footprint),
+// per valid point: the count scales with the disc's area and with M. k(s0) = s0² k(1) =
 // photonsPerPoint at the median point gives s0; no photon there gives the largest scale. The
 // probe's clearance reached kProbeScale ≥ s0 footprints, so it caps the final discs too.
 InitialRadiusProbe chooseScale(const MeasurementPoints& points, const PhotonAccumulators& sums,
                                const OverwriteVector<float>& radius,
                                const OverwriteVector<float>& clearance, uint64_t paths,
-                               uint64_t iterationPaths, double photonsPerPoint,
+                               uint64_t photonsPerIteration, double photonsPerPoint,
                                tbb::task_arena& arena) {
   const size_t pixels = points.size();
-  const double perIteration = double(iterationPaths) / double(std::max<uint64_t>(paths, 1));
+  const double perIteration = double(photonsPerIteration) / double(std::max<uint64_t>(paths, 1));
   std::vector<double> perPoint;
   perPoint.reserve(pixels);
   for (size_t j = 0; j < pixels; ++j) {
@@ -154,7 +154,7 @@ InitialRadiusProbe chooseScale(const MeasurementPoints& points, const PhotonAccu
 }  // namespace
 
 InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
-                                      MeasurementPoints* pointsOut, uint64_t iterationPaths,
+                                      MeasurementPoints* pointsOut, uint64_t photonsPerIteration,
                                       int minDepth, int maxDepth, double photonsPerPoint,
                                       uint64_t seed, tbb::task_arena& arena,
                                       const ProbePieces* pieces, const ProbeBuffers* buffers) {
@@ -162,7 +162,7 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
   MeasurementPoints& points = *pointsOut;
   const size_t pixels = points.size();
   // At most kMaxProbePaths traced; the counts are scaled to an iteration's M paths.
-  const uint64_t paths = std::min(iterationPaths, kMaxProbePaths);
+  const uint64_t paths = std::min(photonsPerIteration, kMaxProbePaths);
   const OverwriteVector<float> clearance = tangentClearance(bvh, points, kProbeScale, arena);
   HashGrid ownGrid;
   HashGrid& grid = buffers && buffers->grid ? *buffers->grid : ownGrid;
@@ -256,8 +256,8 @@ InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
 
   // The probe's discs are larger than the iteration's: its logs' capacity is not kept.
   for (PhotonEvaluator* e : evaluators) e->log().release();
-  InitialRadiusProbe out =
-      chooseScale(points, sums, radius, clearance, paths, iterationPaths, photonsPerPoint, arena);
+  InitialRadiusProbe out = chooseScale(points, sums, radius, clearance, paths, photonsPerIteration,
+                                       photonsPerPoint, arena);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

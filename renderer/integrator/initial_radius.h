@@ -91,10 +91,12 @@ float cappedRadius(float footprint, float scale, float clearance);
 
 // The points must carry their footprints (CameraPassSettings::footprints); their keys' radii
 // are left at the probe's discs (the caller sets the iteration's own before its grid).
+// photonsPerIteration: the iteration's M, to which the probe's counts are scaled.
 InitialRadiusProbe probeInitialRadius(const Scene& scene, const EmbreeBvh& bvh,
-                                      MeasurementPoints* points, uint64_t paths, int minDepth,
-                                      int maxDepth, double photonsPerPoint, uint64_t seed,
-                                      tbb::task_arena& arena, const ProbePieces* pieces = nullptr,
+                                      MeasurementPoints* points, uint64_t photonsPerIteration,
+                                      int minDepth, int maxDepth, double photonsPerPoint,
+                                      uint64_t seed, tbb::task_arena& arena,
+                                      const ProbePieces* pieces = nullptr,
                                       const ProbeBuffers* buffers = nullptr);
 
 }  // namespace quartet

@@ -52,7 +52,8 @@ constexpr double kMaxRetainedEntriesPerBinPerThread = 4.0 * kLogEntriesPerThread
 
 std::string validatePhotonSettings(const PhotonSettings& s) {
   if (s.width < 1 || s.height < 1) return "image size must be positive";
-  if (s.photonsPerIteration < 1) return "photons per iteration (M) must be at least 1";
+  if (s.photonsPerIteration < 1)
+    return "light paths per iteration M (--photons) must be at least 1";
   if (!(s.alpha > 0.0 && s.alpha < 1.0)) return "alpha must be in (0, 1)";
   if (!(s.radiusScale >= 0.f) || !std::isfinite(s.radiusScale))
     return "radius scale must be a positive number (or 0: chosen automatically)";
@@ -80,7 +81,8 @@ PhotonIntegrator::Impl::Impl(int threads)
     : arena(threads > 0 ? threads : tbb::task_arena::automatic), chunkPaths(kFirstChunkPaths) {}
 
 bool PhotonIntegrator::Impl::runLightPass(
-    uint64_t total, Progress& progress, const std::function<IterationProgress(double)>& estimate) {
+    uint64_t photonsPerIteration, Progress& progress,
+    const std::function<IterationProgress(double)>& estimate) {
   const int unitCount = static_cast<int>(units.size());
   auto unitBudget = [&](int u, uint64_t paths) {
     return paths / unitCount + (static_cast<uint64_t>(u) < paths % unitCount ? 1 : 0);
@@ -98,7 +100,7 @@ bool PhotonIntegrator::Impl::runLightPass(
   const int threads = arena.max_concurrency();
   const auto maxRetainedPerBin =
       static_cast<size_t>(kMaxRetainedEntriesPerBinPerThread * threads / unitCount);
-  uint64_t done = 0, chunkEnd = std::min(total, chunkPaths);
+  uint64_t done = 0, chunkEnd = std::min(photonsPerIteration, chunkPaths);
   double pathsPerSecond = lastPathsPerSecond;
   while (true) {
     uint64_t target = chunkEnd;
@@ -132,9 +134,9 @@ bool PhotonIntegrator::Impl::runLightPass(
       chunkRaysBefore = rays;
       mergeLogs();
       for (const auto& k : units) k->evaluator.log().trim(maxRetainedPerBin);
-      if (done >= total) break;
-      chunkEnd = std::min(total, done + chunkPaths);
-      if (progress.due()) progress.show(estimate(double(done) / double(total)));
+      if (done >= photonsPerIteration) break;
+      chunkEnd = std::min(photonsPerIteration, done + chunkPaths);
+      if (progress.due()) progress.show(estimate(double(done) / double(photonsPerIteration)));
     }
   }
   if (inPieces && pathsPerSecond > 0.0) lastPathsPerSecond = pathsPerSecond;

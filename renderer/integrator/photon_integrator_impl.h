@@ -124,12 +124,13 @@ struct PhotonIntegrator::Impl {
   }
 
   // Step 5's rounds (after beginPass): every unit's replica set advances to its share of
-  // cumulative path budgets. Chunks (kLogEntriesPerThread) end in a merge of the logs, after
-  // which a due preview shows estimate(fraction of the pass); when someone watches or may
-  // cancel, a chunk is cut further into pieces of about the progress period at the last piece's
-  // rate (a piece's end only polls the cancel flag: merging there would make the order of the
-  // sums depend on timing). Between pieces the threads are idle. False when cancelled.
-  bool runLightPass(uint64_t total, Progress& progress,
+  // cumulative path budgets, photonsPerIteration (M) paths in all. Chunks (kLogEntriesPerThread)
+  // end in a merge of the logs, after which a due preview shows estimate(fraction of the pass);
+  // when someone watches or may cancel, a chunk is cut further into pieces of about the progress
+  // period at the last piece's rate (a piece's end only polls the cancel flag: merging there would
+  // make the order of the sums depend on timing). Between pieces the threads are idle. False when
+  // cancelled.
+  bool runLightPass(uint64_t photonsPerIteration, Progress& progress,
                     const std::function<IterationProgress(double)>& estimate);
 };
 

@@ -11,6 +11,7 @@
 #include "integrator/for_each_stream.h"
 #include "integrator/photon_integrator.h"
 #include "integrator/photon_integrator_impl.h"
+#include "integrator/shared_settings.h"
 #include "metrics/cost_profile.h"
 
 namespace quartet {
@@ -73,10 +74,7 @@ Sums reducePixels(tbb::task_arena& arena, size_t pixels, Body&& body) {
 // takes longer than a refresh.
 bool PhotonIntegrator::traceMeasurementPoints(int directSamples, Progress& progress) {
   CameraPassSettings cs;
-  cs.width = settings_.width;
-  cs.height = settings_.height;
-  cs.seed = settings_.seed;
-  cs.maxDepth = settings_.maxDepth;
+  copyImageSettings(settings_, cs);
   cs.directLight = settings_.direct;
   cs.directSamples = directSamples;
   cs.footprints = !film_.radiiInitialized();

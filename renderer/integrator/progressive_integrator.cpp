@@ -5,6 +5,7 @@
 #include "integrator/path_tracer.h"
 #include "integrator/photon_integrator.h"
 #include "integrator/render_methods.h"
+#include "integrator/shared_settings.h"
 
 namespace quartet {
 namespace {
@@ -13,10 +14,7 @@ namespace {
 // PhotonSettings); the rest of PathTracerSettings keeps its defaults.
 PathTracerSettings pathTracerSettingsOf(const PhotonSettings& s) {
   PathTracerSettings pt;
-  pt.width = s.width;
-  pt.height = s.height;
-  pt.maxDepth = s.maxDepth;
-  pt.seed = s.seed;
+  copyImageSettings(s, pt);
   pt.threads = s.threads;
   return pt;
 }

@@ -77,8 +77,6 @@ std::string validateSessionSettings(const SessionSettings& s) {
           checkRenderMemory({s.pathTracer(), p.width, p.height, p.threads, true}, s.method);
       !problem.empty())
     return problem;
-  if (!(s.autosaveSeconds >= 0.0) || !std::isfinite(s.autosaveSeconds))
-    return "the autosave period must be >= 0";
   if (!s.pathTracer()) {
     if (!(p.minMutation <= p.maxMutation))
       return "mutation min (--mutation-min) must not exceed mutation max (--mutation-max)";

@@ -1,9 +1,7 @@
 #include "session/setting_table.h"
 
 #include <array>
-#include <cmath>
 #include <cstdio>
-#include <type_traits>
 
 #include "integrator/render_methods.h"
 #include "sampling/path_depth.h"
@@ -12,8 +10,7 @@
 namespace quartet {
 namespace {
 
-// An upper bound that finite values pass and infinity does not.
-constexpr double kUnbounded = 1e30;
+constexpr double kUnbounded = kSettingUnbounded;
 
 constexpr std::array<std::string_view, std::size(kRenderMethods)> methodWords() {
   std::array<std::string_view, std::size(kRenderMethods)> w{};
@@ -183,22 +180,25 @@ const SettingSpec kSettings[] = {
      .tier = EditTier::Estimator, .scope = SettingScope::Photon, .min = 1, .max = 1e9,
      .field = [](SessionSettings& s) -> SettingField { return &s.photon.seedCandidates; },
      .dragSpeed = 100.f},
+
+    // The viewer alone: its snapshots and autosaves (the Snapshot panel edits them).
+    {.key = "snapshotFolder", .flag = "--snapshot-dir", .label = "snapshot folder",
+     .help = "folder for Ctrl+S snapshots and autosaves",
+     .tier = EditTier::Display, .scope = SettingScope::Viewer,
+     .field = [](SessionSettings& s) -> SettingField { return &s.snapshotFolder; },
+     .settingsRow = false},
+    {.key = "autosaveSeconds", .flag = "--autosave-seconds", .label = "autosave every seconds",
+     .help = "autosave every S seconds of rendering (0 = off)",
+     .tier = EditTier::Display, .scope = SettingScope::Viewer, .min = 0, .max = kUnbounded,
+     .field = [](SessionSettings& s) -> SettingField { return &s.autosaveSeconds; },
+     .zeroMeans = "off", .settingsRow = false},
+    {.key = "autosaveIterations", .flag = "--autosave-iterations",
+     .label = "autosave every iterations", .help = "autosave every N iterations (0 = off)",
+     .tier = EditTier::Display, .scope = SettingScope::Viewer, .min = 0, .max = kUnbounded,
+     .field = [](SessionSettings& s) -> SettingField { return &s.autosaveIterations; },
+     .zeroMeans = "off", .settingsRow = false},
 };
 // clang-format on
-
-template <class T>
-double asDouble(T v) {
-  if constexpr (std::is_same_v<T, bool>)
-    return v ? 1.0 : 0.0;
-  else
-    return static_cast<double>(v);
-}
-
-std::string numberText(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
 
 }  // namespace
 
@@ -212,75 +212,65 @@ const SettingSpec* findSetting(std::string_view key) {
   return nullptr;
 }
 
-nlohmann::json settingValue(const SettingSpec& spec, const SessionSettings& s) {
-  if (!spec.field) return spec.word.get(s);
-  // Read-only use of the accessor, which hands out pointers into a mutable SessionSettings.
-  const SettingField f = spec.field(const_cast<SessionSettings&>(s));
-  return std::visit([](auto* p) { return nlohmann::json(*p); }, f);
+std::string settingNumberText(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
 }
 
-std::string settingText(const SettingSpec& spec, const SessionSettings& s) {
-  const nlohmann::json v = settingValue(spec, s);
+std::string settingWordList(std::span<const std::string_view> words) {
+  std::string list;
+  for (std::string_view w : words) {
+    if (!list.empty()) list += ", ";
+    list += w;
+  }
+  return list;
+}
+
+std::string settingJsonText(const nlohmann::json& v) {
+  if (v.is_array()) {
+    std::string list;
+    for (const nlohmann::json& entry : v) {
+      if (!list.empty()) list += ',';
+      list += settingJsonText(entry);
+    }
+    return list;
+  }
   if (v.is_string()) return v.get<std::string>();
   if (v.is_boolean()) return v.get<bool>() ? "on" : "off";
   if (v.is_number_unsigned()) return std::to_string(v.get<uint64_t>());
   if (v.is_number_integer()) return std::to_string(v.get<int64_t>());
-  return numberText(v.get<double>());
+  return settingNumberText(v.get<double>());
 }
 
-std::string checkSettingRange(const SettingSpec& spec, const SessionSettings& s) {
-  const std::string name = std::string(spec.label) + " (" + std::string(spec.flag) + ")";
-  if (!spec.field) {
-    const std::string w = spec.word.get(s);
-    for (std::string_view allowed : spec.words)
-      if (allowed == w) return {};
-    std::string list;
-    for (std::string_view allowed : spec.words)
-      list += (list.empty() ? "" : ", ") + std::string(allowed);
-    return "unknown " + name + " '" + w + "' (" + list + ")";
-  }
-  const SettingField f = spec.field(const_cast<SessionSettings&>(s));
-  if (std::holds_alternative<std::string*>(f) || std::holds_alternative<bool*>(f)) return {};
-  const double v = std::visit(
-      [](auto* p) -> double {
-        if constexpr (std::is_same_v<decltype(p), std::string*>)
-          return 0.0;
-        else
-          return asDouble(*p);
-      },
-      f);
-  const bool aboveMin = spec.minOpen ? v > spec.min : v >= spec.min;
-  const bool belowMax = spec.maxOpen ? v < spec.max : v <= spec.max;
+std::string checkSettingNumber(const std::string& name, double v, double min, double max,
+                               bool minOpen, bool maxOpen) {
+  const bool aboveMin = minOpen ? v > min : v >= min;
+  const bool belowMax = maxOpen ? v < max : v <= max;
   if (aboveMin && belowMax) return {};
   std::string range;
-  if (spec.max >= kUnbounded)
-    range = std::string(spec.minOpen ? "> " : ">= ") + numberText(spec.min);
+  if (max >= kUnbounded)
+    range = std::string(minOpen ? "> " : ">= ") + settingNumberText(min);
   else
-    range = std::string("in ") + (spec.minOpen ? "(" : "[") + numberText(spec.min) + ", " +
-            numberText(spec.max) + (spec.maxOpen ? ")" : "]");
-  return name + " must be " + range + ", not " + numberText(v);
-}
-
-void copySetting(const SettingSpec& spec, const SessionSettings& from, SessionSettings& to) {
-  if (!spec.field) {
-    spec.word.set(to, spec.word.get(from));
-    return;
-  }
-  const SettingField src = spec.field(const_cast<SessionSettings&>(from));
-  const SettingField dst = spec.field(to);
-  std::visit(
-      [&](auto* s) {
-        using P = decltype(s);
-        *std::get<P>(dst) = *s;
-      },
-      src);
+    range = std::string("in ") + (minOpen ? "(" : "[") + settingNumberText(min) + ", " +
+            settingNumberText(max) + (maxOpen ? ")" : "]");
+  return name + " must be " + range + ", not " + settingNumberText(v);
 }
 
 nlohmann::json settingsJson(const SessionSettings& s) {
   nlohmann::json j = nlohmann::json::object();
   for (const SettingSpec& spec : kSettings)
-    if (spec.scope == SettingScope::Every || !s.pathTracer()) j[spec.key] = settingValue(spec, s);
+    if (spec.scope == SettingScope::Every ||
+        (spec.scope == SettingScope::Photon && !s.pathTracer()))
+      j[spec.key] = settingValue(spec, s);
   j["environment"] = environmentJson(s.environment);
+  return j;
+}
+
+nlohmann::json viewerSettingsJson(const SessionSettings& s) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const SettingSpec& spec : kSettings)
+    if (spec.scope == SettingScope::Viewer) j[spec.key] = settingValue(spec, s);
   return j;
 }
 

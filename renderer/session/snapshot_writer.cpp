@@ -89,6 +89,7 @@ void SnapshotWriter::write(const SnapshotRequest& r) {
                    {"display", displayJson(r.display)},
                    {"paused", r.paused},
                    {"reference", s.referencePath}};
+    j["viewer"].update(viewerSettingsJson(s.settings));
     j["timings"] = {{"renderSeconds", s.elapsedSeconds}};
     const OutputSet out = writeOutputs(prefix, frame->image, j, r.display.exposureStops,
                                        Overwrite::No, r.display.curve);

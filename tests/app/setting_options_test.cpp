@@ -1,7 +1,11 @@
 #include "setting_options.h"
 
+#include "bench/bench_options.h"
+#include "render/render_options.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <string>
@@ -11,10 +15,11 @@ namespace quartet {
 namespace {
 
 // A command-line value for a setting, inside its range and different from its default.
-std::vector<std::string> argumentsFor(const SettingSpec& spec, const SessionSettings& s) {
+template <class S>
+std::vector<std::string> argumentsFor(const SettingSpecOf<S>& spec, const S& s) {
   const std::string flag(spec.flag);
   if (!spec.field) return {flag, std::string(spec.words.back())};
-  SessionSettings copy = s;
+  S copy = s;
   return std::visit(
       [&](auto* p) -> std::vector<std::string> {
         using T = std::remove_pointer_t<decltype(p)>;
@@ -22,6 +27,13 @@ std::vector<std::string> argumentsFor(const SettingSpec& spec, const SessionSett
           return {*p && !spec.offFlag.empty() ? std::string(spec.offFlag) : flag};
         } else if constexpr (std::is_same_v<T, std::string>) {
           return {flag, "changed"};
+        } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+          // Two entries, as the list is written: comma-separated.
+          const std::string w = spec.words.empty() ? "changed" : std::string(spec.words.back());
+          return {flag, w + "," + w};
+        } else if constexpr (std::is_same_v<T, std::vector<int>>) {
+          const std::string v = std::to_string(static_cast<int>(spec.min) + 1);
+          return {flag, v + "," + v};
         } else {
           // Halfway between the lower end and the default, or just above the lower end.
           const double lo = spec.min, v = static_cast<double>(*p);
@@ -36,25 +48,67 @@ std::vector<std::string> argumentsFor(const SettingSpec& spec, const SessionSett
       spec.field(copy));
 }
 
-// Every setting of the table is an option of addSettingOptions; parsing its flag changes that
-// setting, and that setting alone, in the settings the options are bound to.
-TEST(SettingOptions, EverySettingParsesIntoItsField) {
-  for (const SettingSpec& spec : settingTable()) {
-    SessionSettings s;
+// Every setting of a table is an option of addSettingOptions; parsing its flag changes that
+// setting, and that setting alone, in the settings the options are bound to, to a value the
+// table's ranges accept.
+template <class S>
+void expectEverySettingParsesIntoItsField(std::span<const SettingSpecOf<S>> table, const S& start) {
+  for (const SettingSpecOf<S>& spec : table) {
+    S s = start;
     CLI::App app;
-    addSettingOptions(app, s);
-    const SessionSettings before = s;
+    addSettingOptions(app, table, s);
+    const S before = s;
     std::vector<std::string> args = argumentsFor(spec, before);
     std::vector<const char*> argv{"test"};
     for (const std::string& a : args) argv.push_back(a.c_str());
     ASSERT_NO_THROW(app.parse(static_cast<int>(argv.size()), argv.data())) << spec.key;
     EXPECT_NE(settingValue(spec, s), settingValue(spec, before)) << spec.key << " " << args[0];
-    for (const SettingSpec& other : settingTable()) {
+    EXPECT_EQ(checkSettingRange(spec, s), "") << spec.key;
+    for (const SettingSpecOf<S>& other : table) {
       if (&other == &spec) continue;
       EXPECT_EQ(settingValue(other, s), settingValue(other, before))
           << args[0] << " changed " << other.key;
     }
   }
+}
+
+TEST(SettingOptions, EverySettingParsesIntoItsField) {
+  expectEverySettingParsesIntoItsField(settingTable(), SessionSettings{});
+}
+
+TEST(SettingOptions, EveryRenderOptionParsesIntoItsField) {
+  expectEverySettingParsesIntoItsField(renderOptionTable(), RenderOptions{});
+}
+
+TEST(SettingOptions, EveryBenchOptionParsesIntoItsField) {
+  expectEverySettingParsesIntoItsField(benchOptionTable(), BenchOptions{});
+}
+
+// A word outside a list setting's words is refused while parsing, as a single word is.
+TEST(SettingOptions, AnUnknownMethodInAListIsRefusedByTheParser) {
+  BenchOptions o;
+  CLI::App app;
+  addSettingOptions(app, benchOptionTable(), o);
+  const std::array<const char*, 3> argv{"test", "--methods", "sppm,mlt"};
+  EXPECT_THROW(app.parse(3, argv.data()), CLI::ValidationError);
+}
+
+// OUT/results.json records every setting the bench's runs read: the bench's own table and the
+// session's table (its method and budget aside, which the bench's --methods and --time give).
+TEST(SettingOptions, TheBenchRecordsEverySetting) {
+  BenchOptions o;
+  o.settings.photon.photonsPerIteration = 1234;
+  const nlohmann::json j = benchSettingsJson(o);
+  for (const SettingSpecOf<BenchOptions>& spec : benchOptionTable())
+    EXPECT_EQ(j["bench"][std::string(spec.key)], settingValue(spec, o)) << spec.key;
+  for (const SettingSpec& spec : settingTable()) {
+    if (spec.scope == SettingScope::Viewer || spec.key == "method" ||
+        spec.key == "budgetIterations" || spec.key == "budgetSeconds")
+      continue;
+    EXPECT_EQ(j["settings"][std::string(spec.key)], settingValue(spec, o.settings)) << spec.key;
+  }
+  EXPECT_EQ(j["settings"]["photonsPerIteration"], 1234);
+  EXPECT_TRUE(j["settings"].contains("environment"));
 }
 
 TEST(SettingOptions, AnUnknownWordIsRefusedByTheParser) {
@@ -76,22 +130,42 @@ std::string helpOf(const std::string& executable) {
   return out;
 }
 
-// The executables that render declare their settings through the table: each flag is in their
-// --help (quartet-render's budget is its own --spp / --iterations / --time trio).
+// "  --flag " or "  --flag,": not a longer flag that starts with it (--photons-per-point).
+bool offers(const std::string& help, std::string_view flag) {
+  const std::string f = "  " + std::string(flag);
+  return help.find(f + " ") != std::string::npos || help.find(f + ",") != std::string::npos;
+}
+
+// The executables declare their settings through the tables: each flag is in their --help. The
+// viewer offers every session setting; quartet-render those it renders with (its budget is its
+// own table's) and none of the viewer's; quartet-bench the settings its runs share and its own.
 TEST(SettingOptions, TheExecutablesOfferEverySetting) {
-  const std::string viewer = helpOf("quartet"), render = helpOf("quartet-render");
+  const std::string viewer = helpOf("quartet"), render = helpOf("quartet-render"),
+                    bench = helpOf("quartet-bench");
   ASSERT_NE(viewer.find("Usage"), std::string::npos) << viewer;
   ASSERT_NE(render.find("Usage"), std::string::npos) << render;
-  // "  --flag " or "  --flag,": not a longer flag that starts with it (--photons-per-point).
-  auto offers = [](const std::string& help, std::string_view flag) {
-    const std::string f = "  " + std::string(flag);
-    return help.find(f + " ") != std::string::npos || help.find(f + ",") != std::string::npos;
-  };
+  ASSERT_NE(bench.find("Usage"), std::string::npos) << bench;
   for (const SettingSpec& spec : settingTable()) {
     EXPECT_TRUE(offers(viewer, spec.flag)) << "quartet " << spec.flag;
-    if (spec.key == "budgetIterations" || spec.key == "budgetSeconds") continue;
-    EXPECT_TRUE(offers(render, spec.flag)) << "quartet-render " << spec.flag;
+    if (spec.scope == SettingScope::Viewer) {
+      EXPECT_FALSE(offers(render, spec.flag)) << "quartet-render " << spec.flag;
+    }
+    if (renderOffersSetting(spec)) {
+      EXPECT_TRUE(offers(render, spec.flag)) << "quartet-render " << spec.flag;
+    }
+    // The bench's --time is its own (seconds per run), not the session's budget.
+    const bool benchOwnFlag =
+        std::any_of(benchOptionTable().begin(), benchOptionTable().end(),
+                    [&](const SettingSpecOf<BenchOptions>& own) { return own.flag == spec.flag; });
+    if (!benchOwnFlag) {
+      EXPECT_EQ(offers(bench, spec.flag), benchOffersSetting(spec))
+          << "quartet-bench " << spec.flag;
+    }
   }
+  for (const SettingSpecOf<RenderOptions>& spec : renderOptionTable())
+    EXPECT_TRUE(offers(render, spec.flag)) << "quartet-render " << spec.flag;
+  for (const SettingSpecOf<BenchOptions>& spec : benchOptionTable())
+    EXPECT_TRUE(offers(bench, spec.flag)) << "quartet-bench " << spec.flag;
 }
 
 }  // namespace

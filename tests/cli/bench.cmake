@@ -8,11 +8,14 @@ add_test(NAME cli.bench_reference COMMAND ${CMAKE_COMMAND}
          -DEXPECT_CODE=0 "-DFILES=${bench_out}/refs/cornell-box.exr" -P ${expect})
 set_tests_properties(cli.bench_reference PROPERTIES FIXTURES_SETUP bench_reference LABELS cli)
 
-# 2 checkpoints of one method and one seed: the header and two rows.
+# 2 checkpoints of one method and one seed: the header and two rows, and results.json recording the
+# settings of the command line (M among them).
 add_test(NAME cli.bench_run COMMAND ${CMAKE_COMMAND}
          "-DCOMMAND=${bench};--scenes;${scenes}/cornell-box.gltf;--methods;sppm;--time;1;--checkpoints;2;--seeds;1;--width;16;--height;16;--photons;2000;--references;${bench_out}/refs;--out;${bench_out}/run;--overwrite;--quiet;--no-performance"
-         -DEXPECT_CODE=0 "-DFILES=${bench_out}/run/results.csv;${bench_out}/run/report.md"
-         -DCSV=${bench_out}/run/results.csv -DCSV_LINES=3 -P ${expect})
+         -DEXPECT_CODE=0 "-DFILES=${bench_out}/run/results.csv;${bench_out}/run/results.json;${bench_out}/run/report.md"
+         -DCSV=${bench_out}/run/results.csv -DCSV_LINES=3
+         "-DFILE_TO_MATCH=${bench_out}/run/results.json" "-DFILE_MATCHES=photonsPerIteration.: 2000"
+         -P ${expect})
 set_tests_properties(cli.bench_run PROPERTIES FIXTURES_REQUIRED bench_reference LABELS cli)
 
 # The Performance section on a tiny budget: memory runs of sppm and pt (added by the bench) at two
@@ -38,9 +41,9 @@ set_tests_properties(cli.bench_reference_size PROPERTIES FIXTURES_REQUIRED bench
 quartet_cli_test(bench_bad_checkpoints 2 "first checkpoint"
                  ${bench} --scenes ${scenes}/cornell-box.gltf --time 1 --checkpoints 3 --first-checkpoint 5
                  --references ${bench_out}/refs --out ${bench_out}/bad)
-quartet_cli_test(bench_bad_memory_size 2 "--memory-sizes must be in 1..16384"
+quartet_cli_test(bench_bad_memory_size 2 "memory-run sizes .--memory-sizes. must be in .1, 16384., not 0"
                  ${bench} --scenes ${scenes}/cornell-box.gltf --memory-sizes 256,0 --out ${bench_out}/bad)
-quartet_cli_test(bench_unknown_method 2 "unknown method 'mlt'"
+quartet_cli_test(bench_unknown_method 2 "--methods: unknown value 'mlt' .pt, sppm"
                  ${bench} --scenes ${scenes}/cornell-box.gltf --methods sppm,mlt --time 1 --out ${bench_out}/bad)
 # A bad environment is refused before any run (the memory runs included), in one line.
 quartet_cli_test(bench_environment_missing 2 "nope.exr: environment map not found"

@@ -47,7 +47,7 @@ class SppmDrift : public ::testing::TestWithParam<SppmRun> {};
 TEST_P(SppmDrift, RadiusStaysPositiveAndTheEstimateDoesNotDriftOverAMillionIterations) {
   const SppmRun run = GetParam();
   constexpr int kIterations = 1000000;
-  constexpr double kNRef = 1000.0;  // M: 1e6 iterations are 1e9 emitted paths
+  constexpr double kPhotonsPerIteration = 1000.0;  // M: 1e6 iterations are 1e9 emitted paths
   constexpr double kRadiance = 3.0;
   SppmFilm film(1, 1);
   const float footprint = run.r0;
@@ -59,7 +59,7 @@ TEST_P(SppmDrift, RadiusStaysPositiveAndTheEstimateDoesNotDriftOverAMillionItera
   double previous = film.pixels()[0].radius;
   for (int i = 0; i < kIterations; ++i) {
     phi[0] = vec3(kRadiance * 3.141592653589793 * previous * previous);
-    film.update(phi, photons, kNRef, run.alpha, direct);
+    film.update(phi, photons, kPhotonsPerIteration, run.alpha, direct);
     const long double n = static_cast<long double>(i) * run.alpha;
     logShrink += std::log((n + run.alpha) / (n + 1.0L));
     const double radius = film.pixels()[0].radius;

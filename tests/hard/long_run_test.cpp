@@ -34,8 +34,8 @@ TEST(HardLongRun, FourChainStaysFiniteAndConvergesOnTheIorOneFurnace) {
   // SPPM's variance falls as i^−(2 − 1/α) (r² ∝ i^−(1/α − 1) for a steady photon count), and
   // there is no kernel bias in a constant field: from 100 to 1000 iterations the relMSE should
   // drop to 10^−0.57 ≈ 0.27 of its value. Over 8 seeds it dropped to 0.03–0.53 of it (MCMC
-  // runs of 200 paths per iteration are strongly correlated); 0.7 fails only an error that has
-  // stopped falling.
+  // runs of 200 rounds, M = 600 light paths, per iteration are strongly correlated); 0.7 fails
+  // only an error that has stopped falling.
   EXPECT_LT(e.relMse, 0.7 * error100)
       << "relMSE after 100 iterations " << error100 << ", after 1000 " << e.relMse;
   // The same 8 seeds gave image means of 1.94–2.01: next-event estimation at the box's edges is

@@ -39,8 +39,8 @@ TEST(InitialRadius, ScaleGrowsAsPhotonsPerIterationFall) {
   Fixture f;
   const InitialRadiusProbe many = f.probe(100000), few = f.probe(2000);
   EXPECT_GT(many.medianPhotons, 0.0);
-  // The median point's expected count per iteration scales with the paths per iteration: 50×
-  // fewer paths, 50× fewer photons (up to the probe's own noise: 2000 paths are few).
+  // The median point's expected count per iteration scales with M: 50× fewer light paths per
+  // iteration, 50× fewer photons (up to the probe's own noise: 2000 paths are few).
   EXPECT_GT(many.medianPhotons, 10.0 * few.medianPhotons);
   EXPECT_GE(few.scale, many.scale);
   EXPECT_GT(few.scale, kMinRadiusScale);

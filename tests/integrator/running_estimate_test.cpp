@@ -96,7 +96,8 @@ TEST_P(RunningEstimateTest, PiecesChangeNothingAndTheEstimateApproachesTheImage)
   EXPECT_LT(dLast, 0.1 * dOne);
 }
 
-// 10^8 paths per iteration: hours in one piece, so only a working cancel lets the test end.
+// M = 10^8 light paths per iteration: hours in one piece, so only a working cancel lets the test
+// end.
 TEST_P(RunningEstimateTest, CancelStopsTheProbeAndTheLightPass) {
   for (bool duringProbe : {true, false}) {
     PhotonSettings s = watchedSettings();

@@ -210,6 +210,10 @@ TEST(RenderSession, SnapshotWritesExrPngAndJsonWithStats) {
   EXPECT_TRUE(j["stats"].contains("chains"));
   EXPECT_EQ(j["settings"]["method"], "fourchain");
   EXPECT_EQ(j["viewer"]["snapshot"], "manual");
+  // The viewer-only settings (snapshots, autosave) are the snapshot's, not the render's.
+  EXPECT_EQ(j["viewer"]["snapshotFolder"], dir.string());
+  EXPECT_EQ(j["viewer"]["autosaveIterations"], 0);
+  EXPECT_FALSE(j["settings"].contains("snapshotFolder"));
   size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
   EXPECT_EQ(files, 6u);

@@ -6,7 +6,7 @@
 
 namespace quartet::test {
 
-// A tiny, fast render of the Cornell box: 24×24, 2000 light paths per iteration, one thread.
+// A tiny, fast render of the Cornell box: 24×24, M = 2000 light paths per iteration, one thread.
 inline SessionSettings tinySettings(const std::string& method = "fourchain") {
   SessionSettings s;
   s.scenePath = std::string(QUARTET_ASSETS_DIR) + "/scenes/cornell-box.gltf";

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "session/render_session.h"
 
@@ -20,11 +21,23 @@ SessionSettings photonSettings() {
   return s;
 }
 
+// Every setting's value by key: the sidecars' "settings" object and the snapshot's viewer-only
+// settings together.
+nlohmann::json everySettingJson(const SessionSettings& s) {
+  nlohmann::json j = settingsJson(s);
+  j.update(viewerSettingsJson(s));
+  return j;
+}
+
 bool numeric(const SettingSpec& spec) {
   if (!spec.field) return false;
   SessionSettings s;
-  const SettingField f = spec.field(s);
-  return !std::holds_alternative<bool*>(f) && !std::holds_alternative<std::string*>(f);
+  return std::visit(
+      [](auto* p) {
+        using T = std::remove_pointer_t<decltype(p)>;
+        return std::is_arithmetic_v<T> && !std::is_same_v<T, bool>;
+      },
+      spec.field(s));
 }
 
 // Sets a numeric setting to v through its field (rounded for integers).
@@ -32,7 +45,7 @@ void setNumber(const SettingSpec& spec, SessionSettings& s, double v) {
   std::visit(
       [&](auto* p) {
         using T = std::remove_pointer_t<decltype(p)>;
-        if constexpr (!std::is_same_v<T, std::string>) *p = static_cast<T>(v);
+        if constexpr (std::is_arithmetic_v<T>) *p = static_cast<T>(v);
       },
       spec.field(s));
 }
@@ -67,16 +80,20 @@ TEST(SettingTable, KeysFlagsAndLabelsAreUnique) {
 }
 
 // The sidecars' "settings" object (quartet-render's, the viewer's snapshots') is the table:
-// every setting of the method's scope under its key, with the value the settings hold.
+// every setting of the method's scope under its key, with the value the settings hold; the
+// viewer-only ones are in viewerSettingsJson (a snapshot's "viewer"), and only there.
 TEST(SettingTable, EverySettingIsInTheJsonOfItsScope) {
   SessionSettings s = photonSettings();
-  const nlohmann::json photon = settingsJson(s);
+  const nlohmann::json photon = settingsJson(s), viewer = viewerSettingsJson(s);
   s.method = "pt";
   const nlohmann::json pt = settingsJson(s);
   for (const SettingSpec& spec : settingTable()) {
-    ASSERT_TRUE(photon.contains(spec.key)) << spec.key;
+    const bool viewerOnly = spec.scope == SettingScope::Viewer;
+    EXPECT_EQ(photon.contains(spec.key), !viewerOnly) << spec.key;
+    EXPECT_EQ(viewer.contains(spec.key), viewerOnly) << spec.key;
     EXPECT_EQ(pt.contains(spec.key), spec.scope == SettingScope::Every) << spec.key;
   }
+  EXPECT_EQ(viewer["snapshotFolder"], s.snapshotFolder);
   EXPECT_EQ(photon["photonsPerIteration"], s.photon.photonsPerIteration);
   EXPECT_EQ(photon["exchangeInterval"], s.photon.exchangeInterval);
   EXPECT_EQ(photon["mis"], "default");
@@ -97,9 +114,9 @@ TEST(SettingTable, CopyMovesExactlyOneSetting) {
     } else {
       *std::get<std::string*>(f) = "changed";
     }
-    const nlohmann::json before = settingsJson(to);
+    const nlohmann::json before = everySettingJson(to);
     copySetting(spec, from, to);
-    const nlohmann::json after = settingsJson(to);
+    const nlohmann::json after = everySettingJson(to);
     EXPECT_EQ(after[spec.key], settingValue(spec, from)) << spec.key;
     EXPECT_NE(after[spec.key], before[spec.key]) << spec.key << ": the test changed nothing";
     for (const auto& [key, value] : before.items()) {
@@ -177,6 +194,45 @@ TEST(SettingTable, WordsAreCheckedByName) {
   SessionSettings s = photonSettings();
   s.method = "bogus";
   EXPECT_NE(validateSessionSettings(s).find("--method"), std::string::npos);
+}
+
+// An executable's own table (quartet-bench's kind: lists of numbers and of words) is checked by
+// the same machinery: every entry of a list against the range or the words, named by label and
+// flag; its JSON holds each setting by key.
+struct ListOptions {
+  std::vector<int> sizes{16, 32};
+  std::vector<std::string> methods{"sppm"};
+};
+
+TEST(SettingTable, AnExecutablesListsAreCheckedEntryByEntry) {
+  static const SettingSpecOf<ListOptions> table[] = {
+      {.key = "sizes",
+       .flag = "--sizes",
+       .label = "sizes",
+       .help = "sizes",
+       .min = 1,
+       .max = 64,
+       .field = [](ListOptions& o) -> SettingField { return &o.sizes; }},
+      {.key = "methods",
+       .flag = "--methods",
+       .label = "methods",
+       .help = "methods",
+       .field = [](ListOptions& o) -> SettingField { return &o.methods; },
+       .words = findSetting("method")->words},
+  };
+  const std::span<const SettingSpecOf<ListOptions>> spans(table);
+  ListOptions o;
+  EXPECT_EQ(checkSettingRanges(spans, o), "");
+  EXPECT_EQ(settingsJsonOf(spans, o), (nlohmann::json{{"sizes", {16, 32}}, {"methods", {"sppm"}}}));
+  EXPECT_EQ(settingText(table[0], o), "16,32");
+  o.sizes = {16, 65};
+  EXPECT_EQ(checkSettingRanges(spans, o), "sizes (--sizes) must be in [1, 64], not 65");
+  o.sizes = {0};
+  EXPECT_EQ(checkSettingRanges(spans, o), "sizes (--sizes) must be in [1, 64], not 0");
+  o.sizes = {1, 64};
+  o.methods = {"pt", "mlt"};
+  const std::string problem = checkSettingRanges(spans, o);
+  EXPECT_EQ(problem.rfind("unknown methods (--methods) 'mlt' (pt, sppm", 0), 0u) << problem;
 }
 
 }  // namespace

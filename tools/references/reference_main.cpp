@@ -35,7 +35,7 @@ using Clock = std::chrono::steady_clock;
 
 struct Options {
   // The render's settings (session/setting_table.h), from the path tracer at the bench's 128²
-  // with 10^6 light paths per iteration; the seed is each half's own.
+  // with M = 10^6 light paths per iteration; the seed is each half's own.
   SessionSettings settings = [] {
     SessionSettings s;
     s.method = "pt";
