@@ -135,12 +135,18 @@ int main(int argc, char** argv) {
     const Camera camera = selectCamera(scene, o.settings.cameraSpec, &warnings);
     for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (!o.quiet)
-      std::fprintf(stderr, "scene: %s (%zu triangles, %zu lights; effects: %s)\n", o.scene.c_str(),
-                   scene.triangles.size(), scene.lights.size(), scene.effects.describe().c_str());
+      std::fprintf(stderr,
+                   "scene: %s (%zu triangles stored, %llu drawn by %zu instances, %zu lights; "
+                   "effects: %s)\n",
+                   o.scene.c_str(), scene.triangles.size(),
+                   static_cast<unsigned long long>(scene.drawnTriangleCount()),
+                   scene.instances.size(), scene.lights.size(), scene.effects.describe().c_str());
 
     const auto t1 = Clock::now();
     EmbreeBvh bvh(scene);
     const double bvhSeconds = secondsSince(t1);
+    scene.loadPhases.push_back({"BVH", bvh.buildSeconds()});
+    if (!o.quiet) std::fprintf(stderr, "load: %s\n", describeLoadPhases(scene.loadPhases).c_str());
 
     // One progressive loop for every method (integrator/progressive_integrator.h): a step is a
     // path-tracer pass (1 spp) or a photon iteration.

@@ -224,8 +224,11 @@ TEST(BlenderLights, EveryExportedFeatureIsRead) {
     if (l.kind == LightKind::Point) pointPower = l.power;
   EXPECT_NEAR(pointPower, 200.f, 0.5f);
   // Floor and wall (2 + 2), the 48 × 24 UV sphere (48·22·2 + 2·48), the emitting box (12) and
-  // the one cube mesh (12) under each of its three nodes.
-  EXPECT_EQ(s.triangles.size(), 4u + 2208u + 12u + 3u * 12u);
+  // the one cube mesh (12) under each of its three nodes: Blender's linked duplicates, stored
+  // once and drawn by three instances.
+  EXPECT_EQ(s.triangles.size(), 4u + 2208u + 12u + 12u);
+  EXPECT_EQ(s.instances.size(), 3u);
+  EXPECT_EQ(s.drawnTriangleCount(), 4u + 2208u + 12u + 3u * 12u);
   ASSERT_EQ(s.cameras.size(), 1u);
   EXPECT_NEAR(s.cameras[0].aspectRatio, 16.f / 9.f, 1e-4f);
 }

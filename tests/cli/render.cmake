@@ -22,6 +22,14 @@ add_test(NAME cli.render_fourchain COMMAND ${CMAKE_COMMAND}
          -DEXPECT_CODE=0 "-DFILES=${out}/fc.exr;${out}/fc.png;${out}/fc.json"
          -DFILE_TO_MATCH=${out}/fc.json "-DFILE_MATCHES=\"maxDepth\": 100,"
          -P ${expect})
+# Without --quiet the load's phases are printed with their times, the BVH's last.
+add_test(NAME cli.render_load_phases COMMAND ${CMAKE_COMMAND}
+         "-DCOMMAND=${render};${scenes}/cornell-box.gltf;--spp;1;--width;8;--height;8;--out;${out}/phases;--overwrite"
+         -DEXPECT_CODE=0
+         "-DEXPECT_STDERR=load: read [0-9.]+ s, parse [0-9.]+ s, materials and textures [0-9.]+ s, geometry [0-9.]+ s, lights [0-9.]+ s, BVH [0-9.]+ s"
+         -DFILE_TO_MATCH=${out}/phases.json "-DFILE_MATCHES=\"loadPhases\": {"
+         -P ${expect})
+set_tests_properties(cli.render_load_phases PROPERTIES LABELS cli)
 quartet_cli_test(refuses_overwrite 2 "already exists"
                  ${render} ${scenes}/cornell-box.gltf --spp 1 --width 8 --height 8 --out ${out}/pt)
 set_tests_properties(cli.refuses_overwrite PROPERTIES DEPENDS cli.render_pt)
