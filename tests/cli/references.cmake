@@ -19,8 +19,12 @@ set_tests_properties(cli.reference_refuses_overwrite PROPERTIES DEPENDS cli.refe
 add_test(NAME cli.reference_budget_mismatch COMMAND ${CMAKE_COMMAND}
          "-DCOMMAND=${reference};${scenes}/furnace.gltf;--method;sppm;--spp;4;--out;${out}/x"
          -DEXPECT_CODE=2 "-DEXPECT_STDERR=pt takes --spp N, sppm and rapt take --iterations N" -DONE_LINE=1 -P ${expect})
+# The budget's range comes from quartet-reference's option table (reference_main.cpp).
+add_test(NAME cli.reference_negative_budget COMMAND ${CMAKE_COMMAND}
+         "-DCOMMAND=${reference};${scenes}/furnace.gltf;--spp;-1;--out;${out}/x"
+         -DEXPECT_CODE=2 "-DEXPECT_STDERR=samples per pixel per half \\(--spp\\) must be >= 0, not -1" -DONE_LINE=1 -P ${expect})
 set_tests_properties(cli.reference_pt cli.reference_sppm cli.reference_rapt
-                     cli.reference_refuses_overwrite
+                     cli.reference_refuses_overwrite cli.reference_negative_budget
                      cli.reference_budget_mismatch PROPERTIES LABELS cli)
 # quartet-compare at a coarser scale: both images box-filtered (a reference's bias check), and
 # the size refusal when only the image is.

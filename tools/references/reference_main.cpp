@@ -51,6 +51,23 @@ struct Options {
   EnvironmentOptions environment;
 };
 
+// quartet-reference's own budget, declared like the session's settings (session/setting_table.h):
+// its options, range checks and the JSON keys come from this table.
+std::span<const SettingSpecOf<Options>> referenceOptionTable() {
+  using Spec = SettingSpecOf<Options>;
+  // clang-format off
+  static const Spec table[] = {
+      {.key = "sppPerHalf", .flag = "--spp", .label = "samples per pixel per half",
+       .help = "samples per pixel per half (pt)", .min = 0, .max = kSettingUnbounded,
+       .field = [](Options& o) -> SettingField { return &o.spp; }},
+      {.key = "iterationsPerHalf", .flag = "--iterations", .label = "iterations per half",
+       .help = "iterations per half (sppm, rapt)", .min = 0, .max = kSettingUnbounded,
+       .field = [](Options& o) -> SettingField { return &o.iterations; }},
+  };
+  // clang-format on
+  return table;
+}
+
 struct Half {
   std::vector<float> rgb;
   double seconds = 0.0;
@@ -82,8 +99,7 @@ int main(int argc, char** argv) {
       "quartet-reference: a reference image as the mean of two independent halves, with the\n"
       "relMSE left in it estimated from their difference (written to DIR/NAME.json)."};
   app.add_option("scene", o.scene, "glTF scene")->required();
-  app.add_option("--spp", o.spp, "samples per pixel per half (pt)");
-  app.add_option("--iterations", o.iterations, "iterations per half (sppm, rapt)");
+  addSettingOptions(app, referenceOptionTable(), o);
   // pt (path tracer), sppm (uniform SPPM, for caustics) or rapt (visibility chain, for light that
   // reaches the camera through a gap), at the settings the bench's methods share by default.
   addSettingOptions(app, o.settings, [](const SettingSpec& spec) {
@@ -99,6 +115,8 @@ int main(int argc, char** argv) {
   const std::string& method = o.settings.method;
   if (method != "pt" && method != "sppm" && method != "rapt")
     return failWith("quartet-reference", "--method must be pt, sppm or rapt, not '" + method + "'");
+  if (std::string problem = checkSettingRanges(referenceOptionTable(), o); !problem.empty())
+    return failWith("quartet-reference", problem);
   if ((method == "pt") != (o.spp > 0) || (method != "pt") != (o.iterations > 0))
     return failWith("quartet-reference",
                     "pt takes --spp N, sppm and rapt take --iterations N (N > 0)");
