@@ -20,6 +20,15 @@ constexpr double kBytesPerStoredTriangle = 100.0;
 constexpr double kBytesPerStoredVertex = 52.0;
 constexpr double kBytesPerInstance = 520.0;
 
+// |det| small against the product of the columns' lengths (1 for a rotation times any scale that
+// keeps every axis): the map (nearly) collapses a direction.
+bool nearlySingular(const glm::dmat4& m) {
+  const glm::dvec3 c0(m[0]), c1(m[1]), c2(m[2]);
+  const double det = glm::dot(c0, glm::cross(c1, c2));
+  const double scale = glm::length(c0) * glm::length(c1) * glm::length(c2);
+  return !(std::abs(det) > 1e-6 * scale);
+}
+
 void extendByInstance(Bounds3* bounds, const Bounds3& local, const Instance& in) {
   for (int corner = 0; corner < 8; ++corner) {
     const vec3 p((corner & 1) ? local.hi.x : local.lo.x, (corner & 2) ? local.hi.y : local.lo.y,
@@ -52,15 +61,20 @@ void collectDraws(const Context& ctx, int index, const glm::dmat4& world,
 void placeDraws(Context& ctx, const std::vector<MeshDraw>& draws, GeometryLayout layout,
                 GeometryStats& stats, const LoadProgress* progress) {
   Scene& scene = ctx.scene;
+  // Draws an instance can place: Embree traces an instance in the prototype's space, so a
+  // (near-)singular transform would hand it invalid rays; such a draw is baked, where its
+  // collapsed triangles are dropped as degenerate like any others.
   std::vector<uint32_t> uses(ctx.model.meshes.size(), 0);
-  for (const MeshDraw& d : draws) ++uses[d.mesh];
-  auto baked = [&](int mesh) { return layout == GeometryLayout::Flattened || uses[mesh] == 1; };
+  for (const MeshDraw& d : draws)
+    if (!nearlySingular(d.world)) ++uses[d.mesh];
+  auto instanced = [&](int mesh) { return layout == GeometryLayout::Instanced && uses[mesh] >= 2; };
+  auto baked = [&](const MeshDraw& d) { return !instanced(d.mesh) || nearlySingular(d.world); };
 
   // What will be stored is counted before any of it is allocated: past 32-bit indices the scene
   // cannot be held, past this process's memory it cannot be loaded, and the message says so.
   double bakedTriangles = 0.0, storedVertices = 0.0, instances = 0.0;
   for (const MeshDraw& d : draws) {
-    if (!baked(d.mesh)) {
+    if (!baked(d)) {
       instances += 1.0;
       continue;
     }
@@ -68,7 +82,7 @@ void placeDraws(Context& ctx, const std::vector<MeshDraw>& draws, GeometryLayout
     storedVertices += double(meshVertexCount(ctx, d.mesh));
   }
   for (size_t m = 0; m < uses.size(); ++m)
-    if (!baked(static_cast<int>(m)) && uses[m] > 0) {
+    if (instanced(static_cast<int>(m))) {
       bakedTriangles += double(meshTriangleCount(ctx, static_cast<int>(m)));
       storedVertices += double(meshVertexCount(ctx, static_cast<int>(m)));
     }
@@ -92,7 +106,7 @@ void placeDraws(Context& ctx, const std::vector<MeshDraw>& draws, GeometryLayout
                                                         stored / std::max(bakedTriangles, 1.0));
   };
   for (size_t k = 0; k < draws.size(); ++k) {
-    if (!baked(draws[k].mesh)) continue;
+    if (!baked(draws[k])) continue;
     appendMeshInstance(ctx, draws[k].mesh, draws[k].world, stats);
     advance(draws[k].mesh, k);
   }
@@ -101,7 +115,7 @@ void placeDraws(Context& ctx, const std::vector<MeshDraw>& draws, GeometryLayout
   // One prototype per mesh drawn more than once, in mesh order.
   std::vector<int32_t> prototypeOf(uses.size(), -1);
   for (size_t m = 0; m < uses.size(); ++m) {
-    if (uses[m] == 0 || baked(static_cast<int>(m))) continue;
+    if (!instanced(static_cast<int>(m))) continue;
     MeshPrototype proto;
     proto.firstTriangle = static_cast<uint32_t>(scene.triangles.size());
     proto.firstVertex = static_cast<uint32_t>(scene.positions.size());
@@ -116,7 +130,7 @@ void placeDraws(Context& ctx, const std::vector<MeshDraw>& draws, GeometryLayout
     scene.meshes.push_back(std::move(proto));
   }
   for (const MeshDraw& d : draws) {
-    if (prototypeOf[d.mesh] < 0) continue;
+    if (prototypeOf[d.mesh] < 0 || baked(d)) continue;
     scene.instances.push_back(
         makeInstance(mat4(d.world), static_cast<uint32_t>(prototypeOf[d.mesh])));
     extendByInstance(&scene.bounds, scene.meshes[prototypeOf[d.mesh]].bounds,

@@ -293,5 +293,30 @@ TEST(Instancing, TheMemoryCheckCountsInstancesAtTheirRealCost) {
   EXPECT_EQ(in.drawnTriangleCount(), uint64_t(count) * 2 * n * n);
 }
 
+// Embree traces an instance in its prototype's space: a collapsing transform (scale 0, or a flat
+// axis) would hand it invalid rays, which Debian's Embree asserts on. Such draws are baked
+// instead, where their collapsed triangles are dropped as degenerate; the others stay instances.
+TEST(Instancing, SingularDrawsAreBakedAndRaysStayValid) {
+  GltfBuilder b = test::litBuilder();
+  const int bump = addBumpMesh(b);
+  b.addNode(trsNode(bump, {0, 0, 0}, {1, 0, 0, 0}, {1, 1, 1}));
+  b.addNode(trsNode(bump, {3, 0, 0}, {1, 0, 0, 0}, {1, 1, 1}));
+  b.addNode(trsNode(bump, {6, 0, 0}, {1, 0, 0, 0}, {0, 0, 0}));
+  b.addNode(trsNode(bump, {9, 0, 0}, {1, 0, 0, 0}, {1, 1, 0}));  // flattened into z = 0
+  test::rootsAll(b);
+  const Scene s = test::load(b, "instancing-singular");
+  EXPECT_EQ(s.instances.size(), 2u);
+  EXPECT_EQ(s.worldTriangleCount(), 4u);  // the flat copy's four faces; the zero one dropped
+  const EmbreeBvh bvh(s);
+  Rng rng(3);
+  int hits = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const vec3 o(rng.uniform() * 12 - 1, rng.uniform() * 4 - 2, 2.f);
+    RayHit h;
+    hits += bvh.intersect(Ray{o, glm::normalize(vec3(0.1f, 0.05f, -1.f)), 0.f, kInfinity}, &h);
+  }
+  EXPECT_GT(hits, 100);
+}
+
 }  // namespace
 }  // namespace quartet
