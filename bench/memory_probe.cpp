@@ -53,6 +53,22 @@ uint64_t peakRssFromRenderJson(const std::string& text, const std::string& sourc
   return peak->get<uint64_t>();
 }
 
+SceneLoadFacts sceneLoadFromRenderJson(const std::string& text) {
+  SceneLoadFacts f;
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return f;
+  if (const auto g = j.find("geometry"); g != j.end() && g->is_object()) {
+    f.storedTriangles = g->value("storedTriangles", uint64_t(0));
+    f.drawnTriangles = g->value("drawnTriangles", uint64_t(0));
+    f.instances = g->value("instances", uint64_t(0));
+  }
+  if (const auto t = j.find("timings"); t != j.end() && t->is_object())
+    if (const auto phases = t->find("loadPhases"); phases != t->end() && phases->is_object())
+      for (const auto& [name, seconds] : phases->items())
+        if (seconds.is_number()) f.loadSeconds += seconds.get<double>();
+  return f;
+}
+
 namespace {
 
 std::string lastLine(const fs::path& file) {
@@ -106,7 +122,9 @@ MemoryMeasurement measurePeakRss(const MemoryRunSettings& s) {
     throw std::runtime_error(what + ": exit " + std::to_string(WEXITSTATUS(status)) + ": " +
                              lastLine(log));
   const std::string json = s.outPrefix.string() + ".json";
-  m.peakRssBytes = peakRssFromRenderJson(readFile(json), json);
+  const std::string text = readFile(json);
+  m.peakRssBytes = peakRssFromRenderJson(text, json);
+  m.scene = sceneLoadFromRenderJson(text);
   return m;
 }
 

@@ -39,9 +39,18 @@ std::vector<std::string> memoryRunArguments(const MemoryRunSettings& s);
 // memory.peakRssBytes.
 uint64_t peakRssFromRenderJson(const std::string& text, const std::string& source);
 
+// What the sidecar says of the scene's size and load (quartet-render's "geometry" and
+// timings.loadPhases); zeros from a sidecar without them.
+struct SceneLoadFacts {
+  uint64_t storedTriangles = 0, drawnTriangles = 0, instances = 0;
+  double loadSeconds = 0.0;  // the load's phases, the BVH's included
+};
+SceneLoadFacts sceneLoadFromRenderJson(const std::string& text);
+
 struct MemoryMeasurement {
   uint64_t peakRssBytes = 0;
   double wallSeconds = 0.0;  // the child's whole run: start-up, scene, BVH, render, outputs
+  SceneLoadFacts scene;
 };
 
 // Runs the child (its stdout discarded, its stderr kept in PREFIX.log) and reads PREFIX.json.

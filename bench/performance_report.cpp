@@ -380,6 +380,34 @@ std::string gatherSection(const std::vector<const PerformanceRow*>& rows) {
 
 // Paths per CPU-second with each effect and without it (the same scene, that effect stripped),
 // interleaved: the ratio is what a scene pays for calling for the effect.
+// Scenes at users' scale: what a first iteration costs in time and memory against what the scene
+// stores and draws.
+std::string scaleSection(const std::vector<const PerformanceRow*>& rows) {
+  std::string md =
+      "\n### Scenes at scale: load time and memory\n\nOne quartet-render process per scene, its "
+      "first sppm iteration at " +
+      sizeLabel(rows.front()->width, rows.front()->height) +
+      ": the load's phases (parse, geometry, BVH, ...), the whole run's wall time and peak "
+      "resident set. A mesh drawn more than once is stored once and drawn by instances.\n\n"
+      "| scene | stored triangles | drawn triangles | instances | load s | wall s | peak MiB | "
+      "bytes per stored triangle |\n|---|---|---|---|---|---|---|---|\n";
+  for (const PerformanceRow* r : rows) {
+    md += "|";
+    addCell(md, r->scene);
+    addCell(md, std::to_string(r->storedTriangles));
+    addCell(md, std::to_string(r->count));
+    addCell(md, std::to_string(r->instances));
+    addCell(md, format("%.2f", r->loadSeconds));
+    addCell(md, format("%.2f", r->wallSeconds));
+    addCell(md, format("%.1f", static_cast<double>(r->peakRssBytes) / 1048576.0));
+    addCell(md, r->storedTriangles > 0 ? format("%.0f", static_cast<double>(r->peakRssBytes) /
+                                                            static_cast<double>(r->storedTriangles))
+                                       : std::string("–"));
+    md += "\n";
+  }
+  return md;
+}
+
 std::string effectSection(const std::vector<const PerformanceRow*>& on,
                           const std::vector<const PerformanceRow*>& off) {
   std::string md =
@@ -442,6 +470,8 @@ std::string formatPerformanceReport(const std::vector<PerformanceRow>& rows,
     md += effectSection(on, ofKind(rows, PerformanceKind::EffectOff));
   if (const auto memory = ofKind(rows, PerformanceKind::Memory); !memory.empty())
     md += memorySection(memory);
+  if (const auto scale = ofKind(rows, PerformanceKind::Scale); !scale.empty())
+    md += scaleSection(scale);
   return md;
 }
 

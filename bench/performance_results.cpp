@@ -11,6 +11,10 @@ namespace quartet {
 
 const char* const kPerformanceCsvHeader =
     "kind,scene,method,threads,width,height,steps,count,unit,wall_seconds,cpu_seconds,"
+    "peak_rss_bytes,deposits,effect,stored_triangles,instances,load_seconds";
+// Before the scale rows: read, with those three 0.
+constexpr const char* kPerformanceCsvHeader14 =
+    "kind,scene,method,threads,width,height,steps,count,unit,wall_seconds,cpu_seconds,"
     "peak_rss_bytes,deposits,effect";
 // Before the effect rows: read, with no effect.
 constexpr const char* kPerformanceCsvHeader13 =
@@ -39,6 +43,8 @@ const char* performanceKindName(PerformanceKind kind) {
       return "light_pass";
     case PerformanceKind::Cost:
       return "cost";
+    case PerformanceKind::Scale:
+      return "scale";
   }
   return "?";
 }
@@ -66,7 +72,7 @@ PerformanceKind parseKind(const std::string& field, const std::string& where) {
   for (PerformanceKind k :
        {PerformanceKind::Rays, PerformanceKind::Throughput, PerformanceKind::Memory,
         PerformanceKind::Gather, PerformanceKind::EffectOn, PerformanceKind::EffectOff,
-        PerformanceKind::LightPass, PerformanceKind::Cost})
+        PerformanceKind::LightPass, PerformanceKind::Cost, PerformanceKind::Scale})
     if (field == performanceKindName(k)) return k;
   throw std::runtime_error(where + ": unknown kind '" + field + "'");
 }
@@ -81,7 +87,9 @@ std::string formatPerformanceCsv(const std::vector<PerformanceRow>& rows) {
            ',' + std::to_string(r.height) + ',' + std::to_string(r.steps) + ',' +
            std::to_string(r.count) + ',' + csvEscape(r.unit) + ',' + number(r.wallSeconds) + ',' +
            number(r.cpuSeconds) + ',' + std::to_string(r.peakRssBytes) + ',' +
-           std::to_string(r.deposits) + ',' + csvEscape(r.effect) + '\n';
+           std::to_string(r.deposits) + ',' + csvEscape(r.effect) + ',' +
+           std::to_string(r.storedTriangles) + ',' + std::to_string(r.instances) + ',' +
+           number(r.loadSeconds) + '\n';
   return csv;
 }
 
@@ -115,10 +123,11 @@ std::vector<PerformanceRow> parsePerformanceCsv(const std::string& text,
   std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line) ||
-      (line != kPerformanceCsvHeader && line != kPerformanceCsvHeader13 &&
-       line != kPerformanceCsvHeader12))
+      (line != kPerformanceCsvHeader && line != kPerformanceCsvHeader14 &&
+       line != kPerformanceCsvHeader13 && line != kPerformanceCsvHeader12))
     throw std::runtime_error(source + ": line 1: not a performance.csv header");
-  const size_t columns = line == kPerformanceCsvHeader     ? 14
+  const size_t columns = line == kPerformanceCsvHeader     ? 17
+                         : line == kPerformanceCsvHeader14 ? 14
                          : line == kPerformanceCsvHeader13 ? 13
                                                            : 12;
   std::vector<PerformanceRow> rows;
@@ -144,6 +153,11 @@ std::vector<PerformanceRow> parsePerformanceCsv(const std::string& text,
     r.peakRssBytes = parseNumber<uint64_t>(f[11], "peak_rss_bytes", where);
     if (columns >= 13) r.deposits = parseNumber<uint64_t>(f[12], "deposits", where);
     if (columns >= 14) r.effect = f[13];
+    if (columns >= 17) {
+      r.storedTriangles = parseNumber<uint64_t>(f[14], "stored_triangles", where);
+      r.instances = parseNumber<uint64_t>(f[15], "instances", where);
+      r.loadSeconds = parseNumber<double>(f[16], "load_seconds", where);
+    }
     rows.push_back(r);
   }
   return rows;

@@ -20,6 +20,9 @@ namespace quartet {
 // light pass, and within it where the threads were. Shares of the throughput row's CPU seconds.
 // EffectOn / EffectOff: one method's paths on a scene that uses `effect` and on the same scene
 // with that effect stripped (what each effect costs the scenes that call for it).
+// Scale: one quartet-render process's first sppm iteration on a large scene: count = drawn
+// triangles (unit "drawn_triangles"), storedTriangles and instances beside it, loadSeconds its
+// load phases, wallSeconds and peakRssBytes the whole process.
 enum class PerformanceKind {
   Rays,
   Throughput,
@@ -28,7 +31,8 @@ enum class PerformanceKind {
   EffectOn,
   EffectOff,
   LightPass,
-  Cost
+  Cost,
+  Scale
 };
 
 struct PerformanceRow {
@@ -45,6 +49,8 @@ struct PerformanceRow {
   uint64_t peakRssBytes = 0;  // memory rows only
   uint64_t deposits = 0;      // gather rows only
   std::string effect;         // effect rows only: Effects' name ("alpha-mask", ...)
+  uint64_t storedTriangles = 0, instances = 0;  // scale rows only
+  double loadSeconds = 0.0;                     // scale rows only
 };
 
 const char* performanceKindName(PerformanceKind kind);

@@ -226,6 +226,7 @@ int main(int argc, char** argv) {
       po.environment = o.environment.settings();
       for (const std::string& scene : o.gatherScenes)
         po.gatherScenes.push_back(scenePath(o, scene));
+      for (const std::string& scene : o.scaleScenes) po.scaleScenes.push_back(scenePath(o, scene));
       po.gatherSizes = o.gatherSizes;
       po.effectScenes = o.effectScenes;
       po.quiet = o.quiet;

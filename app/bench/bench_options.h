@@ -46,6 +46,7 @@ struct BenchOptions {
   bool memory4k = true;
   std::vector<std::string> gatherScenes{"assets/hard/glass-mirror-room.gltf"};
   std::vector<int> gatherSizes{128, 512, 1024};
+  std::vector<std::string> scaleScenes;
   std::string effectScenes = "assets/blender";
   EnvironmentOptions environment;  // lights every scene of the run (references must match)
   // Where the outputs go and what is said: not settings of the measurements.
@@ -113,6 +114,11 @@ inline std::span<const SettingSpecOf<BenchOptions>> benchOptionTable() {
       {.key = "gatherSizes", .flag = "--gather-sizes", .label = "gather sizes",
        .help = "square image sizes of the gather-scaling runs", .min = 1, .max = 16384,
        .field = [](BenchOptions& o) -> SettingField { return &o.gatherSizes; }},
+      {.key = "scaleScenes", .flag = "--scale-scenes", .label = "scale scenes",
+       .help = "large scenes (paths or names in --scene-dir; tools/scale_scenes.py writes them) "
+               "whose load time and peak memory are measured: one quartet-render process each, "
+               "its first sppm iteration at 256x144 (none: skipped)",
+       .field = [](BenchOptions& o) -> SettingField { return &o.scaleScenes; }},
       {.key = "effectScenes", .flag = "--effect-scenes", .label = "effect scenes",
        .help = "folder of the Blender scenes whose effects' costs are measured (each with and "
                "without its effect, pt and sppm; empty: skipped)",

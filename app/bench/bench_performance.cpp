@@ -134,6 +134,41 @@ void measureMemory(const PerformanceOptions& o, const std::vector<std::string>& 
   }
 }
 
+void measureScale(const PerformanceOptions& o, std::vector<PerformanceRow>& rows) {
+  if (o.scaleScenes.empty()) return;
+  const TemporaryDirectory temporary;
+  for (const fs::path& scene : o.scaleScenes) {
+    MemoryRunSettings s;
+    s.renderExecutable = o.renderExecutable;
+    s.scene = scene;
+    s.settings.method = "sppm";
+    s.settings.photon = o.settings;
+    s.settings.photon.width = 256;
+    s.settings.photon.height = 144;
+    s.outPrefix = temporary.path() / ("scale-" + scene.stem().string());
+    const MemoryMeasurement m = measurePeakRss(s);
+    PerformanceRow r;
+    r.kind = PerformanceKind::Scale;
+    r.scene = scene.stem().string();
+    r.method = "sppm";
+    r.threads = o.settings.threads;
+    r.width = 256;
+    r.height = 144;
+    r.steps = 1;
+    r.count = m.scene.drawnTriangles;
+    r.unit = "drawn_triangles";
+    r.wallSeconds = m.wallSeconds;
+    r.peakRssBytes = m.peakRssBytes;
+    r.storedTriangles = m.scene.storedTriangles;
+    r.instances = m.scene.instances;
+    r.loadSeconds = m.scene.loadSeconds;
+    rows.push_back(r);
+    note(o, "scale " + r.scene + ": load " + fixed("%.2f", r.loadSeconds) + " s, " +
+                fixed("%.1f", static_cast<double>(m.peakRssBytes) / 1048576.0) + " MiB (" +
+                fixed("%.1f", m.wallSeconds) + " s)");
+  }
+}
+
 // Two iterations per size (the first chooses the radius), the second's light pass timed.
 void measureGather(const PerformanceOptions& o, std::vector<PerformanceRow>& rows) {
   for (const fs::path& path : o.gatherScenes) {
@@ -363,6 +398,7 @@ PerformanceOutcome measurePerformance(const PerformanceOptions& o) {
   std::vector<std::string> methods = o.methods;
   if (std::find(methods.begin(), methods.end(), "pt") == methods.end()) methods.push_back("pt");
   measureMemory(o, methods, out.rows);
+  measureScale(o, out.rows);
   measureGather(o, out.rows);
   // Memory runs on a loaded machine can take most of the budget; the timed measurements keep at
   // least half of it, or their few rounds would say little. What each scene overran or left is

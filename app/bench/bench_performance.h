@@ -29,6 +29,9 @@ struct PerformanceOptions {
   // Light-pass cost per path against image size (square), sppm, 2 threads, on these scenes.
   std::vector<std::filesystem::path> gatherScenes;
   std::vector<int> gatherSizes{128, 512, 1024};
+  // Load time and peak memory of one quartet-render process per scene (its first sppm iteration
+  // at 256×144): scenes at users' scale, instanced or not.
+  std::vector<std::filesystem::path> scaleScenes;
   // Cost of each effect on the scenes that call for it: scenes of this folder (the Blender scenes)
   // with one effect and without it; empty: not measured. Missing files are skipped with a note.
   std::filesystem::path effectScenes = "assets/blender";

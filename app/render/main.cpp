@@ -173,6 +173,9 @@ int main(int argc, char** argv) {
     j["timings"] = {
         {"loadSeconds", loadSeconds}, {"bvhSeconds", bvhSeconds}, {"renderSeconds", renderSeconds}};
     for (const LoadPhaseTime& p : scene.loadPhases) j["timings"]["loadPhases"][p.name] = p.seconds;
+    j["geometry"] = {{"storedTriangles", scene.triangles.size()},
+                     {"drawnTriangles", scene.drawnTriangleCount()},
+                     {"instances", scene.instances.size()}};
     // The process's peak resident set so far (ru_maxrss, KiB on Linux): scene, BVH and render
     // state, before the image encoders run. quartet-bench runs one short render per size to chart
     // memory against resolution, since a process's peak never falls.

@@ -42,6 +42,21 @@ TEST(PeakRssJson, EveryBadSidecarNamesItsFile) {
   }
 }
 
+// The scene's size and load time from quartet-render's "geometry" and timings.loadPhases (the
+// bench's scale rows); a sidecar without them gives zeros rather than an error.
+TEST(SceneLoadJson, ReadsStoredDrawnInstancesAndTheLoadPhases) {
+  const SceneLoadFacts f = sceneLoadFromRenderJson(
+      R"({"geometry": {"storedTriangles": 2020480, "drawnTriangles": 22480000, "instances": 1000},
+          "timings": {"loadPhases": {"parse": 0.25, "geometry": 0.5, "BVH": 0.75}}})");
+  EXPECT_EQ(f.storedTriangles, 2020480u);
+  EXPECT_EQ(f.drawnTriangles, 22480000u);
+  EXPECT_EQ(f.instances, 1000u);
+  EXPECT_DOUBLE_EQ(f.loadSeconds, 1.5);
+  const SceneLoadFacts none = sceneLoadFromRenderJson(R"({"memory": {"peakRssBytes": 1}})");
+  EXPECT_EQ(none.drawnTriangles, 0u);
+  EXPECT_EQ(sceneLoadFromRenderJson("{not json").loadSeconds, 0.0);
+}
+
 TEST(MemoryRunArguments, BudgetAndOptionsFollowTheMethod) {
   MemoryRunSettings s;
   s.renderExecutable = "/opt/q/quartet-render";

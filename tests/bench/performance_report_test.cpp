@@ -228,4 +228,31 @@ TEST(PerformanceReport, GatherGrowthIsCostGrowthOverDepositGrowth) {
 }
 
 }  // namespace
+
+// Scale rows: one line per scene with stored and drawn triangles, instances, load, wall and peak,
+// and the peak per stored triangle.
+TEST(PerformanceReport, ScaleRowsGetTheirOwnTable) {
+  PerformanceRow r{PerformanceKind::Scale,
+                   "hall",
+                   "sppm",
+                   2,
+                   256,
+                   144,
+                   1,
+                   22480000,
+                   "drawn_triangles",
+                   2.25,
+                   0.0,
+                   300 * kMiB,
+                   0,
+                   {},
+                   2000000,
+                   1000,
+                   1.5};
+  const std::string md = formatPerformanceReport({r}, PerformanceContext{});
+  EXPECT_TRUE(contains(md, "### Scenes at scale: load time and memory")) << md;
+  EXPECT_TRUE(contains(md, "| hall | 2000000 | 22480000 | 1000 | 1.50 | 2.25 | 300.0 | 157 |"))
+      << md;
+}
+
 }  // namespace quartet

@@ -107,6 +107,23 @@ std::vector<PerformanceRow> sampleRows() {
        0,
        5400000,
        {}},
+      {PerformanceKind::Scale,
+       "hall-1000-1000",
+       "sppm",
+       2,
+       256,
+       144,
+       1,
+       22480000,
+       "drawn_triangles",
+       2.1,
+       0.0,
+       307000000,
+       0,
+       {},
+       2020480,
+       1000,
+       1.25},
   };
 }
 
@@ -114,8 +131,8 @@ TEST(PerformanceCsv, HeaderAndOneLinePerRow) {
   const std::string csv = formatPerformanceCsv(sampleRows());
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "kind,scene,method,threads,width,height,steps,count,unit,wall_seconds,cpu_seconds,"
-            "peak_rss_bytes,deposits,effect");
-  EXPECT_NE(csv.find("\nmemory,cornell-box,sppm,0,1024,1024,1,0,,14.57,0,1135599616,0,\n"),
+            "peak_rss_bytes,deposits,effect,stored_triangles,instances,load_seconds");
+  EXPECT_NE(csv.find("\nmemory,cornell-box,sppm,0,1024,1024,1,0,,14.57,0,1135599616,0,,0,0,0\n"),
             std::string::npos)
       << csv;
   EXPECT_NE(csv.find("\nthroughput,\"odd, \"\"quoted\"\" name\",fourchain,2,128,96,12,"),
@@ -146,7 +163,24 @@ TEST(PerformanceCsv, RoundTripsEveryField) {
     EXPECT_EQ(back[k].peakRssBytes, rows[k].peakRssBytes);
     EXPECT_EQ(back[k].deposits, rows[k].deposits);
     EXPECT_EQ(back[k].effect, rows[k].effect);
+    EXPECT_EQ(back[k].storedTriangles, rows[k].storedTriangles);
+    EXPECT_EQ(back[k].instances, rows[k].instances);
+    EXPECT_EQ(back[k].loadSeconds, rows[k].loadSeconds);
   }
+  EXPECT_EQ(back.back().kind, PerformanceKind::Scale);
+}
+
+// A performance.csv written before the scale rows' columns still reads, with those 0.
+TEST(PerformanceCsv, ReadsTheFourteenColumnFormat) {
+  const std::string old =
+      "kind,scene,method,threads,width,height,steps,count,unit,wall_seconds,cpu_seconds,"
+      "peak_rss_bytes,deposits,effect\neffect_on,room,pt,1,128,128,1,10,camera_paths,1.5,1.5,0,0,"
+      "alpha-mask\n";
+  const std::vector<PerformanceRow> rows = parsePerformanceCsv(old, "old.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].effect, "alpha-mask");
+  EXPECT_EQ(rows[0].storedTriangles, 0u);
+  EXPECT_EQ(rows[0].loadSeconds, 0.0);
 }
 
 // A performance.csv written before the effect column still reads, with no effect.
@@ -181,12 +215,16 @@ TEST(PerformanceCsv, MalformedInputNamesFileAndLine) {
     std::string text, expected;
   } cases[] = {
       {"kind,scene\n", "p.csv: line 1: "},
-      {header + "rays,a,b,1,2,3,4,5,rays,0.5,0.5,0,0\n", "p.csv: line 2: 13 fields, expected 14"},
-      {header + "\nrays,a,b,x,2,3,4,5,rays,0.5,0.5,0,0,\n", "p.csv: line 3: threads 'x'"},
-      {header + "rays,a,b,1,2,3,4,5,rays,0.5s,0.5,0,0,\n", "p.csv: line 2: wall_seconds '0.5s'"},
-      {header + "rays,a,b,1,2,3,-4,5,rays,0.5,0.5,0,0,\n", "p.csv: line 2: steps '-4'"},
-      {header + "speed,a,b,1,2,3,4,5,rays,0.5,0.5,0,0,\n", "p.csv: line 2: unknown kind 'speed'"},
-      {header + "rays,a,b,1,2,3,4,5,rays,0.5,0.5,0,x,\n", "p.csv: line 2: deposits 'x'"},
+      {header + "rays,a,b,1,2,3,4,5,rays,0.5,0.5,0,0\n", "p.csv: line 2: 13 fields, expected 17"},
+      {header + "\nrays,a,b,x,2,3,4,5,rays,0.5,0.5,0,0,,0,0,0\n", "p.csv: line 3: threads 'x'"},
+      {header + "rays,a,b,1,2,3,4,5,rays,0.5s,0.5,0,0,,0,0,0\n",
+       "p.csv: line 2: wall_seconds '0.5s'"},
+      {header + "rays,a,b,1,2,3,-4,5,rays,0.5,0.5,0,0,,0,0,0\n", "p.csv: line 2: steps '-4'"},
+      {header + "speed,a,b,1,2,3,4,5,rays,0.5,0.5,0,0,,0,0,0\n",
+       "p.csv: line 2: unknown kind 'speed'"},
+      {header + "rays,a,b,1,2,3,4,5,rays,0.5,0.5,0,x,,0,0,0\n", "p.csv: line 2: deposits 'x'"},
+      {header + "scale,a,b,1,2,3,4,5,rays,0.5,0.5,0,0,,y,0,0\n",
+       "p.csv: line 2: stored_triangles 'y'"},
   };
   for (const auto& c : cases) {
     const std::string e = errorOf([&] { parsePerformanceCsv(c.text, "p.csv"); });

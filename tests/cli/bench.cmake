@@ -21,12 +21,12 @@ set_tests_properties(cli.bench_run PROPERTIES FIXTURES_REQUIRED bench_reference 
 # The Performance section on a tiny budget: memory runs of sppm and pt (added by the bench) at two
 # sizes, gather runs at two sizes, three ray-probe kernels, two methods at 1 and 2 threads, the
 # effect rows, and for sppm's two sides the light-pass rows (2 each) and a cost row per component
-# (19 each): 79 rows and the header. Checks the wiring (quartet-render spawned, its JSON read back), never the
-# figures.
+# (19 each), and one scale row (the furnace as a --scale-scenes scene): 80 rows and the header.
+# Checks the wiring (quartet-render spawned, its JSON read back), never the figures.
 add_test(NAME cli.bench_performance COMMAND ${CMAKE_COMMAND}
-         "-DCOMMAND=${bench};--scenes;${scenes}/cornell-box.gltf;--methods;sppm;--time;0.2;--checkpoints;1;--width;16;--height;16;--photons;2000;--seed-candidates;2000;--performance-time;1;--memory-sizes;16,32;--no-memory-4k;--gather-scenes;${scenes}/cornell-box.gltf;--gather-sizes;16,32;--effect-scenes;${PROJECT_SOURCE_DIR}/assets/blender;--references;${bench_out}/refs;--out;${bench_out}/performance;--overwrite;--quiet"
+         "-DCOMMAND=${bench};--scenes;${scenes}/cornell-box.gltf;--methods;sppm;--time;0.2;--checkpoints;1;--width;16;--height;16;--photons;2000;--seed-candidates;2000;--performance-time;1;--memory-sizes;16,32;--no-memory-4k;--gather-scenes;${scenes}/cornell-box.gltf;--gather-sizes;16,32;--effect-scenes;${PROJECT_SOURCE_DIR}/assets/blender;--scale-scenes;${scenes}/furnace.gltf;--references;${bench_out}/refs;--out;${bench_out}/performance;--overwrite;--quiet"
          -DEXPECT_CODE=0 "-DFILES=${bench_out}/performance/performance.csv;${bench_out}/performance/report.md"
-         -DCSV=${bench_out}/performance/performance.csv -DCSV_LINES=80
+         -DCSV=${bench_out}/performance/performance.csv -DCSV_LINES=81
          "-DFILE_TO_MATCH=${bench_out}/performance/report.md" "-DFILE_MATCHES=\\| alpha-mask \\| blender-materials \\| pt \\|"
          -P ${expect})
 set_tests_properties(cli.bench_performance PROPERTIES FIXTURES_REQUIRED bench_reference LABELS cli)
