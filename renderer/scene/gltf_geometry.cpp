@@ -1,5 +1,9 @@
 #include "scene/gltf_geometry.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <numeric>
@@ -68,6 +72,104 @@ struct NormalTransform {
   }
 };
 
+// Blocks of this many elements per task: large meshes (the 2 M-triangle floors users export) use
+// both cores, small ones stay on the calling thread.
+constexpr size_t kParallelGrain = 1u << 15;
+
+// The vertices in world space; fails naming the first that is not finite there.
+std::vector<vec3> placePositions(const Context& ctx, const std::vector<vec3>& local,
+                                 const glm::dmat4& world, const std::string& what) {
+  std::vector<vec3> positions(local.size());
+  std::atomic<size_t> firstBad{local.size()};
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, local.size(), kParallelGrain),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i < r.end(); ++i) {
+                        positions[i] = vec3(world * glm::dvec4(glm::dvec3(local[i]), 1.0));
+                        if (!isFinite(positions[i])) {
+                          size_t seen = firstBad.load();
+                          while (i < seen && !firstBad.compare_exchange_weak(seen, i)) {
+                          }
+                        }
+                      }
+                    });
+  if (firstBad.load() < local.size())
+    ctx.fail(what + ": POSITION " + std::to_string(firstBad.load()) +
+             " is not finite in world space");
+  return positions;
+}
+
+// The triangles of non-zero, finite area (the renderer divides by area), in order; counts the
+// others into *degenerate.
+std::vector<uvec3> nonDegenerate(const std::vector<uvec3>& tris, const std::vector<vec3>& positions,
+                                 size_t* degenerate) {
+  std::vector<uint8_t> keep(tris.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, tris.size(), kParallelGrain),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t k = r.begin(); k < r.end(); ++k) {
+                        const uvec3 t = tris[k];
+                        const glm::dvec3 p0(positions[t.x]), p1(positions[t.y]), p2(positions[t.z]);
+                        const float area =
+                            static_cast<float>(0.5 * glm::length(glm::cross(p1 - p0, p2 - p0)));
+                        keep[k] = area > 0.f && std::isfinite(area);
+                      }
+                    });
+  std::vector<uvec3> kept;
+  kept.reserve(tris.size());
+  for (size_t k = 0; k < tris.size(); ++k) {
+    if (keep[k])
+      kept.push_back(tris[k]);
+    else
+      ++*degenerate;
+  }
+  return kept;
+}
+
+// Appends one unit normal per vertex: the stored one transformed, or where it is missing, zero,
+// NaN or infinite (also after the transform) the area-weighted sum of the kept triangles' face
+// normals (|cross| = 2·area), counted into *repaired when a stored one was replaced. The face
+// sums are only formed when some vertex needs them, in triangle order.
+void appendNormals(Scene& s, const std::vector<vec3>& normalsIn, const NormalTransform& transform,
+                   const std::vector<uvec3>& kept, const std::vector<vec3>& positions,
+                   size_t* repaired) {
+  const size_t count = positions.size(), first = s.normals.size();
+  s.normals.resize(first + count);
+  std::vector<uint8_t> missing(count, 1);
+  std::atomic<size_t> bad{0};
+  if (!normalsIn.empty())
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, count, kParallelGrain),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                        size_t local = 0;
+                        for (size_t i = r.begin(); i < r.end(); ++i) {
+                          const glm::dvec3 n = transform.apply(normalsIn[i]);
+                          const double len = glm::length(n);
+                          if (!(len > 0.0) || !std::isfinite(len)) {
+                            ++local;
+                            continue;
+                          }
+                          s.normals[first + i] = vec3(n / len);
+                          missing[i] = 0;
+                        }
+                        bad += local;
+                      });
+  if (!normalsIn.empty()) *repaired += bad.load();
+  if (!normalsIn.empty() && bad.load() == 0) return;
+  std::vector<glm::dvec3> faceSum(count, glm::dvec3(0.0));
+  for (const uvec3& t : kept) {
+    const glm::dvec3 p0(positions[t.x]), p1(positions[t.y]), p2(positions[t.z]);
+    const glm::dvec3 c = glm::cross(p1 - p0, p2 - p0);
+    faceSum[t.x] += c;
+    faceSum[t.y] += c;
+    faceSum[t.z] += c;
+  }
+  for (size_t i = 0; i < count; ++i) {
+    if (!missing[i]) continue;
+    const double len = glm::length(faceSum[i]);
+    // A vertex only on degenerate triangles (or on exactly opposing faces) has no direction.
+    s.normals[first + i] =
+        len > 0.0 && std::isfinite(len) ? vec3(faceSum[i] / len) : vec3(0.f, 0.f, 1.f);
+  }
+}
+
 template <typename T>
 std::vector<T> readOptional(const Context& ctx, const tinygltf::Primitive& prim, const char* key,
                             size_t vertexCount, const std::string& what,
@@ -113,36 +215,13 @@ void appendPrimitive(Context& ctx, const tinygltf::Primitive& prim, const std::s
   }
   std::vector<uvec3> tris = assembleTriangles(ctx, mode, indices, what);
 
-  std::vector<vec3> positions(vertexCount);
-  for (size_t i = 0; i < vertexCount; ++i) {
-    positions[i] = vec3(world * glm::dvec4(glm::dvec3(local[i]), 1.0));
-    if (!isFinite(positions[i]))
-      ctx.fail(what + ": POSITION " + std::to_string(i) + " is not finite in world space");
-  }
+  const std::vector<vec3> positions = placePositions(ctx, local, world, what);
   const NormalTransform normalTransform(world);
   // A mirroring transform reverses the winding; swapping two corners restores the glTF front
   // face as cross(p1 − p0, p2 − p0).
   if (normalTransform.sign < 0.0)
     for (auto& t : tris) std::swap(t.y, t.z);
-
-  // Drop zero-area triangles (the renderer divides by area) and gather area-weighted face
-  // normals, |cross| = 2·area, for vertices whose normal is missing, zero, NaN or infinite.
-  std::vector<glm::dvec3> faceSum(vertexCount, glm::dvec3(0.0));
-  std::vector<uvec3> kept;
-  kept.reserve(tris.size());
-  for (const uvec3& t : tris) {
-    glm::dvec3 p0(positions[t.x]), p1(positions[t.y]), p2(positions[t.z]);
-    glm::dvec3 c = glm::cross(p1 - p0, p2 - p0);
-    float area = static_cast<float>(0.5 * glm::length(c));
-    if (!(area > 0.f) || !std::isfinite(area)) {
-      ++*degenerate;
-      continue;
-    }
-    kept.push_back(t);
-    faceSum[t.x] += c;
-    faceSum[t.y] += c;
-    faceSum[t.z] += c;
-  }
+  const std::vector<uvec3> kept = nonDegenerate(tris, positions, degenerate);
   if (kept.empty()) return;
 
   Scene& s = ctx.scene;
@@ -150,20 +229,7 @@ void appendPrimitive(Context& ctx, const tinygltf::Primitive& prim, const std::s
     ctx.fail(what + ": the scene exceeds 2^32 vertices");
   const uint32_t base = static_cast<uint32_t>(s.positions.size());
   s.positions.insert(s.positions.end(), positions.begin(), positions.end());
-  for (size_t i = 0; i < vertexCount; ++i) {
-    glm::dvec3 n(0.0);
-    if (!normalsIn.empty()) n = normalTransform.apply(normalsIn[i]);
-    double len = glm::length(n);
-    if (!(len > 0.0) || !std::isfinite(len)) {
-      // A stored normal that is zero or not finite (also after the transform) is repaired with
-      // the vertex's geometric normal; a missing one is generated the same way, silently.
-      if (!normalsIn.empty()) ++*repairedNormals;
-      n = faceSum[i];
-      len = glm::length(n);
-    }
-    // A vertex only on degenerate triangles (or on exactly opposing faces) has no direction.
-    s.normals.push_back(len > 0.0 && std::isfinite(len) ? vec3(n / len) : vec3(0.f, 0.f, 1.f));
-  }
+  appendNormals(s, normalsIn, normalTransform, kept, positions, repairedNormals);
   // COLOR_0 multiplies the base colour (glTF 2.0 §3.7.2.1); Scene::colors exists once any
   // primitive has it, white for the vertices of the others.
   if (!colors.empty() || !s.colors.empty()) {
